@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -304,6 +305,35 @@ Eigen::Vector3d advance(const WalkParams& w, const Eigen::Vector3d& from, double
   return Eigen::Vector3d(p.x() + shift.x(), p.y() + shift.y(), from.z());
 }
 
+// Start, middle and stop of the stance path are inside the sector and reachable.
+bool stance_path_valid(const LegGeometry& leg, const WalkParams& w, const Eigen::Vector3d& start,
+                       double seconds) {
+  return point_valid(leg, start) && point_valid(leg, advance(w, start, 0.5 * seconds)) &&
+         point_valid(leg, advance(w, start, seconds));
+}
+
+// Translations tried for a stance path, nearest first: a 2 mm grid within kMaxShift.
+constexpr double kMaxShift = 0.04;  // m, as far as the start-coordinate genes reach
+const std::vector<Eigen::Vector2d>& shift_offsets() {
+  static const std::vector<Eigen::Vector2d> offsets = [] {
+    std::vector<Eigen::Vector2d> v;
+    const int n = static_cast<int>(std::lround(kMaxShift / 2e-3));
+    for (int i = -n; i <= n; ++i)
+      for (int j = -n; j <= n; ++j) {
+        const Eigen::Vector2d o(2e-3 * i, 2e-3 * j);
+        if ((i != 0 || j != 0) && o.norm() <= kMaxShift + 1e-12) v.push_back(o);
+      }
+    // Stable order: by length, then angle, so the choice never depends on the sort algorithm.
+    std::stable_sort(v.begin(), v.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      const double na = a.squaredNorm(), nb = b.squaredNorm();
+      if (na != nb) return na < nb;
+      return std::atan2(a.y(), a.x()) < std::atan2(b.y(), b.x());
+    });
+    return v;
+  }();
+  return offsets;
+}
+
 }  // namespace
 
 LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit_time) {
@@ -317,10 +347,42 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit
   const Eigen::Vector3d ahead = rate.norm() > 1e-12 ? Eigen::Vector3d(rate.normalized()) : rate;
   plan.start = c + (0.5 * rate.norm() * stance_s + p.looking_distance) * ahead;
   plan.stop = advance(p, plan.start, stance_s);
-  const bool ok_start = move_to_valid(leg, plan.start, plan.moves);
-  const bool ok_stop = move_to_valid(leg, plan.stop, plan.moves);
-  plan.valid = ok_start && ok_stop;
-  plan.correction = plan.stop - advance(p, plan.start, stance_s);
+  // Past the thesis: before moving single points (which shortens this leg's stride, so its foot
+  // moves slower than the others' and the feet slide), try translating the whole stance path by
+  // the smallest offset that makes it valid. Every stance foot then keeps the commanded rate.
+  if (!stance_path_valid(leg, p, plan.start, stance_s)) {
+    // Offsets mirror for right-side legs, so a symmetric gait stays symmetric.
+    const double side = leg.mount.y() < 0 ? -1.0 : 1.0;
+    for (const Eigen::Vector2d& o : shift_offsets()) {
+      const Eigen::Vector3d s = plan.start + Eigen::Vector3d(o.x(), side * o.y(), 0);
+      if (stance_path_valid(leg, p, s, stance_s)) {
+        plan.shift = s - plan.start;
+        plan.start = s;
+        plan.stop = advance(p, s, stance_s);
+        break;
+      }
+    }
+  }
+  plan.stance_units = kCycleUnits - p.swing_duration[i];
+  if (plan.shift.isZero() && !stance_path_valid(leg, p, plan.start, stance_s)) {
+    // Thesis Figure 9: an invalid start point moves onto the sector boundary and along it.
+    const bool ok_start = move_to_valid(leg, plan.start, plan.moves);
+    // Past the thesis: the stance then runs at the commanded rate for as long as the path stays
+    // valid and the leg lifts off early (a longer swing), instead of the thesis's moved stop
+    // point, which makes this foot slower than the others, so the feet slide.
+    int units = static_cast<int>(std::floor(plan.stance_units));
+    while (ok_start && units >= 1 && !stance_path_valid(leg, p, plan.start, units * unit_time))
+      --units;
+    if (ok_start && units >= 1) {
+      plan.stance_units = units;
+      plan.stop = advance(p, plan.start, units * unit_time);
+    } else {
+      plan.stop = advance(p, plan.start, stance_s);
+      const bool ok_stop = move_to_valid(leg, plan.stop, plan.moves);
+      plan.valid = ok_start && ok_stop;
+      plan.correction = plan.stop - advance(p, plan.start, stance_s);
+    }
+  }
   return plan;
 }
 
@@ -334,10 +396,10 @@ WalkController::WalkController(const SteveModel& model, const WalkParams& params
     // stands where its planned stance puts it at that phase, a leg in swing at its stop point
     // (it lifts off from there at the first step).
     const double phase = std::fmod(kCycleUnits - p_.swing_start[i], kCycleUnits);
-    const double stance_units = kCycleUnits - p_.swing_duration[i];
+    const double stance_units = plans_[i].stance_units;
     stance_[i] = true;
     planned_[i] = true;
-    if (phase < p_.swing_duration[i]) {
+    if (!in_stance(i, phase)) {
       raw_[i] = plans_[i].stop;
       foot_[i] = plans_[i].stop;
       stance_elapsed_[i] = stance_units;
@@ -348,6 +410,11 @@ WalkController::WalkController(const SteveModel& model, const WalkParams& params
     }
     liftoff_[i] = foot_[i];
   }
+}
+
+bool WalkController::in_stance(int leg, double phase) const {
+  const double begin = p_.swing_duration[leg];
+  return phase >= begin && phase < begin + plans_[leg].stance_units;
 }
 
 std::array<Eigen::Vector3d, kLegCount> WalkController::initial_angles() const {
@@ -374,8 +441,7 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
     const double swing = p_.swing_duration[i];
     // Cycle units since this leg's swing began, in [0, 360).
     const double phase = std::fmod(u - p_.swing_start[i] + kCycleUnits, kCycleUnits);
-    const bool in_swing = phase < swing;
-    if (in_swing) {
+    if (!in_stance(i, phase)) {
       if (stance_[i]) {
         // Lift-off: the swing starts where the foot really is (FK of the joint sensors).
         liftoff_[i] = foot_body(leg, measured[i]);
@@ -383,11 +449,20 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
       }
       // Semi-ellipse from lift-off to the start point, eq. (13): horizontal progress
       // (1 - cos(pi s))/2, lift b sin(pi s) with b = ratio x half the chord.
-      const double s = std::min(1.0, (phase + 1.0) / swing);
+      // A leg that lifted off early swings from then on: its swing spans the rest of the cycle.
+      const double swung =
+          std::fmod(phase - swing - plan.stance_units + 2 * kCycleUnits, kCycleUnits);
+      const double s = std::min(1.0, (swung + 1.0) / (kCycleUnits - plan.stance_units));
       const Eigen::Vector3d chord = plan.start - liftoff_[i];
       const double lift = std::max(kMinLift, p_.ellipse_ratio * 0.5 * chord.head<2>().norm());
       foot_[i] = liftoff_[i] + chord * (0.5 * (1 - std::cos(kPi * s)));
-      foot_[i].z() += lift * std::sin(kPi * s);
+      // Past the thesis: where the full lift is out of reach (a long stride lifted high, the leg
+      // near full extension), lift less, down to kMinLift, rather than freeze the leg mid-swing.
+      const Eigen::Vector3d ground = foot_[i];
+      for (double h = lift; h >= kMinLift * (1 - 1e-9); h -= 0.25 * (lift - kMinLift) + 1e-9) {
+        foot_[i].z() = ground.z() + h * std::sin(kPi * s);
+        if (leg_ik(leg, body_to_leg(leg, foot_[i])) || lift <= kMinLift) break;
+      }
       raw_[i] = plan.start;
       stance_elapsed_[i] = 0;
     } else {
@@ -399,7 +474,7 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
       }
       // Stance: the foot moves, relative to the body, against the commanded motion. A plan
       // whose stop point was moved gets the difference spread linearly over the stance.
-      const double stance_units = kCycleUnits - swing;
+      const double stance_units = plan.stance_units;
       stance_elapsed_[i] += 1.0;
       raw_[i] = advance(p_, raw_[i], unit_time_);
       if (planned_[i] && plan.moves > 0 && stance_elapsed_[i] <= stance_units) {

@@ -58,13 +58,23 @@ struct LegPlan {
   // stop minus where the stance motion alone would end from start: spread linearly over the
   // stance when the search moved a point
   Eigen::Vector3d correction = Eigen::Vector3d::Zero();
+  // translation of the whole stance path that made it valid at full stride (zero if none was
+  // needed or none within 4 cm works; then the thesis's point moves apply)
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  // cycle units of stance: 360 - swing, or fewer when the leg lifts off early because its
+  // stance path leaves the valid region (its swing then lasts longer)
+  double stance_units = 0;
   bool valid = true;  // both points reachable and inside the hip-yaw sector
   int moves = 0;      // how often the search moved a point along the sector boundary
 };
 
 // Thesis Figure 9: start/stop point search. Checks both points with IK and with the hip-yaw
-// sector (+-22.5 deg about the leg's sector centre); an invalid point moves onto the sector
-// boundary and along it (radially) until it is valid.
+// sector (+-22.5 deg about the leg's sector centre). Past the thesis, so that every stance foot
+// keeps the commanded rate (a slower foot slides): an invalid stance path is first translated
+// whole, by the smallest offset within 4 cm that makes start, middle and stop valid. Failing
+// that, the start point moves onto the sector boundary and along it (radially) as in the thesis,
+// and the stance ends where the path leaves the valid region: the leg lifts off early. Only when
+// no stance unit is valid does the thesis's moved stop point (with `correction`) remain.
 LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int leg_index, double unit_time);
 // Hip-yaw sector half-width: 8 legs share 360 degrees.
 inline constexpr double kSectorHalfWidth = 3.14159265358979323846 / 8.0;
@@ -88,6 +98,8 @@ class WalkController {
   const std::array<Eigen::Vector3d, kLegCount>& foot_targets() const { return foot_; }
 
  private:
+  // Whether `leg` is in stance `phase` cycle units after its swing start.
+  bool in_stance(int leg, double phase) const;
   const SteveModel& model_;
   WalkParams p_;
   double unit_time_;

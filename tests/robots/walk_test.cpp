@@ -90,6 +90,63 @@ TEST(Walk, SearchMovesAnOutOfSectorPointOntoTheBoundary) {
   EXPECT_NEAR(std::abs(off), kSectorHalfWidth, 1e-9);
 }
 
+TEST(Walk, TooLongAStanceShiftsWholeSoEveryFootKeepsItsStride) {
+  // Tripod at 0.13 m/s: a 0.163 m stride. The middle legs' sectors are too narrow for it at
+  // their start coordinates; the planner translates their whole stance outward instead of
+  // shortening it (the thesis's point moves), so no leg needs an end correction.
+  auto p = gait_preset("tripod", robot().kinematics());
+  p.speed = 0.13;
+  const double stride = p.speed * 180 * kUnit;
+  int shifted = 0;
+  for (int i = 0; i < kLegCount; ++i) {
+    const auto& leg = robot().kinematics().leg(i);
+    const auto plan = plan_leg(leg, p, i, kUnit);
+    ASSERT_TRUE(plan.valid) << leg.name;
+    EXPECT_EQ(plan.moves, 0) << leg.name;
+    EXPECT_EQ(plan.stance_units, 180.0) << leg.name;
+    EXPECT_NEAR((plan.start - plan.stop).norm(), stride, 1e-12) << leg.name;
+    EXPECT_TRUE(plan.correction.isZero()) << leg.name;
+    EXPECT_LE(plan.shift.norm(), 0.04 + 1e-12) << leg.name;
+    shifted += plan.shift.norm() > 0.01;
+  }
+  EXPECT_GE(shifted, 4);  // at least the four middle legs moved outward
+}
+
+TEST(Walk, EveryStanceFootMovesAtTheCommandedRate) {
+  // No foot in stance moves slower than the others (which would make it slide): at speeds past
+  // the legs' reach, a leg lifts off early instead. Dry run: the sensors read the targets.
+  for (auto gait : {"basic", "tripod"})
+    for (double speed : {0.05, 0.1, 0.15, 0.2, 0.25}) {
+      auto p = gait_preset(gait, robot().kinematics());
+      p.speed = speed;
+      WalkController c(robot().kinematics(), p, kUnit);
+      auto q = c.initial_angles();
+      auto before = c.foot_targets();
+      auto was_stance = c.stance();
+      int early = 0;
+      for (int i = 0; i < kLegCount; ++i)
+        early += c.plans()[i].stance_units < 360 - p.swing_duration[i];
+      for (int k = 0; k < 720; ++k) {
+        c.step(q, q);
+        for (int i = 0; i < kLegCount; ++i)
+          if (was_stance[i] && c.stance()[i]) {
+            ASSERT_NEAR((c.foot_targets()[i] - before[i]).norm(), speed * kUnit, 1e-12)
+                << gait << " " << speed << " leg " << i << " unit " << k;
+          }
+        before = c.foot_targets();
+        was_stance = c.stance();
+      }
+      if (speed >= 0.2) {
+        EXPECT_GT(early, 0) << gait << " " << speed;
+      }
+      if (speed <= 0.05) {
+        EXPECT_EQ(early, 0) << gait << " " << speed;
+      }
+      // Swings that cannot lift their full height lift less: no frozen legs.
+      EXPECT_EQ(c.unreachable_updates(), 0) << gait << " " << speed;
+    }
+}
+
 TEST(Walk, BasicAndTripodWalkForwardSteadily) {
   for (auto gait : {"basic", "tripod"}) {
     const auto p = gait_preset(gait, robot().kinematics());
