@@ -224,6 +224,8 @@ TableResult run_table(const TableOptions& o) {
       const Population nd = non_dominated_feasible(out.run.population, out.problem->objectives());
       std::vector<Vector> front, ga_pop;
       for (auto& ind : nd) {
+        // A front is a set: an individual NSGA-II kept twice (an unmutated copy) counts once.
+        if (std::find(front.begin(), front.end(), four(ind)) != front.end()) continue;
         front.push_back(four(ind));
         front_csv.rows.push_back(
             {std::to_string(s), format_double(front.back()[0]), format_double(front.back()[1]),
