@@ -7,12 +7,13 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "tests/temp_path.hpp"
 
 using namespace gaitlab;
 
 namespace {
 std::string write(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("gaitlab_space_" + name);
+  const auto path = gaitlab::testing::temp_path(name);
   std::ofstream(path) << text;
   return path.string();
 }

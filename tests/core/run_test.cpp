@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "results/csv.hpp"
 #include "results/run_files.hpp"
+#include "tests/temp_path.hpp"
 
 namespace gaitlab {
 namespace {
@@ -168,7 +169,7 @@ class FewPoints : public Optimiser {
 // ---- helpers -------------------------------------------------------------------------------
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gaitlab_run_test_" + name);
+  const fs::path d = gaitlab::testing::temp_path(name);
   fs::remove_all(d);
   return d;
 }

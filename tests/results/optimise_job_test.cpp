@@ -16,13 +16,14 @@
 
 #include "core/error.hpp"
 #include "results/run_files.hpp"
+#include "tests/temp_path.hpp"
 
 using namespace gaitlab;
 namespace fs = std::filesystem;
 
 namespace {
 std::string fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("gaitlab_job_" + name);
+  const auto d = gaitlab::testing::temp_path(name);
   fs::remove_all(d);
   return d.string();
 }

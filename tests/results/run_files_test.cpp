@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "tests/temp_path.hpp"
 
 namespace gaitlab {
 namespace {
@@ -92,7 +93,7 @@ Population awkward() {
 }
 
 fs::path temp_file(const std::string& name) {
-  return fs::temp_directory_path() / ("gaitlab_run_files_test_" + name);
+  return gaitlab::testing::temp_path(name);
 }
 
 void write(const fs::path& f, const std::string& text) {

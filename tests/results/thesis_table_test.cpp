@@ -8,12 +8,13 @@
 #include "core/error.hpp"
 #include "results/csv.hpp"
 #include "robots/steve/rollout.hpp"
+#include "tests/temp_path.hpp"
 
 using namespace gaitlab;
 namespace fs = std::filesystem;
 
 TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
-  const auto out = (fs::temp_directory_path() / "gaitlab_table_test").string();
+  const auto out = gaitlab::testing::temp_path("table").string();
   fs::remove_all(out);
   TableOptions o;
   o.out = out;
@@ -27,7 +28,8 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
                  "params/tripod.toml", "params/trained_tripod.toml"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   const auto t = read_csv(out + "/table.csv");
-  const auto ref = read_csv(std::string(GAITLAB_SOURCE_DIR) + "/../shared/reference/thesis_table.csv");
+  const auto ref =
+      read_csv(std::string(GAITLAB_SOURCE_DIR) + "/../shared/reference/thesis_table.csv");
   for (auto& c : ref.columns) EXPECT_TRUE(t.has_column(c)) << c;
   for (auto c : {"slip_ratio", "support_ratio", "evaluations", "fitness_q1", "speed_q3"})
     EXPECT_TRUE(t.has_column(c)) << c;

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "results/csv.hpp"
 #include "robots/steve/rollout.hpp"
+#include "tests/temp_path.hpp"
 
 using namespace gaitlab;
 using namespace gaitlab::steve;
@@ -21,7 +22,7 @@ const Robot& robot() {
 constexpr double kUnit = 5.0 / 720.0;
 
 std::string temp_file(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("gaitlab_walk_" + name);
+  const auto path = gaitlab::testing::temp_path(name);
   std::ofstream(path) << text;
   return path.string();
 }
