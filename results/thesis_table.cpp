@@ -225,8 +225,9 @@ TableResult run_table(const TableOptions& o) {
       std::vector<Vector> front, ga_pop;
       for (auto& ind : nd) {
         // A front is a set: an individual NSGA-II kept twice (an unmutated copy) counts once.
-        if (std::find(front.begin(), front.end(), four(ind)) != front.end()) continue;
-        front.push_back(four(ind));
+        Vector f = four(ind);
+        if (std::find(front.begin(), front.end(), f) != front.end()) continue;
+        front.push_back(std::move(f));
         front_csv.rows.push_back(
             {std::to_string(s), format_double(front.back()[0]), format_double(front.back()[1]),
              format_double(front.back()[2]), format_double(front.back()[3]),

@@ -14,6 +14,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/temp_path.hpp"
+
 namespace gaitlab::testing {
 
 struct Outcome {
@@ -24,11 +26,7 @@ struct Outcome {
 class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::ostringstream name;
-    name << "gaitlab_cli_" << ::getpid() << "_"
-         << ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() << "_"
-         << ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    dir_ = std::filesystem::temp_directory_path() / name.str();
+    dir_ = gaitlab::testing::temp_path("cli");
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -350,7 +351,8 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit
   // Past the thesis: before moving single points (which shortens this leg's stride, so its foot
   // moves slower than the others' and the feet slide), try translating the whole stance path by
   // the smallest offset that makes it valid. Every stance foot then keeps the commanded rate.
-  if (!stance_path_valid(leg, p, plan.start, stance_s)) {
+  bool fits = stance_path_valid(leg, p, plan.start, stance_s);
+  if (!fits) {
     // Offsets mirror for right-side legs, so a symmetric gait stays symmetric.
     const double side = leg.mount.y() < 0 ? -1.0 : 1.0;
     for (const Eigen::Vector2d& o : shift_offsets()) {
@@ -359,12 +361,13 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit
         plan.shift = s - plan.start;
         plan.start = s;
         plan.stop = advance(p, s, stance_s);
+        fits = true;
         break;
       }
     }
   }
   plan.stance_units = kCycleUnits - p.swing_duration[i];
-  if (plan.shift.isZero() && !stance_path_valid(leg, p, plan.start, stance_s)) {
+  if (!fits) {
     // Thesis Figure 9: an invalid start point moves onto the sector boundary and along it.
     const bool ok_start = move_to_valid(leg, plan.start, plan.moves);
     // Past the thesis: the stance then runs at the commanded rate for as long as the path stays
@@ -441,6 +444,7 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
     const double swing = p_.swing_duration[i];
     // Cycle units since this leg's swing began, in [0, 360).
     const double phase = std::fmod(u - p_.swing_start[i] + kCycleUnits, kCycleUnits);
+    std::optional<Eigen::Vector3d> q;  // joint targets of this step's foot point, if reachable
     if (!in_stance(i, phase)) {
       if (stance_[i]) {
         // Lift-off: the swing starts where the foot really is (FK of the joint sensors).
@@ -457,11 +461,13 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
       const double lift = std::max(kMinLift, p_.ellipse_ratio * 0.5 * chord.head<2>().norm());
       foot_[i] = liftoff_[i] + chord * (0.5 * (1 - std::cos(kPi * s)));
       // Past the thesis: where the full lift is out of reach (a long stride lifted high, the leg
-      // near full extension), lift less, down to kMinLift, rather than freeze the leg mid-swing.
+      // near full extension), lift less, in quarter steps of (lift - kMinLift), the lowest try
+      // one step above kMinLift, rather than freeze the leg mid-swing.
       const Eigen::Vector3d ground = foot_[i];
       for (double h = lift; h >= kMinLift * (1 - 1e-9); h -= 0.25 * (lift - kMinLift) + 1e-9) {
         foot_[i].z() = ground.z() + h * std::sin(kPi * s);
-        if (leg_ik(leg, body_to_leg(leg, foot_[i])) || lift <= kMinLift) break;
+        q = leg_ik(leg, body_to_leg(leg, foot_[i]));
+        if (q || lift <= kMinLift) break;
       }
       raw_[i] = plan.start;
       stance_elapsed_[i] = 0;
@@ -483,8 +489,9 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
         foot_[i] = raw_[i];
       }
       foot_[i].z() = -p_.walk_height;
+      q = leg_ik(leg, body_to_leg(leg, foot_[i]));
     }
-    if (auto q = leg_ik(leg, body_to_leg(leg, foot_[i])))
+    if (q)
       target[i] = *q;
     else
       ++unreachable_;  // the thesis's "404 -> pass": keep the previous target
