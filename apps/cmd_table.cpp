@@ -44,8 +44,18 @@ gaitlab::cli::Register reg{
                             {"slip_ratio", row.slip_ratio},
                             {"support_ratio", row.support_ratio},
                             {"slides", row.slides}});
+          nlohmann::ordered_json pareto = nlohmann::json::array();
+          for (auto& p : r.pareto)
+            pareto.push_back({{"gait", p.gait},
+                              {"evaluations", p.evaluations},
+                              {"hv_nsga2", p.hv_nsga2},
+                              {"hv_ga", p.hv_ga},
+                              {"seeds", o->seeds},
+                              {"dominating_seeds", p.dominating_seeds},
+                              {"fitter_seeds", p.fitter_seeds}});
           std::cout << nlohmann::ordered_json{{"out", o->out},
                                               {"rows", rows},
+                                              {"pareto", pareto},
                                               {"evaluations", r.evaluations},
                                               {"seconds", r.seconds}}
                            .dump()

@@ -250,11 +250,13 @@ TableResult run_table(const TableOptions& o) {
       hv_n.push_back(fmin.empty() ? 0.0 : hypervolume(fmin, ref));
       hv_g.push_back(gmin.empty() ? 0.0 : hypervolume(gmin, ref));
       refs.push_back(ref);
-      bool dominates = false;
+      bool dominates = false, fitter = false;
       for (auto& f : front)
         dominates = dominates || (f[0] >= ga_row[0] && f[1] <= ga_row[1] && f[2] <= ga_row[2] &&
                                   f[3] <= ga_row[3]);
+      for (auto& ind : nd) fitter = fitter || ind.eval.metrics[kFitness] >= trained.fitness;
       ps.dominating_seeds += dominates;
+      ps.fitter_seeds += fitter;
       fronts.push_back(front);
       progress.report(++job_count, result.evaluations,
                       "nsga2 " + gait + " seed " + std::to_string(s) + " front " +
@@ -406,10 +408,13 @@ TableResult run_table(const TableOptions& o) {
      << nsga_generations
      << " generations per seed. Hypervolume in the minimised space (−speed, |lateral|, rotation, "
         "gyro) against the reference point r = nadir of (NSGA-II front ∪ GA final population) + "
-        "10% of its range, per seed; medians over seeds.\n\n";
+        "10% of its range, per seed; medians over seeds. Eq. (19) rises with speed and falls "
+        "with |lateral|, rotation and gyro, so a front point that dominates the median GA row is "
+        "also at least as fit: the second count bounds the first.\n\n";
   md << "| Gait | Rollouts/run | HV NSGA-II | HV GA population | r (median seed) | Front "
-        "dominates or equals the median GA row | Knee point (speed, lateral, rotation, gyro) | "
-        "Fastest no worse in rotation and gyro |\n|---|---|---|---|---|---|---|---|\n";
+        "dominates or equals the median GA row | Front holds a point at least as fit (eq. 19) | "
+        "Knee point (speed, lateral, rotation, gyro) | Fastest no worse in rotation and gyro "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
   auto vec = [](const std::vector<double>& v) {
     if (v.empty()) return std::string("none");
     return "(" + fmt(v[0], 4) + ", " + fmt(v[1], 4) + ", " + fmt(v[2], 2) + ", " + fmt(v[3], 2) +
@@ -419,8 +424,8 @@ TableResult run_table(const TableOptions& o) {
     md << "| " << p.gait << " | " << p.evaluations << " | " << fmt(p.hv_nsga2, 4) << " | "
        << fmt(p.hv_ga, 4) << " | (" << fmt(p.reference[0], 3) << ", " << fmt(p.reference[1], 3)
        << ", " << fmt(p.reference[2], 1) << ", " << fmt(p.reference[3], 1) << ") | "
-       << p.dominating_seeds << "/" << o.seeds << " seeds | " << vec(p.knee) << " | "
-       << vec(p.fastest) << " |\n";
+       << p.dominating_seeds << "/" << o.seeds << " seeds | " << p.fitter_seeds << "/" << o.seeds
+       << " seeds | " << vec(p.knee) << " | " << vec(p.fastest) << " |\n";
   md << "\n## BOBYQA refinement of the trained basic walk\n\n`nlopt:LN_BOBYQA` from "
         "`params/trained_basic.toml` (fitness "
      << fmt(result.refine_start, 2) << "): " << result.refine_evaluations

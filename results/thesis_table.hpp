@@ -37,10 +37,14 @@ struct ParetoSummary {
   std::size_t evaluations = 0;       // per seed
   double hv_nsga2 = 0, hv_ga = 0;    // medians over seeds, same reference per seed
   std::size_t dominating_seeds = 0;  // seeds whose front dominates or equals the median GA row
-  std::vector<double> knee;          // speed, lateral, rotation, gyro of the knee point
-  std::vector<double> fastest;       // fastest point no worse in rotation and gyro ("" if none)
-  std::vector<double> reference;     // minimised-space reference point of the median seed
-  std::size_t front_size = 0;        // median seed's front size
+  // Seeds whose front holds a point of eq. (19) fitness >= the median GA row's. Eq. (19) rises
+  // with speed and falls with |lateral|, rotation and gyro, so a dominating point is also at
+  // least as fit: this count bounds dominating_seeds from above.
+  std::size_t fitter_seeds = 0;
+  std::vector<double> knee;       // speed, lateral, rotation, gyro of the knee point
+  std::vector<double> fastest;    // fastest point no worse in rotation and gyro ("" if none)
+  std::vector<double> reference;  // minimised-space reference point of the median seed
+  std::size_t front_size = 0;     // median seed's front size
 };
 
 struct TableResult {

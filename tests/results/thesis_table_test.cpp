@@ -49,6 +49,11 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   EXPECT_EQ(r.rows.size(), 4u);
   EXPECT_GT(r.evaluations, 4u * 10);
   EXPECT_EQ(r.pareto.size(), 2u);
+  // Eq. (19) is monotone in each objective: a front that dominates the GA row is also as fit.
+  for (const auto& p : r.pareto) {
+    EXPECT_LE(p.dominating_seeds, p.fitter_seeds) << p.gait;
+    EXPECT_LE(p.fitter_seeds, o.seeds) << p.gait;
+  }
 }
 
 TEST(ThesisTable, RejectsBadOptions) {
