@@ -21,6 +21,9 @@ gaitlab::cli::Register reg{
       auto no_plot = std::make_shared<bool>(false);
       app.add_option("--out", o->out, "Output folder")->capture_default_str();
       app.add_option("--seeds", o->seeds, "Training seeds per gait")->capture_default_str();
+      app.add_option("--first-seed", o->first_seed,
+                     "First seed (seeds F..F+N-1), e.g. to check the figures on held-out seeds")
+          ->capture_default_str();
       app.add_option("--generations", o->generations, "GA generations (population 10)")
           ->capture_default_str();
       app.add_option("--threads", o->threads, "Worker threads (0: all cores)");

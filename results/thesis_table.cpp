@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <thread>
@@ -32,6 +33,8 @@ bool TableOptions::valid(std::string* why) const {
   };
   if (out.empty()) return fail("--out must name a folder");
   if (seeds < 1) return fail("--seeds must be >= 1");
+  if (first_seed < 1 || first_seed > std::numeric_limits<std::size_t>::max() - seeds)
+    return fail("--first-seed must be >= 1 and leave room for --seeds");
   if (generations < 1) return fail("--generations must be >= 1");
   if (refine_evaluations < 2) return fail("refine evaluations must be >= 2");
   return true;
@@ -145,7 +148,7 @@ TableResult run_table(const TableOptions& o) {
 
     // Trained rows: the thesis GA per seed.
     std::vector<OptimiseOutcome> ga;
-    for (std::size_t s = 1; s <= o.seeds; ++s) {
+    for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
       OptimiseJob job;
       job.optimiser = "ga";
       job.problem = "gait-" + gait;
@@ -170,7 +173,7 @@ TableResult run_table(const TableOptions& o) {
     const std::size_t med = order[(order.size() - 1) / 2];  // lower median for even counts
     const Individual& best = ga[med].run.population[ga[med].best];
     TableRow trained = row_from("trained_" + gait, best.eval.metrics);
-    trained.seed = med + 1;
+    trained.seed = o.first_seed + med;
     trained.evaluations = ga[med].run.evaluations;
     std::vector<double> fit, speed;
     for (auto& g : ga) {
@@ -183,9 +186,9 @@ TableResult run_table(const TableOptions& o) {
     trained.fitness_q3 = qf.q3;
     trained.speed_q1 = qs.q1;
     trained.speed_q3 = qs.q3;
-    fs::copy_file(work + "/ga-" + gait + "/seed" + std::to_string(med + 1) + "/best.toml",
-                  o.out + "/params/trained_" + gait + ".toml",
-                  fs::copy_options::overwrite_existing);
+    fs::copy_file(
+        work + "/ga-" + gait + "/seed" + std::to_string(o.first_seed + med) + "/best.toml",
+        o.out + "/params/trained_" + gait + ".toml", fs::copy_options::overwrite_existing);
     if (gait == "basic") {
       median_ga_best = o.out + "/params/trained_basic.toml";
       median_ga_fitness = trained.fitness;
@@ -206,7 +209,7 @@ TableResult run_table(const TableOptions& o) {
         "units: speed m/s; lateral m (|drift|); rotation deg; gyro deg; fitness "
         "eq. (19)"};
     front_csv.columns = {"seed", "speed", "lateral", "rotation", "gyro", "fitness", "slip_ratio"};
-    for (std::size_t s = 1; s <= o.seeds; ++s) {
+    for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
       OptimiseJob job;
       job.optimiser = "nsga2";
       job.problem = "gait-" + gait;
@@ -233,7 +236,7 @@ TableResult run_table(const TableOptions& o) {
              format_double(front.back()[2]), format_double(front.back()[3]),
              format_double(ind.eval.metrics[kFitness]), format_double(ind.eval.metrics[kSlip])});
       }
-      for (auto& ind : ga[s - 1].run.population)
+      for (auto& ind : ga[s - o.first_seed].run.population)
         if (ind.eval.feasible) ga_pop.push_back(four(ind));
       // One reference per seed for both sets: the nadir of their union + 10% of its range.
       std::vector<Vector> fmin, gmin;
@@ -362,14 +365,16 @@ TableResult run_table(const TableOptions& o) {
   const auto ref = thesis_reference();
   std::ostringstream md;
   md << "# STEVE: the thesis's results table, reproduced and extended\n\n";
-  md << "Produced by `gaitlab table --seeds " << o.seeds << " --generations " << o.generations
-     << "` in " << fmt(result.seconds, 1) << " s of wall time on " << result.threads
-     << " threads: " << result.evaluations << " rollouts of 5 s ("
-     << fmt(result.evaluations * 5.0 / 60.0, 0)
+  md << "Produced by `gaitlab table --seeds " << o.seeds
+     << (o.first_seed != 1 ? " --first-seed " + std::to_string(o.first_seed) : "")
+     << " --generations " << o.generations << "` in " << fmt(result.seconds, 1)
+     << " s of wall time on " << result.threads << " threads: " << result.evaluations
+     << " rollouts of 5 s (" << fmt(result.evaluations * 5.0 / 60.0, 0)
      << " min of simulated walking; the thesis ran every rollout in real time in Webots).\n\n";
   md << "Protocol: rollouts of 5 s, fitness eq. (19) = 1000·Y − (10·X)² − rotation − gyro/2; GA "
         "population 10 with 40% elites, "
-     << o.generations << " generations (" << ga_evals << " rollouts per run), seeds 1.." << o.seeds
+     << o.generations << " generations (" << ga_evals << " rollouts per run), seeds "
+     << o.first_seed << ".." << o.first_seed + o.seeds - 1
      << ". Trained rows show the run with the median best fitness; the IQR columns give the "
         "spread over seeds. Angles in degrees.\n\n";
   const double basic_speed = result.rows[0].speed_mps;

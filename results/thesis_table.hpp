@@ -10,11 +10,12 @@
 namespace gaitlab {
 
 struct TableOptions {
-  std::string out = "results/thesis";   // table.md, table.csv, params/, front.png go here
-  std::string work;                     // run folders; empty: a temporary folder, removed after
-  std::size_t seeds = 5;                // training seeds per gait (1..seeds); the median is shown
-  std::size_t generations = 20;         // GA generations (population 10, 40% elites)
-  unsigned threads = 0;                 // 0: all cores; the figures never depend on it
+  std::string out = "results/thesis";  // table.md, table.csv, params/, front.png go here
+  std::string work;                    // run folders; empty: a temporary folder, removed after
+  std::size_t seeds = 5;               // training seeds per gait; the median is shown
+  std::size_t first_seed = 1;    // seeds first_seed .. first_seed + seeds - 1 (held-out checks)
+  std::size_t generations = 20;  // GA generations (population 10, 40% elites)
+  unsigned threads = 0;          // 0: all cores; the figures never depend on it
   std::size_t refine_evaluations = 40;  // BOBYQA budget for refining the trained GA best
   bool plot = true;                     // run tools/plot_front.py for front.png
   bool quiet = false;

@@ -63,4 +63,7 @@ TEST(ThesisTable, RejectsBadOptions) {
   o = TableOptions{};
   o.generations = 0;
   EXPECT_THROW(run_table(o), InputError);
+  o = TableOptions{};
+  o.first_seed = 0;
+  EXPECT_THROW(run_table(o), InputError);
 }
