@@ -226,9 +226,13 @@ TableResult run_table(const TableOptions& o) {
       ps.evaluations = out.run.evaluations;
       const Population nd = non_dominated_feasible(out.run.population, out.problem->objectives());
       std::vector<Vector> front, ga_pop;
+      bool dominates = false, fitter = false;
       for (auto& ind : nd) {
-        // A front is a set: an individual NSGA-II kept twice (an unmutated copy) counts once.
         Vector f = four(ind);
+        dominates = dominates || (f[0] >= ga_row[0] && f[1] <= ga_row[1] && f[2] <= ga_row[2] &&
+                                  f[3] <= ga_row[3]);
+        fitter = fitter || ind.eval.metrics[kFitness] >= trained.fitness;
+        // A front is a set: an individual NSGA-II kept twice (an unmutated copy) counts once.
         if (std::find(front.begin(), front.end(), f) != front.end()) continue;
         front.push_back(std::move(f));
         front_csv.rows.push_back(
@@ -253,11 +257,6 @@ TableResult run_table(const TableOptions& o) {
       hv_n.push_back(fmin.empty() ? 0.0 : hypervolume(fmin, ref));
       hv_g.push_back(gmin.empty() ? 0.0 : hypervolume(gmin, ref));
       refs.push_back(ref);
-      bool dominates = false, fitter = false;
-      for (auto& f : front)
-        dominates = dominates || (f[0] >= ga_row[0] && f[1] <= ga_row[1] && f[2] <= ga_row[2] &&
-                                  f[3] <= ga_row[3]);
-      for (auto& ind : nd) fitter = fitter || ind.eval.metrics[kFitness] >= trained.fitness;
       ps.dominating_seeds += dominates;
       ps.fitter_seeds += fitter;
       fronts.push_back(front);
