@@ -45,8 +45,11 @@ add_library(gaitlab_lib STATIC ${GAITLAB_SOURCES})
 target_include_directories(gaitlab_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 # System headers: third-party warnings must not fail our -Werror build.
 target_include_directories(gaitlab_lib SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS})
-target_compile_definitions(gaitlab_lib PUBLIC BT_USE_DOUBLE_PRECISION
-                           GAITLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The source root reaches one translation unit (core/paths.cpp) through a generated header, so
+# no other object depends on where the tree lives.
+configure_file(${CMAKE_SOURCE_DIR}/core/gaitlab_config.hpp.in ${CMAKE_BINARY_DIR}/generated/gaitlab_config.hpp
+               @ONLY)
+target_compile_definitions(gaitlab_lib PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Ceres::ceres NLopt::nlopt nlohmann_json::nlohmann_json
                       PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TOMLPP Threads::Threads)
 

@@ -1,13 +1,13 @@
 // gaitlab experiment: the grid problem x optimiser x seed, resumable, with indicators and a
-// statistical summary (benchmarks/experiment.hpp).
+// statistical summary (results/experiment.hpp).
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "apps/command.hpp"
-#include "benchmarks/experiment.hpp"
 #include "core/error.hpp"
+#include "results/experiment.hpp"
 
 namespace {
 struct Args {

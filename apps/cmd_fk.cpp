@@ -12,7 +12,7 @@ namespace {
 struct Options {
   std::string leg;
   std::string angles;
-  std::string urdf = gaitlab::steve::kDefaultUrdfPath;
+  std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
 };
 

@@ -16,7 +16,7 @@ struct Options {
   std::string frame = "body";
   std::string solver = "closed";
   std::string seed;
-  std::string urdf = gaitlab::steve::kDefaultUrdfPath;
+  std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
 };
 

@@ -11,7 +11,7 @@
 namespace {
 
 struct Options {
-  std::string urdf = gaitlab::steve::kDefaultUrdfPath;
+  std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
 };
 

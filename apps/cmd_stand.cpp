@@ -12,7 +12,7 @@ namespace {
 struct Args {
   double seconds = 10.0;
   double others_mass = NAN;
-  std::string urdf = gaitlab::steve::kDefaultUrdfPath;
+  std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
 };
 

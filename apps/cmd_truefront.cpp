@@ -5,8 +5,8 @@
 
 #include "apps/command.hpp"
 #include "benchmarks/problems.hpp"
+#include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/csv.hpp"
 
 namespace {
 

@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
+#include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/csv.hpp"
 #include "robots/steve/rollout.hpp"
 
 namespace {
@@ -16,7 +16,7 @@ struct Args {
   double direction = NAN, speed = NAN, turn = NAN;
   double seconds = 5.0;
   std::string trace;
-  std::string urdf = gaitlab::steve::kDefaultUrdfPath;
+  std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
 };
 

@@ -7,8 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/csv.hpp"
 
 namespace gaitlab {
 

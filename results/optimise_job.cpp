@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
-#include "results/csv.hpp"
 #include "results/run_files.hpp"
 #include "robots/steve/gait_problem.hpp"
 

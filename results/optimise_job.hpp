@@ -1,6 +1,6 @@
 #pragma once
 // One optimisation job end to end, as `gaitlab optimise` runs it: problem and optimiser by name,
-// the driver (core/run) with checkpoints into DIR, and for gait problems DIR/best.toml, loadable
+// the driver (results/run) with checkpoints into DIR, and for gait problems DIR/best.toml, loadable
 // by `gaitlab walk --params`. The thesis table and the experiment runner run their jobs here too.
 #include <cstdint>
 #include <functional>
@@ -8,8 +8,8 @@
 #include <string>
 
 #include "benchmarks/catalogue.hpp"
-#include "core/run.hpp"
 #include "optimisers/registry.hpp"
+#include "results/run.hpp"
 
 namespace gaitlab {
 
@@ -26,7 +26,7 @@ struct OptimiseJob {
   std::string out;       // run folder
   bool resume = false;
   bool quiet = false;
-  // default empty: passed to RunOptions::on_generation (see core/run.hpp).
+  // default empty: passed to RunOptions::on_generation (see results/run.hpp).
   std::function<void(std::size_t, std::size_t, const Population&)> on_generation;
 };
 

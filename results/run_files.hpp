@@ -1,5 +1,5 @@
 #pragma once
-// The files of an optimisation run (written by core/run.cpp), their writers and readers:
+// The files of an optimisation run (written by results/run.cpp), their writers and readers:
 //   checkpoint/population.csv  the last complete generation, every double round-trip exact
 //   checkpoint/state.toml      generation, evaluations, RNG state, population hash, config
 //   history.csv                one row per generation
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "core/csv.hpp"
 #include "core/problem.hpp"
-#include "results/csv.hpp"
 
 namespace gaitlab {
 

@@ -15,10 +15,11 @@
 
 #include "benchmarks/indicators.hpp"
 #include "benchmarks/stats.hpp"
+#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/pareto.hpp"
+#include "core/paths.hpp"
 #include "core/progress.hpp"
-#include "results/csv.hpp"
 #include "results/optimise_job.hpp"
 #include "robots/steve/gait_problem.hpp"
 
@@ -85,8 +86,7 @@ struct Reference {
 };
 
 std::vector<Reference> thesis_reference() {
-  const std::string path =
-      std::string(GAITLAB_SOURCE_DIR) + "/../shared/reference/thesis_table.csv";
+  const std::string path = source_path("results/reference/thesis_table.csv");
   std::vector<Reference> out;
   if (!fs::exists(path)) return out;
   const auto t = read_csv(path);
@@ -439,7 +439,7 @@ TableResult run_table(const TableOptions& o) {
   write_file_atomic(o.out + "/table.md", md.str());
 
   if (o.plot) {
-    const std::string script = std::string(GAITLAB_SOURCE_DIR) + "/tools/plot_front.py";
+    const std::string script = source_path("tools/plot_front.py");
     const std::string cmd = "python3 '" + script + "' matrix --front '" + o.out +
                             "/nsga2_basic_front.csv' --label 'NSGA-II basic' --front '" + o.out +
                             "/nsga2_tripod_front.csv' --label 'NSGA-II tripod' --mark '" + o.out +

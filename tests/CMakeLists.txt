@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The CLI binary's path reaches the tests through one generated header (tests/gaitlab_binary.hpp
+# includes it), not a definition on every test object.
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/gaitlab_binary_path.hpp
+     CONTENT "#pragma once\n#define GAITLAB_BINARY \"$<TARGET_FILE:gaitlab>\"\n")
 # One test binary per folder; tests/<folder>/<name>_test.cpp mirrors <folder>/<name>.cpp.
 foreach(dir core robots objectives optimisers benchmarks results apps)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
@@ -7,7 +11,6 @@ foreach(dir core robots objectives optimisers benchmarks results apps)
     set(target tests_${dir})
     add_executable(${target} ${test_sources})
     target_link_libraries(${target} PRIVATE gaitlab_lib GTest::gtest_main GTest::gmock)
-    target_compile_definitions(${target} PRIVATE GAITLAB_BINARY="$<TARGET_FILE:gaitlab>")
     add_dependencies(${target} gaitlab)
     gtest_discover_tests(${target} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 900)

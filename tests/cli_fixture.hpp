@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/gaitlab_binary.hpp"
 #include "tests/temp_path.hpp"
 
 namespace gaitlab::testing {

@@ -2,7 +2,7 @@
 """Figures from gaitlab CSV files: 2-D fronts, gait-objective scatter matrix and parallel
 coordinates, and indicator convergence over evaluations.
 
-Reads the gaitlab CSV layout (results/csv.hpp): '#' comment lines, one header row, data rows.
+Reads the gaitlab CSV layout (core/csv.hpp): '#' comment lines, one header row, data rows.
 Front files name their objective columns in "# objectives: name:min,name:max,..."; units come
 from "# units: col:unit,col:unit" lines, a third field in the objectives line
 ("speed:max:m/s"), or a unit suffix on the column name (forward_m, time_s, yaw_rad, ..._ratio).
@@ -25,7 +25,7 @@ class InputError(Exception):
 
 
 # ---------------------------------------------------------------------------------------------
-# CSV reading (mirrors results/csv.cpp read_csv)
+# CSV reading (mirrors core/csv.cpp read_csv)
 
 
 class Table:

@@ -3,7 +3,7 @@
 # Idempotent: when every package is present it skips apt entirely.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-packages=(build-essential cmake pkg-config git clang-format
+packages=(build-essential cmake pkg-config git clang-format ccache
   libeigen3-dev libbullet-dev libnlopt-cxx-dev libceres-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-numpy)
@@ -18,5 +18,6 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 werror=OFF; [ "${CI:-}" = "true" ] && werror=ON
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGAITLAB_WERROR="${GAITLAB_WERROR:-$werror}" >/dev/null
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGAITLAB_WERROR="${GAITLAB_WERROR:-$werror}" \
+  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
 cmake --build build -j"$(nproc)"

@@ -3,11 +3,12 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/paths.hpp"
 
 namespace gaitlab::steve {
 
 std::string space_path(const std::string& gait) {
-  return std::string(GAITLAB_SOURCE_DIR) + "/robots/steve/spaces/" + gait + ".toml";
+  return source_path("robots/steve/spaces/" + gait + ".toml");
 }
 
 GaitProblem::GaitProblem(std::shared_ptr<const Robot> robot, const std::string& gait,

@@ -13,8 +13,8 @@
 namespace gaitlab::steve {
 
 struct RobotOptions {
-  std::string urdf = kDefaultUrdfPath;  // path of the URDF
-  double others_mass = NAN;             // kg; NaN keeps the URDF's "others section" mass
+  std::string urdf = default_urdf_path();  // path of the URDF
+  double others_mass = NAN;                // kg; NaN keeps the URDF's "others section" mass
 };
 
 class Robot {

@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "core/paths.hpp"
 #include "core/urdf_model.hpp"
 #include "robots/steve/leg.hpp"
 
@@ -15,8 +16,10 @@ inline constexpr int kLegCount = 8;
 // Leg order and names: left front to back, then right front to back.
 inline const std::array<std::string, kLegCount> kLegNames{"L1", "L2", "L3", "L4",
                                                           "R1", "R2", "R3", "R4"};
-// GAITLAB_SOURCE_DIR is a compile definition of gaitlab_lib (the repository root).
-inline constexpr const char* kDefaultUrdfPath = GAITLAB_SOURCE_DIR "/robots/steve/steve.urdf";
+// The URDF shipped with the repository (core/paths.hpp).
+inline std::string default_urdf_path() {
+  return source_path("robots/steve/steve.urdf");
+}
 
 class SteveModel {
  public:
@@ -25,7 +28,7 @@ class SteveModel {
   // 'L3_knee'"), or a joint has an unexpected type, parent, axis or origin: the hip yaw must be
   // revolute about z from base_link with a pure-yaw origin on z = 0; hip pitch and knee revolute
   // about (0 -1 0) with a pure +x offset; the foot joint fixed with a pure +x offset.
-  static SteveModel load(const std::string& path = kDefaultUrdfPath);
+  static SteveModel load(const std::string& path = default_urdf_path());
 
   const UrdfModel& urdf() const { return urdf_; }
   const std::array<LegGeometry, kLegCount>& legs() const { return legs_; }

@@ -9,8 +9,9 @@
 #include <optional>
 #include <sstream>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/csv.hpp"
+#include "core/paths.hpp"
 
 namespace gaitlab::steve {
 
@@ -116,7 +117,7 @@ bool WalkParams::valid(std::string* why) const {
 }
 
 std::string gait_directory() {
-  return std::string(GAITLAB_SOURCE_DIR) + "/robots/steve/gaits";
+  return source_path("robots/steve/gaits");
 }
 
 std::vector<std::string> gait_names() {

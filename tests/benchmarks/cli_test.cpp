@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "benchmarks/problems.hpp"
-#include "results/csv.hpp"
+#include "core/csv.hpp"
 #include "tests/cli_fixture.hpp"
 
 namespace gaitlab {

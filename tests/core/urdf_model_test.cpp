@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "core/paths.hpp"
 #include "core/rng.hpp"
 
 namespace gaitlab {
@@ -17,7 +18,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSteve = GAITLAB_SOURCE_DIR "/robots/steve/steve.urdf";
+const std::string kSteve = source_path("robots/steve/steve.urdf");
 const char* kLegs[] = {"L1", "L2", "L3", "L4", "R1", "R2", "R3", "R4"};
 
 std::string temp_file(const std::string& name, const std::string& text) {

@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "results/run_files.hpp"
+#include "tests/gaitlab_binary.hpp"
 #include "tests/temp_path.hpp"
 
 using namespace gaitlab;

@@ -5,8 +5,9 @@
 
 #include <filesystem>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/csv.hpp"
+#include "core/paths.hpp"
 #include "robots/steve/rollout.hpp"
 #include "tests/temp_path.hpp"
 
@@ -28,8 +29,7 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
                  "params/tripod.toml", "params/trained_tripod.toml"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   const auto t = read_csv(out + "/table.csv");
-  const auto ref =
-      read_csv(std::string(GAITLAB_SOURCE_DIR) + "/../shared/reference/thesis_table.csv");
+  const auto ref = read_csv(source_path("results/reference/thesis_table.csv"));
   for (auto& c : ref.columns) EXPECT_TRUE(t.has_column(c)) << c;
   for (auto c : {"slip_ratio", "support_ratio", "evaluations", "fitness_q1", "speed_q3"})
     EXPECT_TRUE(t.has_column(c)) << c;

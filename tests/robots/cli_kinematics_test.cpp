@@ -13,6 +13,7 @@
 
 #include "core/rng.hpp"
 #include "robots/steve/steve_model.hpp"
+#include "tests/gaitlab_binary.hpp"
 
 namespace gaitlab::steve {
 namespace {
@@ -62,7 +63,7 @@ Eigen::Vector3d vec(const nlohmann::json& j) {
 }
 
 std::string write_variant(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = slurp(kDefaultUrdfPath);
+  std::string text = slurp(default_urdf_path());
   const auto at = text.find(from);
   if (at == std::string::npos) throw std::logic_error("'" + from + "' not in the URDF");
   text.replace(at, from.size(), to);

@@ -19,7 +19,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string steve_text() {
-  std::ifstream in(kDefaultUrdfPath);
+  std::ifstream in(default_urdf_path());
   std::stringstream s;
   s << in.rdbuf();
   return s.str();

@@ -6,8 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/csv.hpp"
+#include "core/paths.hpp"
 #include "robots/steve/rollout.hpp"
 #include "tests/temp_path.hpp"
 
@@ -229,8 +230,7 @@ TEST(Walk, RolloutIsDeterministic) {
 
 TEST(Walk, ThesisFitnessReproducesTheThesisColumn) {
   // eq. (19) on the thesis's own rows. The table prints Y to 0.1 mm, so 1000 Y carries +-0.05.
-  const auto t =
-      read_csv(std::string(GAITLAB_SOURCE_DIR) + "/../shared/reference/thesis_table.csv");
+  const auto t = read_csv(source_path("results/reference/thesis_table.csv"));
   ASSERT_EQ(t.rows.size(), 4u);
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     EXPECT_NEAR(

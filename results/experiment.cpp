@@ -1,4 +1,4 @@
-#include "benchmarks/experiment.hpp"
+#include "results/experiment.hpp"
 
 #include <toml++/toml.h>
 
@@ -18,10 +18,11 @@
 #include "benchmarks/indicators.hpp"
 #include "benchmarks/problems.hpp"
 #include "benchmarks/stats.hpp"
+#include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "optimisers/registry.hpp"
-#include "results/csv.hpp"
 #include "results/optimise_job.hpp"
 #include "results/run_files.hpp"
 
@@ -203,7 +204,7 @@ std::vector<Block> read_log(const std::string& path, std::size_t dims) {
 }
 
 // Appends each generation's front; its first call in a session drops every stored generation
-// from that one on (a resumed run restarts at the checkpoint generation, core/run.hpp).
+// from that one on (a resumed run restarts at the checkpoint generation, results/run.hpp).
 class GenerationLog {
  public:
   GenerationLog(std::string path, Space space) : path_(std::move(path)), space_(std::move(space)) {}
@@ -536,7 +537,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   std::ostringstream runs, history;
   const std::string units =
       "# Indicators on feasible non-dominated fronts in the indicator space (minimised; see\n"
-      "# benchmarks/experiment.hpp), dimensionless or in the objectives' units; NA = not\n"
+      "# results/experiment.hpp), dimensionless or in the objectives' units; NA = not\n"
       "# applicable (no true front, or spread with other than 2 objectives). hypervolume:\n"
       "# references.csv. convergence = Deb 2002 Upsilon, spread = Deb 2002 Delta.\n";
   runs << "# One row per run of the experiment grid (gaitlab experiment); run k uses seed k.\n"
@@ -610,7 +611,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
         "(hypervolume: largest; the others: smallest); p: two-sided Wilcoxon rank-sum p-value "
         "against the baseline `"
      << baseline
-     << "`. Indicators in the minimised indicator space (benchmarks/experiment.hpp); "
+     << "`. Indicators in the minimised indicator space (results/experiment.hpp); "
         "single-objective optimisers (ga, nlopt) optimise objective 0 (benchmarks) or fitness "
         "(gaits) and are measured on all objectives. NA: not applicable.\n";
   for (auto& problem : o.problems) {
@@ -664,8 +665,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
 
   if (o.preset == "deb2002") {
     // Deb, Pratap, Agarwal, Meyarivan 2002, Tables II (Upsilon) and III (Delta).
-    const std::string ref_path =
-        std::string(GAITLAB_SOURCE_DIR) + "/../shared/reference/deb2002.csv";
+    const std::string ref_path = source_path("results/reference/deb2002.csv");
     const CsvTable published = read_csv(ref_path);
     std::ostringstream cmp;
     cmp << "# Deb, Pratap, Agarwal, Meyarivan 2002 (IEEE TEC 6(2)) Tables II/III against this\n"
@@ -680,7 +680,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
            "upsilon_ok,delta_mean,delta_var,published_delta_mean,published_delta_var,delta_ok\n";
     md << "\n## Deb et al. 2002, Tables II and III\n\n"
        << "NSGA-II (real-coded), population 100, 250 generations, seeds 1..10; mean and sample "
-          "variance over the runs. Published values from `shared/reference/deb2002.csv`. ok: our "
+          "variance over the runs. Published values from `results/reference/deb2002.csv`. ok: our "
           "mean <= published mean + 3 sqrt(published variance).\n\n"
        << "| problem | Υ mean | Υ var | published Υ mean | published Υ var | Υ ok | Δ mean | "
           "Δ var | published Δ mean | published Δ var | Δ ok |\n"

@@ -1,4 +1,4 @@
-#include "core/run.hpp"
+#include "results/run.hpp"
 
 #include <toml++/toml.h>
 
@@ -8,10 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/progress.hpp"
 #include "core/rng.hpp"
-#include "results/csv.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitlab {
@@ -62,8 +62,9 @@ Loaded load_checkpoint(const Paths& p, const Optimiser& optimiser, const Problem
     throw InputError(where + "the checkpoint has seed " + std::to_string(s.seed) + ", not " +
                      std::to_string(options.seed));
   if (s.config_text != options.config_text)
-    throw InputError(where + "the configuration differs from the checkpoint's (" +
-                     first_difference(options.config_text, s.config_text, "here", "in the checkpoint") + ")");
+    throw InputError(
+        where + "the configuration differs from the checkpoint's (" +
+        first_difference(options.config_text, s.config_text, "here", "in the checkpoint") + ")");
   if (s.generation > options.generations)
     throw InputError(where + "the checkpoint is at generation " + std::to_string(s.generation) +
                      ", beyond generations " + std::to_string(options.generations));

@@ -1,6 +1,6 @@
 // gaitlab experiment, run as the user runs it: the grid's files, resume without redoing finished
 // runs (after deleted files and after a kill -9), thread-count independence, bad inputs.
-#include "benchmarks/experiment.hpp"
+#include "results/experiment.hpp"
 
 #include <fcntl.h>
 #include <gmock/gmock.h>
@@ -22,8 +22,9 @@
 #include <sstream>
 #include <thread>
 
-#include "results/csv.hpp"
+#include "core/csv.hpp"
 #include "tests/cli_fixture.hpp"
+#include "tests/gaitlab_binary.hpp"
 
 extern char** environ;
 

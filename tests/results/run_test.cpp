@@ -1,4 +1,4 @@
-#include "core/run.hpp"
+#include "results/run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <map>
 #include <sstream>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/csv.hpp"
 #include "results/run_files.hpp"
 #include "tests/temp_path.hpp"
 
