@@ -62,6 +62,9 @@ Population Nsga2::initialise(const Problem& problem, const Vector& start,
 Population Nsga2::evolve(const Problem& problem, const Population& current,
                          const Evaluator& evaluator, Rng& rng) const {
   if (current.empty()) throw InputError("nsga2: cannot evolve an empty population");
+  if (current.size() != options_.population)
+    throw InputError("nsga2: population has " + std::to_string(current.size()) +
+                     " individuals, options.population is " + std::to_string(options_.population));
   const std::vector<ObjectiveInfo> info = problem.objectives();
   const Vector lo = problem.lower(), hi = problem.upper();
   const std::vector<bool> integer = problem.integer();
@@ -75,11 +78,13 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
   for (std::size_t i = 0; i < fit.size(); ++i) f[i] = fit[i].f;
   const std::vector<double> crowding = crowding_distances(f, fronts);
 
+  // Tournament without replacement: every parent enters exactly two tournaments.
+  const std::vector<std::size_t> winners = mating_selection(rank, crowding, rng);
   std::vector<Vector> offspring;
-  while (offspring.size() < options_.population) {
-    const Vector& a = current[crowded_tournament(rank, crowding, rng)].x;
-    const Vector& b = current[crowded_tournament(rank, crowding, rng)].x;
-    auto [c1, c2] = sbx_crossover(a, b, lo, hi, options_.eta_c, options_.p_c, rng);
+  offspring.reserve(options_.population);
+  for (std::size_t j = 0; j + 1 < winners.size(); j += 2) {
+    auto [c1, c2] = sbx_crossover(current[winners[j]].x, current[winners[j + 1]].x, lo, hi,
+                                  options_.eta_c, options_.p_c, rng);
     for (Vector* c : {&c1, &c2}) {
       polynomial_mutation(*c, lo, hi, options_.eta_m, p_m, rng);
       repair(*c, lo, hi, integer);

@@ -109,17 +109,47 @@ Vector uniform_point(const Vector& lower, const Vector& upper, const std::vector
   return x;
 }
 
-std::size_t crowded_tournament(const std::vector<std::size_t>& rank,
+std::size_t crowded_tournament(std::size_t a, std::size_t b, const std::vector<std::size_t>& rank,
                                const std::vector<double>& crowding, Rng& rng) {
-  const std::size_t n = rank.size();
-  if (n == 0) throw std::invalid_argument("crowded_tournament: empty population");
-  if (n == 1) return 0;
-  const std::size_t a = rng.below(n);
-  std::size_t b = rng.below(n - 1);
-  if (b >= a) ++b;  // distinct from a, uniform over the rest
   if (rank[a] != rank[b]) return rank[a] < rank[b] ? a : b;
   if (crowding[a] != crowding[b]) return crowding[a] > crowding[b] ? a : b;
   return rng.coin() ? a : b;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> tournament_pairs(std::size_t n, Rng& rng) {
+  if (n < 2 || n % 2 != 0)
+    throw std::invalid_argument("tournament_pairs: n must be even and >= 2, got " +
+                                std::to_string(n));
+  std::vector<std::size_t> p(n), q(n);
+  for (std::size_t i = 0; i < n; ++i) p[i] = q[i] = i;
+  // Fisher-Yates, both permutations in one loop as Deb's code draws them (swap with rnd(i, n-1)).
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    std::swap(p[i], p[i + rng.below(n - i)]);
+    std::swap(q[i], q[i + rng.below(n - i)]);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  pairs.reserve(n);
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4) {
+    pairs.emplace_back(p[k], p[k + 1]);
+    pairs.emplace_back(p[k + 2], p[k + 3]);
+    pairs.emplace_back(q[k], q[k + 1]);
+    pairs.emplace_back(q[k + 2], q[k + 3]);
+  }
+  if (k < n) {  // n % 4 == 2: one tournament from each permutation, whose winners mate
+    pairs.emplace_back(p[k], p[k + 1]);
+    pairs.emplace_back(q[k], q[k + 1]);
+  }
+  return pairs;
+}
+
+std::vector<std::size_t> mating_selection(const std::vector<std::size_t>& rank,
+                                          const std::vector<double>& crowding, Rng& rng) {
+  const std::vector<std::pair<std::size_t, std::size_t>> pairs = tournament_pairs(rank.size(), rng);
+  std::vector<std::size_t> winners;
+  winners.reserve(pairs.size());
+  for (auto [a, b] : pairs) winners.push_back(crowded_tournament(a, b, rank, crowding, rng));
+  return winners;
 }
 
 std::size_t roulette(const std::vector<double>& weights, Rng& rng) {

@@ -42,11 +42,26 @@ void repair(Vector& x, const Vector& lower, const Vector& upper, const std::vect
 Vector uniform_point(const Vector& lower, const Vector& upper, const std::vector<bool>& integer,
                      Rng& rng);
 
-// Binary crowded tournament (Deb 2002 crowded-comparison operator): two distinct random
-// contestants; the lower rank wins, then the larger crowding distance, then a coin flip.
-// rank and crowding are indexed like the population; size must be >= 1.
-std::size_t crowded_tournament(const std::vector<std::size_t>& rank,
+// Binary crowded tournament between contestants a and b (Deb 2002 crowded-comparison operator):
+// the lower rank wins, then the larger crowding distance, then a coin flip. rank and crowding are
+// indexed like the population.
+std::size_t crowded_tournament(std::size_t a, std::size_t b, const std::vector<std::size_t>& rank,
                                const std::vector<double>& crowding, Rng& rng);
+
+// The contestants of Deb's mating selection, tournament without replacement (Deb's NSGA-II
+// reference code, tourselect.c): two independent uniform permutations p, q of 0..n-1; for each
+// block of four positions k..k+3 the tournaments (p[k], p[k+1]), (p[k+2], p[k+3]), (q[k],
+// q[k+1]), (q[k+2], q[k+3]), in that order. Every index enters exactly two tournaments (once
+// per permutation), never against itself, and there are n tournaments. n must be even and >= 2
+// (std::invalid_argument otherwise). Deb's code needs n % 4 == 0; when n % 4 == 2 the last,
+// half block holds (p[n-2], p[n-1]) then (q[n-2], q[n-1]), so the property still holds.
+std::vector<std::pair<std::size_t, std::size_t>> tournament_pairs(std::size_t n, Rng& rng);
+
+// Mating selection: the winners of the crowded tournaments over tournament_pairs(rank.size()),
+// in that order. Winners 2j and 2j + 1 are the parents of the j-th pair of children, so with
+// n % 4 == 0 the pairs are exactly Deb's (both parents of a pair from one permutation).
+std::vector<std::size_t> mating_selection(const std::vector<std::size_t>& rank,
+                                          const std::vector<double>& crowding, Rng& rng);
 
 // Fitness-proportional (roulette-wheel) selection: index i with probability w_i / sum(w).
 // Weights must be finite and >= 0 with a positive sum (std::invalid_argument otherwise).

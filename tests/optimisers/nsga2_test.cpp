@@ -7,9 +7,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/pareto.hpp"
+#include "optimisers/operators.hpp"
 #include "test_problems.hpp"
 
 namespace gaitlab {
@@ -126,6 +130,83 @@ TEST(Nsga2, SameSeedSamePopulationWithOneOrTwoThreads) {
   EXPECT_FALSE(test::identical(a, c));
 }
 
+// f = (x, x) on [0, 1]: every distinct point is its own front, so a tournament is won by the
+// smaller x. Records the points it evaluates, to see the offspring.
+class Chain : public Problem {
+ public:
+  std::string name() const override { return "chain"; }
+  std::size_t dimension() const override { return 1; }
+  Vector lower() const override { return {0.0}; }
+  Vector upper() const override { return {1.0}; }
+  std::vector<ObjectiveInfo> objectives() const override {
+    return {{"f1", Sense::minimise, "1"}, {"f2", Sense::minimise, "1"}};
+  }
+  Evaluation evaluate(const Vector& x) const override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    seen_.push_back(x[0]);
+    Evaluation e;
+    e.objectives = {x[0], x[0]};
+    return e;
+  }
+  std::vector<double> take() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(seen_, {});
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::vector<double> seen_;
+};
+
+TEST(Nsga2, EveryIndividualEntersExactlyTwoTournaments) {
+  // No crossover, (practically) no mutation: each child is a copy of a tournament winner, so a
+  // parent's copies among the children count the tournaments it won. Entering exactly two, the
+  // best wins exactly two and the worst none; drawn with replacement, the best's count varies.
+  for (std::size_t n : {100u, 6u, 10u}) {  // 6 and 10: the N % 4 == 2 extension
+    Nsga2Options o;
+    o.population = n;
+    o.p_c = 0.0;
+    o.p_m = 1e-300;
+    const Nsga2 nsga2(o);
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const Chain problem;
+      Evaluator ev(1);
+      Rng rng(seed);
+      const Population parents = nsga2.initialise(problem, {}, ev, rng);
+      (void)problem.take();
+      const Population next = nsga2.evolve(problem, parents, ev, rng);
+      ASSERT_EQ(next.size(), n);
+      const std::vector<double> children = problem.take();
+      ASSERT_EQ(children.size(), n);
+      std::map<double, int> copies;
+      for (const Individual& p : parents) copies[p.x[0]] = 0;
+      ASSERT_EQ(copies.size(), n) << "parents must be distinct";
+      for (double c : children) {
+        ASSERT_TRUE(copies.count(c)) << "child " << c << " is no parent's copy";
+        ++copies[c];
+      }
+      EXPECT_EQ(copies.begin()->second, 2) << "best, n " << n << " seed " << seed;
+      EXPECT_EQ(copies.rbegin()->second, 0) << "worst, n " << n << " seed " << seed;
+      for (auto [x, k] : copies) EXPECT_LE(k, 2) << "x " << x << ", n " << n << " seed " << seed;
+    }
+  }
+}
+
+TEST(Nsga2, EvolveRefusesAPopulationOfAnotherSize) {
+  const test::Zdt1 problem(3);
+  Evaluator ev(1);
+  Rng rng(1);
+  Nsga2Options o;
+  o.population = 8;
+  const Population pop = Nsga2(o).initialise(problem, {}, ev, rng);
+  try {
+    (void)Nsga2().evolve(problem, pop, ev, rng);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "nsga2: population has 8 individuals, options.population is 100");
+  }
+}
+
 TEST(Nsga2, OptionErrorsNameTheValues) {
   std::string why;
   Nsga2Options o;
@@ -144,6 +225,9 @@ TEST(Nsga2, OptionErrorsNameTheValues) {
   EXPECT_FALSE(o.valid(&why));
   EXPECT_EQ(why, "nsga2: eta_m must be finite and >= 0, got -1.000000");
   EXPECT_TRUE(Nsga2Options{}.valid(&why));
+  o = {};
+  o.population = 6;  // not a multiple of 4: the defined extension (nsga2.hpp)
+  EXPECT_TRUE(o.valid(&why));
   o.population = 5;
   EXPECT_THROW(Nsga2{o}, InputError);
 }

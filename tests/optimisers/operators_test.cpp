@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -165,13 +166,70 @@ TEST(Repair, RoundsIntegerGenesAndClamps) {
 
 TEST(CrowdedTournament, LowerRankThenLargerCrowdingWins) {
   Rng rng(1);
-  for (int t = 0; t < 100; ++t) EXPECT_EQ(crowded_tournament({1, 0}, {5.0, 1.0}, rng), 1u);
-  for (int t = 0; t < 100; ++t) EXPECT_EQ(crowded_tournament({0, 0}, {0.5, 2.0}, rng), 1u);
+  for (int t = 0; t < 100; ++t) EXPECT_EQ(crowded_tournament(0, 1, {1, 0}, {5.0, 1.0}, rng), 1u);
+  for (int t = 0; t < 100; ++t) EXPECT_EQ(crowded_tournament(1, 0, {1, 0}, {5.0, 1.0}, rng), 1u);
+  for (int t = 0; t < 100; ++t) EXPECT_EQ(crowded_tournament(0, 1, {0, 0}, {0.5, 2.0}, rng), 1u);
   std::size_t zero = 0;
-  for (int t = 0; t < 1000; ++t) zero += crowded_tournament({0, 0}, {1.0, 1.0}, rng) == 0;
+  for (int t = 0; t < 1000; ++t) zero += crowded_tournament(0, 1, {0, 0}, {1.0, 1.0}, rng) == 0;
   EXPECT_GT(zero, 400u);  // ties: coin flip
   EXPECT_LT(zero, 600u);
-  EXPECT_EQ(crowded_tournament({3}, {0.0}, rng), 0u);
+}
+
+TEST(TournamentPairs, DebsBlocksOfFourFromTwoPermutations) {
+  Rng rng(3);
+  for (std::size_t n : {2u, 4u, 6u, 8u, 10u, 100u}) {
+    const auto pairs = tournament_pairs(n, rng);
+    ASSERT_EQ(pairs.size(), n);
+    // Tournaments from the first permutation: in each full block of four the first two, and in
+    // a half block (n % 4 == 2) the first one. They must cover every index once, as must the rest.
+    std::vector<int> first(n, 0), second(n, 0);
+    for (std::size_t t = 0; t < n; ++t) {
+      const bool from_p = t < n / 4 * 4 ? t % 4 < 2 : t == n / 4 * 4;
+      auto& seen = from_p ? first : second;
+      EXPECT_NE(pairs[t].first, pairs[t].second) << "n " << n << " tournament " << t;
+      ++seen[pairs[t].first];
+      ++seen[pairs[t].second];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_EQ(first[i], 1) << "n " << n << " index " << i;
+      EXPECT_EQ(second[i], 1) << "n " << n << " index " << i;
+    }
+  }
+  EXPECT_THROW(tournament_pairs(5, rng), std::invalid_argument);
+  EXPECT_THROW(tournament_pairs(0, rng), std::invalid_argument);
+}
+
+TEST(TournamentPairs, AllMatchingsOfFourAppear) {
+  // Four individuals split into two tournaments three ways; uniform permutations give each
+  // about a third of the time.
+  Rng rng(8);
+  std::vector<int> count(3, 0);
+  const int draws = 3000;
+  for (int t = 0; t < draws; ++t) {
+    const auto pairs = tournament_pairs(4, rng);
+    const std::size_t partner_of_0 = pairs[0].first == 0    ? pairs[0].second
+                                     : pairs[0].second == 0 ? pairs[0].first
+                                     : pairs[1].first == 0  ? pairs[1].second
+                                                            : pairs[1].first;
+    ++count[partner_of_0 - 1];
+  }
+  for (int c : count) EXPECT_NEAR(c, draws / 3.0, 5 * std::sqrt(draws * (1.0 / 3) * (2.0 / 3)));
+}
+
+TEST(MatingSelection, WinnersFollowTheCrowdedComparison) {
+  // Ranks 0..7 all distinct: a tournament's winner is the lower index, so index 0 wins both of
+  // its tournaments and index 7 none.
+  Rng rng(12);
+  const std::vector<std::size_t> rank = {0, 1, 2, 3, 4, 5, 6, 7};
+  const std::vector<double> crowding(8, 1.0);
+  Rng replay = rng;
+  const auto pairs = tournament_pairs(8, replay);
+  const auto winners = mating_selection(rank, crowding, rng);
+  ASSERT_EQ(winners.size(), 8u);
+  for (std::size_t t = 0; t < 8; ++t)
+    EXPECT_EQ(winners[t], std::min(pairs[t].first, pairs[t].second));
+  EXPECT_EQ(std::count(winners.begin(), winners.end(), 0u), 2);
+  EXPECT_EQ(std::count(winners.begin(), winners.end(), 7u), 0);
 }
 
 TEST(Roulette, FrequenciesProportionalToWeights) {
