@@ -39,6 +39,8 @@ set(GAITLAB_SOURCES)
 foreach(dir ${GAITLAB_DIRS})
   file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
   list(FILTER dir_sources EXCLUDE REGEX ".*_bench\\.cpp$")
+  # A program with its own main and an optional dependency (below).
+  list(FILTER dir_sources EXCLUDE REGEX ".*/benchmarks/pagmo_compare\\.cpp$")
   list(APPEND GAITLAB_SOURCES ${dir_sources})
 endforeach()
 add_library(gaitlab_lib STATIC ${GAITLAB_SOURCES})
@@ -63,6 +65,15 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*_bench
 if(benchmark_FOUND AND BENCH_SOURCES)
   add_executable(gaitlab_bench ${BENCH_SOURCES})
   target_link_libraries(gaitlab_bench PRIVATE gaitlab_lib benchmark::benchmark_main)
+endif()
+
+# gaitlab NSGA-II against pagmo's nsga2 (results/pagmo_nsga2/); only when pagmo is installed
+# (Debian: libpagmo-dev). Nothing else needs pagmo.
+find_package(Pagmo QUIET)
+if(Pagmo_FOUND)
+  add_executable(gaitlab_pagmo_compare ${CMAKE_SOURCE_DIR}/benchmarks/pagmo_compare.cpp)
+  target_link_libraries(gaitlab_pagmo_compare PRIVATE gaitlab_lib Pagmo::pagmo CLI11::CLI11)
+  message(STATUS "pagmo ${Pagmo_VERSION} found: building gaitlab_pagmo_compare")
 endif()
 
 enable_testing()
