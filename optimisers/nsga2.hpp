@@ -16,6 +16,8 @@
 //   two children's values swap with probability 0.5 per variable. Uncrossed: copies.
 // - Polynomial mutation: the code's bounded form (delta1, delta2 from the distances to the
 //   bounds), per gene with probability p_m (default 1/n), result clamped.
+//   (The paper names SBX and polynomial mutation with eta_c, eta_m but gives no formulas;
+//   these are the code's bounded forms.)
 // - Survival: parents then children pooled (parents first), whole fronts in rank order while
 //   they fit; the front that does not fit gives its members of largest crowding distance, that
 //   crowding computed on the whole split front.
@@ -29,9 +31,10 @@
 //   N % 4 == 2 the last half block has one tournament from each permutation and their winners
 //   mate, so every individual still enters exactly two tournaments.
 // - Crowding (core/pareto.hpp): both ends of every objective get +infinity (the paper; the code
-//   we read gives it only to each objective's smallest value, the same for two objectives);
-//   ties in an objective sort by index, and an objective of zero range on the front is skipped
-//   (the code breaks ties by a randomised quicksort and still marks an end infinite there).
+//   we read gives it only to each objective's smallest value: the same for two objectives
+//   without ties); ties in an objective sort by index, and an objective of zero range on the front
+//   is skipped (the code breaks ties by a randomised quicksort and still marks an end infinite
+//   there).
 // - Ties in crowding within the split front keep pool order (parents before children) via a
 //   stable sort; the code's randomised quicksort breaks them at random. Deterministic here.
 // - The survivors' crowding is recomputed on the survivors at the start of the next generation
