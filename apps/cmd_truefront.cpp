@@ -7,6 +7,7 @@
 #include "benchmarks/problems.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "results/run_folder.hpp"
 
 namespace {
 
@@ -15,12 +16,14 @@ struct TruefrontArgs {
   std::size_t objectives = 0;  // 0: the problem's default
   std::size_t points = 0;      // requested sample size (> 0)
   std::string out;             // CSV to write
+  bool force = false;          // replace an existing --out file
   bool json = false;
 };
 
 void run(const TruefrontArgs& args) {
   auto problem = gaitlab::make_benchmark(args.problem, args.objectives);
   if (args.points == 0) throw gaitlab::InputError("--points must be at least 1, got 0");
+  gaitlab::check_output_file(args.out, "--out", args.force);
   const auto front = problem->true_front(args.points);
   const auto info = problem->objectives();
   gaitlab::CsvTable t;
@@ -61,6 +64,7 @@ gaitlab::cli::Register reg{
       app.add_option("--points", args->points, "Number of points (DTLZ1-4: largest lattice <= N)")
           ->required();
       app.add_option("--out", args->out, "CSV file to write")->required();
+      app.add_flag("--force", args->force, "Replace an existing --out file");
       app.add_flag("--json", args->json, "Print a JSON summary");
       app.callback([args] { run(*args); });
     }};

@@ -7,6 +7,7 @@
 #include "apps/command.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "results/run_folder.hpp"
 #include "robots/steve/rollout.hpp"
 
 namespace {
@@ -16,6 +17,7 @@ struct Args {
   double direction = NAN, speed = NAN, turn = NAN;
   double seconds = 5.0;
   std::string trace;
+  bool force = false;
   std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
 };
@@ -61,10 +63,12 @@ gaitlab::cli::Register reg{
       app.add_option("--turn", a->turn, "Turn rate, deg/s CCW");
       app.add_option("--seconds", a->seconds, "Simulated time, s")->capture_default_str();
       app.add_option("--trace", a->trace, "Write one CSV row per control step to this file");
+      app.add_flag("--force", a->force, "Replace an existing --trace file");
       app.add_option("--urdf", a->urdf, "Robot description")->capture_default_str();
       app.add_flag("--json", a->json, "Machine-readable output");
       app.callback([a] {
         using namespace gaitlab;
+        if (!a->trace.empty()) check_output_file(a->trace, "--trace", a->force);
         steve::RobotOptions ro;
         ro.urdf = a->urdf;
         const auto robot = steve::Robot::load(ro);

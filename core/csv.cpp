@@ -1,8 +1,14 @@
 #include "core/csv.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -118,16 +124,44 @@ CsvTable parse_csv(const std::string& text, const std::string& what) {
 void write_file_atomic(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const fs::path tmp = target.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write '" + tmp.string() + "'");
-    out << content;
-    out.flush();
-    if (!out) throw InputError("failed writing '" + tmp.string() + "'");
+  std::error_code ec;
+  if (path.empty() || fs::is_directory(target, ec) || !target.has_filename())
+    throw InputError("cannot write '" + path + "': it is a folder");
+  if (target.has_parent_path()) {
+    fs::create_directories(target.parent_path(), ec);
+    if (ec)
+      throw InputError("cannot create folder '" + target.parent_path().string() +
+                       "': " + ec.message());
   }
-  fs::rename(tmp, target);
+  // A name no other writer uses (pid + counter, O_EXCL against a stale leftover of the same
+  // pid), so concurrent writers never share a temporary; it is removed on every error path.
+  static std::atomic<unsigned long> counter{0};
+  fs::path tmp;
+  int fd = -1;
+  for (int attempt = 0; fd < 0; ++attempt) {
+    tmp = target.string() + ".tmp." + std::to_string(::getpid()) + "." +
+          std::to_string(counter.fetch_add(1));
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && (errno != EEXIST || attempt > 100))
+      throw InputError("cannot write '" + path + "': " + std::strerror(errno));
+  }
+  auto fail = [&](const std::string& what, int err) {
+    if (fd >= 0) ::close(fd);
+    fs::remove(tmp, ec);
+    throw InputError(what + " '" + path + "': " + std::strerror(err));
+  };
+  for (std::size_t done = 0; done < content.size();) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail("failed writing", errno);
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    fd = -1;
+    fail("failed writing", errno);
+  }
+  fd = -1;
+  if (::rename(tmp.c_str(), target.c_str()) != 0) fail("cannot write", errno);
 }
 
 void write_csv(const std::string& path, const CsvTable& table) {

@@ -27,8 +27,10 @@ struct CsvTable {
 CsvTable read_csv(const std::string& path);
 // The same rules on text already in memory; `what` names it in errors.
 CsvTable parse_csv(const std::string& text, const std::string& what);
-// Writes to a temporary file beside `path` and renames it over, so a crash at any instant leaves
-// either the old file or the new one, never half of one.
+// Writes to a temporary file beside `path` (PATH.tmp.<pid>.<n>, unique to this writer) and renames
+// it over, so a crash at any instant leaves either the old file or the new one, never half of one;
+// the temporary is removed on every error. InputError naming `path` when it is a folder or cannot
+// be written. (It replaces an existing file: callers decide whether that is allowed.)
 void write_file_atomic(const std::string& path, const std::string& content);
 void write_csv(const std::string& path, const CsvTable& table);
 // Shortest text that reads back to the same double (round-trip exact, so files are bit-faithful).

@@ -25,6 +25,7 @@
 #include "optimisers/registry.hpp"
 #include "results/optimise_job.hpp"
 #include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 
 namespace gaitlab {
 
@@ -392,9 +393,10 @@ std::string experiment_config(const ExperimentOptions& o) {
 ExperimentResult run_experiment(const ExperimentOptions& o) {
   validate(o);
   const fs::path out(o.out);
-  if (fs::exists(out) && !fs::is_directory(out))
-    throw InputError("out '" + o.out + "' exists and is not a folder");
   const std::string config = experiment_config(o);
+  // Locked for the whole experiment; its files are only ever written into a folder that is
+  // empty or already this experiment's (experiment.toml equal to the requested grid).
+  RunFolder folder(o.out, "experiment");
   const fs::path config_path = out / "experiment.toml";
   if (fs::exists(config_path)) {
     const std::string stored = read_file_bytes(config_path.string());
@@ -402,10 +404,14 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
       throw InputError("'" + o.out + "' holds a different experiment (" +
                        first_difference(config, stored, "requested", "stored") +
                        " in experiment.toml); use another --out");
-  } else if (fs::exists(out / "runs")) {
-    throw InputError("'" + o.out + "' holds runs but no experiment.toml; use another --out");
+  } else {
+    for (auto& e : folder.entries())
+      if (!is_temporary_name(e))
+        throw InputError(folder.refusal(
+            "it holds no gaitlab experiment (no experiment.toml) and nothing in it is "
+            "overwritten; use another --out"));
   }
-  fs::create_directories(out);
+  folder.claim();
   ExperimentResult result;
   write(result, config_path, config);
 

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
 #include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 #include "robots/steve/gait_problem.hpp"
 
 namespace gaitlab {
@@ -78,7 +79,12 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
   Vector start;
   if (!job.start.empty()) start = start_point(problem, job.start);
   Evaluator evaluator(job.threads);
+  // Opened here so the lock also covers best.toml, written after the run.
+  if (job.resume && !std::filesystem::exists(job.out))
+    throw InputError("cannot resume '" + job.out + "': no such folder");
+  RunFolder folder(job.out, "optimise");
   RunOptions ro;
+  ro.folder = &folder;
   ro.generations = job.generations;
   ro.max_evaluations = job.evaluations;
   ro.seed = job.seed;
@@ -112,7 +118,7 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
     o << "# best feasible point of " << job.optimiser << " on " << job.problem << ", seed "
       << job.seed << " (fitness " << format_double(out.best_fitness) << ")\n";
     o << steve::to_toml(g->decode(out.run.population[out.best].x));
-    write_file_atomic(job.out + "/best.toml", o.str());
+    folder.write("best.toml", o.str());
   }
   return out;
 }

@@ -3,8 +3,10 @@
 #include <toml++/toml.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +15,7 @@
 #include "core/progress.hpp"
 #include "core/rng.hpp"
 #include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 
 namespace gaitlab {
 
@@ -32,12 +35,56 @@ struct Paths {
         front(dir / "front.csv") {}
 };
 
+// The files, relative to the run folder.
+constexpr const char* kHistory = "history.csv";
+constexpr const char* kFront = "front.csv";
+constexpr const char* kCheckpoint = "checkpoint";
+constexpr const char* kPopulation = "checkpoint/population.csv";
+constexpr const char* kPending = "checkpoint/population.pending.csv";
+constexpr const char* kState = "checkpoint/state.toml";
+
 struct Loaded {
   CheckpointState state;
   Population population;
   std::vector<HistoryRow> history;
   bool finish_pending = false;  // the kill fell between state.toml and the pending rename
 };
+
+// What the format guarantees of a population the driver wrote: genes finite, inside the bounds,
+// whole where the problem says integer; violation finite and >= 0; a feasible individual has all
+// its objectives, finite. A file breaking this was edited, even when its hash was recomputed.
+void check_population_values(const Problem& problem, const Population& pop,
+                             const std::string& where) {
+  const Vector lo = problem.lower(), hi = problem.upper();
+  const std::vector<bool> integer = problem.integer();
+  const auto genes = problem.variable_names();
+  const auto objectives = problem.objectives();
+  for (std::size_t r = 0; r < pop.size(); ++r) {
+    const Individual& ind = pop[r];
+    const std::string row = where + " row " + std::to_string(r + 1);
+    for (std::size_t i = 0; i < ind.x.size(); ++i) {
+      const double x = ind.x[i];
+      const std::string gene = row + ", gene '" + genes.at(i) + "': " + format_double(x);
+      if (!std::isfinite(x)) throw InputError(gene + " is not finite");
+      if (x < lo.at(i) || x > hi.at(i))
+        throw InputError(gene + " is outside its bounds [" + format_double(lo[i]) + ", " +
+                         format_double(hi[i]) + "]");
+      if (i < integer.size() && integer[i] && x != std::round(x))
+        throw InputError(gene + " is not a whole number (the gene is an integer)");
+    }
+    if (!std::isfinite(ind.eval.violation) || ind.eval.violation < 0)
+      throw InputError(row + ", violation: " + format_double(ind.eval.violation) +
+                       " is not finite and >= 0");
+    if (!ind.eval.feasible) continue;
+    if (ind.eval.objectives.size() != objectives.size())
+      throw InputError(row + ": a feasible individual lacks objective values");
+    for (std::size_t k = 0; k < objectives.size(); ++k)
+      if (!std::isfinite(ind.eval.objectives[k]))
+        throw InputError(row + ", objective '" + objectives[k].name +
+                         "': " + format_double(ind.eval.objectives[k]) +
+                         " is not finite in a feasible individual");
+  }
+}
 
 // Everything a resume needs, checked before a single byte is written.
 Loaded load_checkpoint(const Paths& p, const Optimiser& optimiser, const Problem& problem,
@@ -97,6 +144,7 @@ Loaded load_checkpoint(const Paths& p, const Optimiser& optimiser, const Problem
   if (generation != s.generation)
     throw InputError(where + source + " holds generation " + std::to_string(generation) +
                      ", state.toml says " + std::to_string(s.generation));
+  check_population_values(problem, l.population, where + source);
 
   Rng rng;
   rng.set_state(s.rng_state);  // InputError when unreadable
@@ -111,8 +159,49 @@ Loaded load_checkpoint(const Paths& p, const Optimiser& optimiser, const Problem
     if (g >= rows.size() || rows[g].generation != g)
       throw InputError(where + "history.csv lacks the row of generation " + std::to_string(g));
   rows.resize(s.generation + 1);  // rows of generations after the checkpoint are dropped
+  const auto sums = history_checksums(rows);
+  if (s.history.empty()) throw InputError(where + "state.toml holds no history checksums");
+  for (auto& [column, hash] : s.history) {
+    const auto it = sums.find(column);
+    if (it == sums.end())
+      throw InputError(where + "state.toml has a checksum of history column '" + column +
+                       "', which history.csv lacks");
+    if (it->second != hash)
+      throw InputError(where + "history.csv column '" + column + "' (generations 0.." +
+                       std::to_string(s.generation) +
+                       ") does not match its checksum in state.toml: the file was edited");
+  }
+  if (rows.back().evaluations != s.evaluations)
+    throw InputError(where + "history.csv says " + std::to_string(rows.back().evaluations) +
+                     " evaluations at generation " + std::to_string(s.generation) +
+                     ", state.toml says " + std::to_string(s.evaluations));
   l.history = std::move(rows);
   return l;
+}
+
+// A fresh run writes into an empty folder, or into one holding only what a killed first
+// generation of this command left (history.csv, the pending population: nothing committed),
+// which it removes. Anything else is refused with the folder untouched.
+void prepare_fresh(RunFolder& folder) {
+  const std::string dir = folder.dir().string();
+  for (const char* f : {kState, kPopulation, kFront})
+    if (fs::exists(folder.path(f)))
+      throw InputError("'" + dir + "' already holds a run (" + f +
+                       "); use --resume or another --out");
+  // A killed writer's temporaries are nobody's data, whoever owns the folder.
+  std::vector<std::string> entries;
+  for (auto& e : folder.entries())
+    if (!is_temporary_name(e)) entries.push_back(e);
+  bool own = folder.previous_command() == "optimise";
+  for (auto& e : entries) own = own && (e == kHistory || e == std::string(kCheckpoint) + "/");
+  for (auto& e : folder.entries(kCheckpoint))
+    own = own && (e == "population.pending.csv" || is_temporary_name(e));
+  if (!entries.empty() && !own)
+    throw InputError(folder.refusal(
+        "it is not a gaitlab optimise run and nothing in it is overwritten; use another --out"));
+  folder.claim();
+  for (const char* f : {kHistory, kCheckpoint})
+    if (fs::exists(folder.path(f))) folder.remove(f);
 }
 
 std::string default_summary(const Problem& problem, const Population& pop) {
@@ -146,8 +235,14 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   validate(options);
   const double t0 = now_s();
   const Paths p(options.out_dir);
-  if (fs::exists(p.dir) && !fs::is_directory(p.dir))
-    throw InputError("out_dir '" + options.out_dir + "' exists and is not a folder");
+  if (options.resume && !fs::exists(p.dir))
+    throw InputError("cannot resume '" + options.out_dir + "': no such folder");
+  std::unique_ptr<RunFolder> own_folder;
+  if (!options.folder) own_folder = std::make_unique<RunFolder>(options.out_dir, "optimise");
+  RunFolder& folder = options.folder ? *options.folder : *own_folder;
+  if (folder.dir() != p.dir)
+    throw std::logic_error("RunOptions::folder is '" + folder.dir().string() + "', out_dir '" +
+                           options.out_dir + "'");
 
   RunResult result;
   Rng rng(options.seed);
@@ -160,9 +255,9 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   // Atomic writes in commit order (see run.hpp).
   auto write_generation = [&] {
     history.push_back(history_row(problem, pop, generation, evaluator.count(), elapsed()));
-    write_file_atomic(p.history.string(), history_csv(problem, history));
+    folder.write(kHistory, history_csv(problem, history));
     const std::string csv = population_csv(problem, pop, generation);
-    write_file_atomic(p.pending.string(), csv);
+    folder.write(kPending, csv);
     CheckpointState s;
     s.generation = generation;
     s.evaluations = evaluator.count();
@@ -173,8 +268,9 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     s.population_hash = content_hash(csv);
     s.elapsed_s = history.back().elapsed_s;
     s.config_text = options.config_text;
-    write_file_atomic(p.state.string(), state_toml(s));
-    fs::rename(p.pending, p.population);
+    s.history = history_checksums(history);
+    folder.write(kState, state_toml(s));
+    folder.rename(kPending, kPopulation);
     if (options.on_generation) options.on_generation(generation, evaluator.count(), pop);
   };
   auto check_population = [&](const char* step) {
@@ -184,9 +280,14 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   };
 
   if (options.resume) {
+    const std::string& owner = folder.previous_command();
+    if (!owner.empty() && owner != "optimise")
+      throw InputError("cannot resume '" + options.out_dir + "': it is a gaitlab " + owner +
+                       " folder, not an optimise run");
     Loaded l = load_checkpoint(p, optimiser, problem, options);
     // Checked: from here on writing is allowed.
-    if (l.finish_pending) fs::rename(p.pending, p.population);
+    folder.claim();
+    if (l.finish_pending) folder.rename(kPending, kPopulation);
     rng.set_state(l.state.rng_state);
     evaluator.set_count(l.state.evaluations);
     pop = std::move(l.population);
@@ -196,10 +297,7 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     result.resumed = true;
     if (options.on_generation) options.on_generation(generation, evaluator.count(), pop);
   } else {
-    for (const fs::path& f : {p.checkpoint, p.history, p.front})
-      if (fs::exists(f))
-        throw InputError("'" + options.out_dir + "' already holds a run (" + f.filename().string() +
-                         "); use --resume or another --out");
+    prepare_fresh(folder);
   }
 
   ProgressOptions po;
@@ -231,8 +329,8 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     report();
   }
   // Dropped history rows (resume) must not linger even when no generation was run.
-  if (result.resumed) write_file_atomic(p.history.string(), history_csv(problem, history));
-  write_file_atomic(p.front.string(), front_csv(problem, pop, front_order(problem, pop)));
+  if (result.resumed) folder.write(kHistory, history_csv(problem, history));
+  folder.write(kFront, front_csv(problem, pop, front_order(problem, pop)));
 
   result.generations = generation;
   result.evaluations = evaluator.count();

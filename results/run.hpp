@@ -3,19 +3,37 @@
 // resume, so each optimiser only implements initialise/evolve/done (optimisers/optimiser.hpp).
 //
 // Out-dir layout (results/run_files.hpp has the formats):
+//   gaitlab.lock               held (flock) for the run's life: a second run on the folder is an
+//                              InputError naming the holder's pid (results/run_folder.hpp)
 //   checkpoint/population.csv  the last complete generation
-//   checkpoint/state.toml      generation, evaluations, RNG state, population hash, config_text
+//   checkpoint/state.toml      generation, evaluations, RNG state, population hash, config_text,
+//                              checksums of history.csv's columns and of each of its own fields
 //   history.csv                one row per generation, 0 = the initial population
 //   front.csv                  written at the end
-// After every generation the files are written atomically in the order history.csv,
+// Every write replaces a file atomically through a temporary of a name unique to the writer
+// (NAME.tmp.<pid>.<n>). After every generation the files are written in the order history.csv,
 // checkpoint/population.pending.csv, state.toml (the commit point), then the pending file is
-// renamed over population.csv; a kill -9 at any instant therefore leaves a state.toml whose
-// population is on disk (as population.csv, or as the pending file when the kill fell between
-// the last two steps; resume finishes that rename) and a history with at least its rows.
+// renamed over population.csv. A kill -9 at any instant leaves one of:
+//   - no state.toml: only files this command writes before its first commit (history.csv, the
+//     pending file, temporaries) in a folder whose lock file names optimise. A fresh run accepts
+//     that folder, removes those files and starts again; --resume says it holds no run.
+//   - a state.toml whose population is on disk (as population.csv, or as the pending file when
+//     the kill fell between the last two steps; resume finishes that rename) and a history with
+//     at least its rows (later rows are dropped): --resume continues it.
+// Temporaries a kill leaves are removed by the next run that claims the folder.
 //
-// Resume: the checkpoint is checked completely before anything is written; a corrupt, truncated
-// or mismatched one is an InputError naming the problem and leaves the folder untouched. A
-// resumed run ends byte-identical (population.csv, front.csv) to an uninterrupted one.
+// Fresh run: the folder must be absent, empty, or the leftovers above; anything else (a finished
+// run, a best.toml, another command's files, a user's file) is an InputError naming the folder
+// and what it holds, and nothing in it is touched.
+//
+// Resume: the checkpoint is checked completely before anything is written: every state.toml
+// field against its checksum, population.csv against population_hash, history.csv's rows up to
+// the checkpoint against their column checksums, and the population's values against the
+// problem (genes finite, within bounds, whole for integer genes; violation finite >= 0; feasible
+// individuals with finite objectives). A corrupt, truncated or mismatched checkpoint is an
+// InputError naming the file and the field, and leaves the folder untouched. A resumed run ends
+// byte-identical (population.csv, front.csv, history.csv but for elapsed_s) to an uninterrupted
+// one.
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -27,6 +45,8 @@
 #include "optimisers/optimiser.hpp"
 
 namespace gaitlab {
+
+class RunFolder;
 
 struct RunOptions {
   // default 100: generations to run (evolve calls after the initial population, generation 0).
@@ -51,6 +71,10 @@ struct RunOptions {
   // for the checkpoint's generation, so a consumer that keeps its own per-generation file can
   // rebuild the row a kill may have cost it (rows for that generation and later are stale).
   std::function<void(std::size_t, std::size_t, const Population&)> on_generation;
+  // default nullptr: the driver opens and locks out_dir itself (results/run_folder.hpp). A caller
+  // that writes more into the folder after the run (run_job's best.toml) opens it first and
+  // passes it here, so one lock covers every write; its dir() must be out_dir.
+  RunFolder* folder = nullptr;
 };
 
 // Throws InputError naming the violated field.

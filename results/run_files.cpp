@@ -156,6 +156,35 @@ void check_header(const CsvTable& t, const std::vector<std::string>& expected,
                      "': expected " + join(expected) + "; found " + join(t.columns));
 }
 
+std::vector<std::string> history_columns() {
+  return {"generation", "evaluations", "best", "median", "feasible_count", "elapsed_s"};
+}
+
+std::vector<std::string> history_cells(const HistoryRow& r) {
+  return {
+      std::to_string(r.generation), std::to_string(r.evaluations),    format_double(r.best),
+      format_double(r.median),      std::to_string(r.feasible_count), format_double(r.elapsed_s)};
+}
+
+// The canonical text of every state.toml field, whose content_hash [checksums] holds.
+std::map<std::string, std::string> state_fields(const CheckpointState& s) {
+  std::string history;
+  for (auto& [column, hash] : s.history) history += column + "=" + hash + "\n";
+  return {{"generation", std::to_string(s.generation)},
+          {"evaluations", std::to_string(s.evaluations)},
+          {"seed", std::to_string(s.seed)},
+          {"optimiser", s.optimiser},
+          {"problem", s.problem},
+          {"population_hash", s.population_hash},
+          {"elapsed_s", format_double(s.elapsed_s)},
+          {"rng_state", s.rng_state},
+          {"config_text", s.config_text},
+          {"history", history}};
+}
+
+std::string field_checksum(const std::string& key, const std::string& value) {
+  return content_hash(key + "\n" + value);
+}
 
 }  // namespace
 
@@ -368,19 +397,14 @@ std::string history_csv(const Problem& problem, const std::vector<HistoryRow>& r
   t.comments.push_back("feasible_count: feasible individuals in the generation");
   t.comments.push_back(
       "elapsed_s: wall time since the run began, summed over resumed sessions [s]");
-  t.columns = {"generation", "evaluations", "best", "median", "feasible_count", "elapsed_s"};
-  for (auto& r : rows)
-    t.rows.push_back({std::to_string(r.generation), std::to_string(r.evaluations),
-                      format_double(r.best), format_double(r.median),
-                      std::to_string(r.feasible_count), format_double(r.elapsed_s)});
+  t.columns = history_columns();
+  for (auto& r : rows) t.rows.push_back(history_cells(r));
   return t.to_string();
 }
 
 std::vector<HistoryRow> read_history_csv(const std::string& path) {
   const CsvTable t = parse_csv(read_file_bytes(path), path);
-  const std::vector<std::string> expected = {"generation", "evaluations",    "best",
-                                             "median",     "feasible_count", "elapsed_s"};
-  if (t.columns != expected)
+  if (t.columns != history_columns())
     throw InputError("'" + path + "' is not a run history: columns " + join(t.columns));
   std::vector<HistoryRow> rows;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
@@ -393,9 +417,25 @@ std::vector<HistoryRow> read_history_csv(const std::string& path) {
     h.median = parse_double(c[3], where);
     h.feasible_count = parse_size(c[4], where);
     h.elapsed_s = parse_double(c[5], where);
+    if (!std::isfinite(h.elapsed_s) || h.elapsed_s < 0)
+      throw InputError(where + ": elapsed_s must be finite and >= 0, got '" + c[5] + "'");
+    if (std::isinf(h.best) || std::isinf(h.median))
+      throw InputError(where + ": best and median must be finite or nan");
     rows.push_back(h);
   }
   return rows;
+}
+
+std::map<std::string, std::string> history_checksums(const std::vector<HistoryRow>& rows) {
+  const auto columns = history_columns();
+  std::vector<std::string> text(columns.size());
+  for (auto& r : rows) {
+    const auto cells = history_cells(r);
+    for (std::size_t i = 0; i < cells.size(); ++i) text[i] += cells[i] + "\n";
+  }
+  std::map<std::string, std::string> out;
+  for (std::size_t i = 0; i < columns.size(); ++i) out[columns[i]] = content_hash(text[i]);
+  return out;
 }
 
 // ---- state ---------------------------------------------------------------------------------
@@ -414,9 +454,15 @@ std::string state_toml(const CheckpointState& s) {
   t.insert("elapsed_s", s.elapsed_s);
   t.insert("rng_state", s.rng_state);
   t.insert("config_text", s.config_text);
+  toml::table history, checksums;
+  for (auto& [column, hash] : s.history) history.insert(column, hash);
+  t.insert("history", history);
+  for (auto& [key, value] : state_fields(s)) checksums.insert(key, field_checksum(key, value));
+  t.insert("checksums", checksums);
   std::ostringstream out;
   out << "# gaitlab checkpoint state: the generation in population.csv (matched by\n"
-         "# population_hash), the RNG state after it and the run's configuration.\n"
+         "# population_hash), the RNG state after it, the run's configuration, checksums of\n"
+         "# history.csv's columns up to the generation, and a checksum of every field.\n"
       // Escaped basic strings only: toml++ 3.3's default formatter writes literal strings
       // without checking them for ''' (config text holding one would not parse back).
       << toml::toml_formatter(t, toml::format_flags::none) << "\n";
@@ -458,6 +504,28 @@ CheckpointState parse_state_toml(const std::string& text, const std::string& wha
   s.elapsed_s = *el;
   s.rng_state = string("rng_state");
   s.config_text = string("config_text");
+  const toml::table* history = t["history"].as_table();
+  if (!history) throw InputError("'" + what + "': 'history' is missing or not a table");
+  for (auto& [column, hash] : *history) {
+    auto v = hash.value<std::string>();
+    if (!v)
+      throw InputError("'" + what + "': 'history." + std::string(column.str()) +
+                       "' is not a string");
+    s.history[std::string(column.str())] = *v;
+  }
+  const toml::table* checksums = t["checksums"].as_table();
+  if (!checksums)
+    throw InputError("'" + what +
+                     "': 'checksums' is missing (a damaged file, or one written before "
+                     "checkpoints were checksummed)");
+  for (auto& [key, value] : state_fields(s)) {
+    auto stored = (*checksums)[key].value<std::string>();
+    if (!stored)
+      throw InputError("'" + what + "': 'checksums." + key + "' is missing or not a string");
+    if (*stored != field_checksum(key, value))
+      throw InputError("'" + what + "': '" + key +
+                       "' does not match its checksum (the field was edited or damaged)");
+  }
   return s;
 }
 

@@ -1,13 +1,15 @@
 #pragma once
 // The files of an optimisation run (written by results/run.cpp), their writers and readers:
 //   checkpoint/population.csv  the last complete generation, every double round-trip exact
-//   checkpoint/state.toml      generation, evaluations, RNG state, population hash, config
+//   checkpoint/state.toml      generation, evaluations, RNG state, population hash, config,
+//                              history checksums, and a checksum of every one of its fields
 //   history.csv                one row per generation
 //   front.csv                  the final non-dominated feasible set
 // Writers return the file's text; the driver writes it atomically. Readers throw InputError
 // naming the file and the problem; reading back what a writer wrote gives bit-identical doubles.
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,7 +65,11 @@ struct HistoryRow {
 HistoryRow history_row(const Problem& problem, const Population& population, std::size_t generation,
                        std::size_t evaluations, double elapsed_s);
 std::string history_csv(const Problem& problem, const std::vector<HistoryRow>& rows);
+// Reads history.csv; elapsed_s must be finite and >= 0, best and median finite or nan.
 std::vector<HistoryRow> read_history_csv(const std::string& path);
+// content_hash of each history.csv column over `rows` (as history_csv writes them), by column
+// name: state.toml keeps them so an edited history value is found and named on resume.
+std::map<std::string, std::string> history_checksums(const std::vector<HistoryRow>& rows);
 
 // ---- checkpoint/state.toml -----------------------------------------------------------------
 struct CheckpointState {
@@ -76,9 +82,14 @@ struct CheckpointState {
   std::string population_hash;  // content_hash of checkpoint/population.csv
   double elapsed_s = 0.0;       // wall time of all sessions up to this checkpoint [s]
   std::string config_text;      // the run's configuration (TOML text), compared on resume
+  // history_checksums() of history.csv's rows of generations 0..generation.
+  std::map<std::string, std::string> history;
 };
+// The text also holds [checksums]: content_hash of every field above (name and canonical text),
+// so an edit of any field by hand is caught. Not cryptographic: it finds edits and damage.
 std::string state_toml(const CheckpointState& state);
-// `what` names the source in error messages; a missing key or wrong type is an InputError.
+// `what` names the source in error messages; a missing key, a wrong type or a field that does
+// not match its checksum is an InputError naming the key.
 CheckpointState parse_state_toml(const std::string& text, const std::string& what);
 
 // 64-bit FNV-1a of the bytes, as 16 lowercase hex digits: detects a population file that does

@@ -21,6 +21,8 @@
 #include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "results/optimise_job.hpp"
+#include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 #include "robots/steve/gait_problem.hpp"
 
 namespace gaitlab {
@@ -111,6 +113,23 @@ TableResult run_table(const TableOptions& o) {
       temp_work
           ? (fs::temp_directory_path() / ("gaitlab-table-" + std::to_string(getpid()))).string()
           : o.work;
+  // Locked for the run. The table replaces its own files only: --out must be empty or hold an
+  // earlier table (its lock file, or a table.csv this command wrote, as in results/thesis/).
+  RunFolder folder(o.out, "table");
+  if (folder.previous_command() != "table") {
+    std::string first_line;
+    if (fs::exists(folder.path("table.csv"))) {
+      const std::string text = read_file_bytes(folder.path("table.csv").string());
+      first_line = text.substr(0, text.find('\n'));
+    }
+    const bool earlier_table = first_line.rfind("# gaitlab table:", 0) == 0;
+    for (auto& e : folder.entries())
+      if (!earlier_table && !is_temporary_name(e))
+        throw InputError(folder.refusal(
+            "it holds no earlier gaitlab table and nothing in it is overwritten; use another "
+            "--out"));
+  }
+  folder.claim();
   if (temp_work) fs::remove_all(work);
   fs::create_directories(o.out + "/params");
 
@@ -186,9 +205,9 @@ TableResult run_table(const TableOptions& o) {
     trained.fitness_q3 = qf.q3;
     trained.speed_q1 = qs.q1;
     trained.speed_q3 = qs.q3;
-    fs::copy_file(
-        work + "/ga-" + gait + "/seed" + std::to_string(o.first_seed + med) + "/best.toml",
-        o.out + "/params/trained_" + gait + ".toml", fs::copy_options::overwrite_existing);
+    write_file_atomic(o.out + "/params/trained_" + gait + ".toml",
+                      read_file_bytes(work + "/ga-" + gait + "/seed" +
+                                      std::to_string(o.first_seed + med) + "/best.toml"));
     if (gait == "basic") {
       median_ga_best = o.out + "/params/trained_basic.toml";
       median_ga_fitness = trained.fitness;

@@ -217,7 +217,9 @@ TEST(RunFiles, StateTomlErrorsNameTheKey) {
   no_seed.erase(no_seed.find("seed ="),
                 no_seed.find('\n', no_seed.find("seed =")) - no_seed.find("seed =") + 1);
   EXPECT_NE(message(no_seed).find("'seed' is missing"), std::string::npos) << message(no_seed);
-  EXPECT_NE(message(good + "generation = 3\n").find("not valid TOML"), std::string::npos);
+  std::string twice = good;  // a key given twice
+  twice.insert(twice.find("generation ="), "generation = 3\n");
+  EXPECT_NE(message(twice).find("not valid TOML"), std::string::npos) << message(twice);
   std::string negative = good;
   negative.replace(negative.find("generation = 0"), 14, "generation = -2");
   EXPECT_NE(message(negative).find("'generation'"), std::string::npos) << message(negative);

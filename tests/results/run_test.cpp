@@ -1,6 +1,7 @@
 #include "results/run.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 #include "tests/temp_path.hpp"
 
 namespace gaitlab {
@@ -178,10 +180,13 @@ std::string bytes(const fs::path& f) {
   return read_file_bytes(f.string());
 }
 
+// Every file's bytes but the lock file's (which holds the pid of the last run that opened it).
 std::map<std::string, std::string> snapshot(const fs::path& dir) {
   std::map<std::string, std::string> out;
   for (auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file())
+    if (e.path().filename() == "gaitlab.lock")
+      continue;
+    else if (e.is_regular_file())
       out[fs::relative(e.path(), dir).string()] = bytes(e.path());
     else
       out[fs::relative(e.path(), dir).string() + "/"] = "";
@@ -467,6 +472,96 @@ TEST_F(CorruptCheckpoint, MismatchedConfigSeedOptimiserProblemOrGenerations) {
   EXPECT_TRUE(contains(expect_resume_refused(opt, prob, o), "beyond generations 2"));
 }
 
+// Edits of state.toml's text (no checksum recomputed): each is refused naming the field.
+TEST_F(CorruptCheckpoint, EditedStateFieldsAreNamed) {
+  const std::string original = bytes(file("state.toml"));
+  auto edit = [&](const std::string& from, const std::string& to) {
+    const auto at = original.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    std::string s = original;
+    s.replace(at, from.size(), to);
+    write(file("state.toml"), s);
+  };
+  edit("evaluations = 32", "evaluations = 33");
+  EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume),
+                       "state.toml': 'evaluations' does not match its checksum"));
+  const auto rng = original.find("rng_state = \"") + 13;
+  edit(original.substr(rng, 6), original[rng] == '1' ? "2" + original.substr(rng + 1, 5)
+                                                     : "1" + original.substr(rng + 1, 5));
+  EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume),
+                       "'rng_state' does not match its checksum"));
+  edit("elapsed_s = ", "elapsed_s = 1");
+  EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume), "'elapsed_s'"));
+  edit("[checksums]", "[checksum]");
+  EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume), "'checksums' is missing"));
+  write(file("state.toml"), original);
+  EXPECT_NO_THROW(run(opt, prob, resume));  // the control: unedited, it resumes
+}
+
+TEST_F(CorruptCheckpoint, EditedHistoryValueIsNamed) {
+  const std::string original = bytes(dir / "history.csv");
+  for (const char* column : {"best", "evaluations", "feasible_count", "median"}) {
+    CsvTable t = parse_csv(original, "history");
+    t.rows[1][t.column(column)] = "1";
+    write(dir / "history.csv", t.to_string());
+    EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume),
+                         std::string("history.csv column '") + column + "' (generations 0..3)"))
+        << column;
+  }
+  CsvTable t = parse_csv(original, "history");
+  t.rows[2][t.column("elapsed_s")] = "inf";
+  write(dir / "history.csv", t.to_string());
+  EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume), "elapsed_s must be finite"));
+}
+
+// Sphere with its second gene an integer (same name and files).
+class IntegerSphere : public Sphere {
+ public:
+  std::vector<bool> integer() const override { return {false, true, false}; }
+};
+
+// Values the driver can never write, with population_hash recomputed so only the value check
+// can catch them: each is refused naming the row and the gene (or field).
+TEST_F(CorruptCheckpoint, ImpossibleValuesAreRefusedEvenWithARecomputedHash) {
+  const std::string original = bytes(file("population.csv"));
+  auto set = [&](const Problem& problem, std::size_t row, const std::string& column,
+                 const std::string& value) {
+    CsvTable t = parse_csv(original, "population");
+    const std::string whole = "1";
+    if (&problem != &prob)  // the integer problem: every row's b_m made whole first
+      for (auto& r : t.rows) r[t.column("b_m")].assign(whole);
+    if (row < t.rows.size()) t.rows[row][t.column(column)] = value;
+    const std::string text = t.to_string();
+    write(file("population.csv"), text);
+    edit_state([&](CheckpointState& s) { s.population_hash = content_hash(text); });
+  };
+  for (const char* v : {"nan", "inf", "-inf"}) {
+    set(prob, 2, "a_m", v);
+    EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume),
+                         "population.csv row 3, gene 'a_m': " + std::string(v) + " is not finite"))
+        << v;
+  }
+  set(prob, 0, "c_m", "5.5");
+  EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume),
+                       "row 1, gene 'c_m': 5.5 is outside its bounds [-5, 5]"));
+  set(prob, 4, "violation", "-1");
+  EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume), "row 5, violation: -1"));
+  CsvTable t = parse_csv(original, "population");
+  std::size_t feasible = 0;
+  while (t.rows[feasible][t.column("feasible")] != "1") ++feasible;
+  set(prob, feasible, "f", "nan");
+  EXPECT_TRUE(contains(expect_resume_refused(opt, prob, resume),
+                       "objective 'f': nan is not finite in a feasible individual"));
+
+  IntegerSphere integer_problem;
+  set(integer_problem, 99, "b_m", "");  // every b_m whole: accepted by the value check
+  EXPECT_NO_THROW(run(opt, integer_problem, resume));
+  SetUp();
+  set(integer_problem, 3, "b_m", "2.5");
+  EXPECT_TRUE(contains(expect_resume_refused(opt, integer_problem, resume),
+                       "row 4, gene 'b_m': 2.5 is not a whole number"));
+}
+
 TEST(Run, ResumeWithoutACheckpoint) {
   const fs::path d = fresh_dir("nothing");
   fs::create_directories(d);
@@ -491,12 +586,116 @@ TEST(Run, RefusesToOverwriteARun) {
     EXPECT_TRUE(contains(e.what(), "--resume")) << e.what();
   }
   EXPECT_EQ(snapshot(d), before);
-  // A folder of other files is fine.
-  const fs::path other = fresh_dir("other_files");
-  fs::create_directories(other);
-  write(other / "notes.txt", "hello");
-  EXPECT_NO_THROW(run(opt, prob, opts(other, 1)));
-  EXPECT_EQ(bytes(other / "notes.txt"), "hello");
+  // A folder holding files this command did not write is refused untouched, whatever they are.
+  for (const char* name : {"notes.txt", "best.toml", "history.csv"}) {
+    const fs::path other = fresh_dir(std::string("other_") + name);
+    fs::create_directories(other);
+    write(other / name, "hello");
+    try {
+      run(opt, prob, opts(other, 1));
+      ADD_FAILURE() << "wrote into a folder holding " << name;
+    } catch (const InputError& e) {
+      EXPECT_TRUE(contains(e.what(), "'" + other.string() + "' holds " + name)) << e.what();
+    }
+    EXPECT_EQ(bytes(other / name), "hello");
+    EXPECT_FALSE(fs::exists(other / "checkpoint"));
+  }
+}
+
+TEST(Run, ASecondRunOnALockedFolderIsRefused) {
+  const fs::path d = fresh_dir("locked");
+  Sphere prob;
+  RandomWalk opt;
+  RunFolder held(d.string(), "optimise");
+  try {
+    run(opt, prob, opts(d, 1));
+    FAIL() << "ran into a locked folder";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(contains(
+        e.what(), "is in use by another gaitlab run (pid " + std::to_string(::getpid()) + ")"))
+        << e.what();
+  }
+  EXPECT_TRUE(held.entries().empty());
+  RunOptions resume = opts(d, 1);
+  resume.resume = true;
+  EXPECT_THROW(run(opt, prob, resume), InputError);
+}
+
+// A kill after any step of the driver's writes (every write, rename and remove, in order, in a
+// fresh run and in a resumed one) leaves a folder that --resume or a fresh run accepts, and
+// finishing it gives the uninterrupted run's files byte for byte.
+TEST(Run, AKillAfterAnyStepLeavesAFolderThatResumeOrAFreshRunAccepts) {
+  struct Killed {};
+  TradeOff prob;
+  FewPoints opt;
+  const std::size_t G = 3;
+  const fs::path whole = fresh_dir("steps_whole");
+  std::vector<std::string> steps;
+  {
+    RunFolder f(whole.string(), "optimise");
+    f.after_step = [&](const std::string& step) { steps.push_back(step); };
+    RunOptions o = opts(whole, G);
+    o.folder = &f;
+    run(opt, prob, o);
+  }
+  // 4 steps per generation (history, pending, state, rename), then front.csv.
+  ASSERT_EQ(steps.size(), 4 * (G + 1) + 1);
+  EXPECT_EQ(steps[0], "write history.csv");
+  EXPECT_EQ(steps[2], "write checkpoint/state.toml");
+  // Stops a run after its k-th step (k = 0: before its first write), as a kill would.
+  auto killed_run = [&](const fs::path& dir, const RunOptions& base, std::size_t k) {
+    RunFolder f(dir.string(), "optimise");
+    std::size_t done = 0;
+    f.after_step = [&](const std::string&) {
+      if (++done >= k) throw Killed{};
+    };
+    RunOptions o = base;
+    o.folder = &f;
+    if (k == 0) return;  // killed right after taking the lock
+    try {
+      run(opt, prob, o);
+      ADD_FAILURE() << "not killed at step " << k;
+    } catch (const Killed&) {
+    }
+  };
+  // Either --resume or a fresh run must take the folder; then the run must end as `whole`.
+  auto finish = [&](const fs::path& dir) {
+    RunOptions o = opts(dir, G);
+    o.resume = true;
+    try {
+      run(opt, prob, o);
+    } catch (const InputError& resume_refused) {
+      o.resume = false;
+      try {
+        run(opt, prob, o);
+      } catch (const InputError& fresh_refused) {
+        ADD_FAILURE() << "neither accepts the folder: " << resume_refused.what() << " / "
+                      << fresh_refused.what();
+        return;
+      }
+    }
+    expect_same_run(whole, dir);
+    EXPECT_FALSE(fs::exists(dir / "checkpoint/population.pending.csv"));
+  };
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    SCOPED_TRACE("fresh run killed after step " + std::to_string(k) +
+                 (k ? " (" + steps[k - 1] + ")" : ""));
+    const fs::path part = fresh_dir("steps_part");
+    killed_run(part, opts(part, G), k);
+    // A kill in the middle of the next write leaves its temporary too.
+    write(part / ("history.csv.tmp." + std::to_string(::getpid() + 1) + ".0"), "half a fi");
+    finish(part);
+  }
+  // A resumed session killed after each of its steps.
+  for (std::size_t k = 0; k <= 4 * 2 + 2; ++k) {
+    SCOPED_TRACE("resumed run killed after step " + std::to_string(k));
+    const fs::path part = fresh_dir("steps_resumed");
+    run(opt, prob, opts(part, 1));
+    RunOptions o = opts(part, G);
+    o.resume = true;
+    killed_run(part, o, k);
+    finish(part);
+  }
 }
 
 TEST(Run, FrontHoldsOnlyNondominatedFeasiblePointsAndFitness) {
