@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "core/csv.hpp"
+#include "results/run_folder.hpp"
 #include "tests/cli_fixture.hpp"
 #include "tests/gaitlab_binary.hpp"
 
@@ -272,6 +273,35 @@ TEST_F(Experiment, BadInputsExitTwo) {
   EXPECT_EQ(run_json("experiment --problems zdt1 --optimisers random --seeds 2 --generations 2" +
                      out)["skipped"],
             2);
+}
+
+// An experiment never writes into a folder it did not make: an optimise run's history.csv (a
+// name both commands write) survives, and so does any other file.
+TEST_F(Experiment, RefusesAFolderThatIsNotAnExperiment) {
+  ASSERT_EQ(run("optimise --problem zdt1 --optimiser random --population 4 --generations 2 --out " +
+                path("run"))
+                .code,
+            0);
+  const std::string history = read("run/history.csv");
+  const std::string grid =
+      "experiment --problems zdt1 --optimisers random --seeds 1 --generations 1 --out ";
+  expect_input_error(grid + path("run"),
+                     "--out '" + path("run") + "' holds checkpoint/, front.csv");
+  expect_input_error(grid + path("run"), "it holds no gaitlab experiment (no experiment.toml)");
+  EXPECT_EQ(read("run/history.csv"), history);
+  EXPECT_FALSE(fs::exists(path("run/experiment.toml")));
+  EXPECT_FALSE(fs::exists(path("run/runs")));
+  fs::create_directories(path("mine"));
+  write("mine/notes.txt", "keep");
+  expect_input_error(grid + path("mine"), "holds notes.txt");
+  EXPECT_EQ(read("mine/notes.txt"), "keep");
+  // A folder whose experiment was killed before its first file: only the lock is there.
+  { RunFolder killed(path("killed"), "experiment"); }
+  EXPECT_EQ(run(grid + path("killed")).code, 0);
+  // And an experiment's folder is not an optimise run.
+  expect_input_error(
+      "optimise --problem zdt1 --optimiser random --generations 1 --resume --out " + path("killed"),
+      "it is a gaitlab experiment folder, not an optimise run");
 }
 
 TEST(ExperimentOptions, Deb2002PresetIsTheirSetup) {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
@@ -17,6 +19,11 @@ namespace fs = std::filesystem;
 TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   const auto out = gaitlab::testing::temp_path("table").string();
   fs::remove_all(out);
+  // An earlier table's folder, as results/thesis/ is committed (no lock file): its files are the
+  // table's to replace; a file the table does not write stays.
+  fs::create_directories(out);
+  std::ofstream(out + "/table.csv") << "# gaitlab table: an earlier one\noutcome\nbasic\n";
+  std::ofstream(out + "/notes.txt") << "keep";
   TableOptions o;
   o.out = out;
   o.seeds = 1;
@@ -45,6 +52,8 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
     EXPECT_EQ(walk.forward_m, t.number(i, t.column("forward_m"))) << name;
     EXPECT_EQ(walk.gyro_deg, t.number(i, t.column("gyro_deg"))) << name;
   }
+  std::ifstream notes(out + "/notes.txt");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(notes), {}), "keep");
   // Evaluations add up: per gait 1 default + 1 GA run + 1 NSGA-II run, then the refinement.
   EXPECT_EQ(r.rows.size(), 4u);
   EXPECT_GT(r.evaluations, 4u * 10);
@@ -54,6 +63,29 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
     EXPECT_LE(p.dominating_seeds, p.fitter_seeds) << p.gait;
     EXPECT_LE(p.fitter_seeds, o.seeds) << p.gait;
   }
+}
+
+TEST(ThesisTable, RefusesAFolderThatHoldsNoEarlierTable) {
+  const auto out = gaitlab::testing::temp_path("not_a_table").string();
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ofstream(out + "/table.csv") << "mine\n";
+  TableOptions o;
+  o.out = out;
+  o.quiet = true;
+  try {
+    run_table(o);
+    FAIL() << "wrote into a folder of other files";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--out '" + out +
+                                         "' holds table.csv: it holds no "
+                                         "earlier gaitlab table"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ifstream in(out + "/table.csv");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "mine\n");
+  EXPECT_FALSE(fs::exists(out + "/params"));
 }
 
 TEST(ThesisTable, RejectsBadOptions) {
