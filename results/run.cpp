@@ -135,9 +135,22 @@ Loaded load_checkpoint(const Paths& p, const Optimiser& optimiser, const Problem
   }
   if (!found) {
     if (!fs::exists(p.population)) throw InputError(where + "checkpoint/population.csv is missing");
+    // Name the first column that differs, when the file still parses.
+    std::string detail = "the file was edited, truncated or belongs to another generation";
+    try {
+      const auto sums = column_checksums(parse_csv(bytes, kPopulation));
+      for (auto& [column, hash] : s.population_columns) {
+        const auto it = sums.find(column);
+        if (it == sums.end() || it->second != hash) {
+          detail = "column '" + column + "' was edited or damaged";
+          break;
+        }
+      }
+    } catch (const InputError& e) {
+      detail = std::string("the file is damaged: ") + e.what();
+    }
     throw InputError(where + "checkpoint/population.csv does not match state.toml (hash " +
-                     content_hash(bytes) + ", expected " + s.population_hash +
-                     "): the file was edited, truncated or belongs to another generation");
+                     content_hash(bytes) + ", expected " + s.population_hash + "): " + detail);
   }
   std::size_t generation = 0;
   l.population = parse_population_csv(problem, bytes, source, generation);
@@ -269,6 +282,7 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     s.elapsed_s = history.back().elapsed_s;
     s.config_text = options.config_text;
     s.history = history_checksums(history);
+    s.population_columns = column_checksums(parse_csv(csv, kPending));
     folder.write(kState, state_toml(s));
     folder.rename(kPending, kPopulation);
     if (options.on_generation) options.on_generation(generation, evaluator.count(), pop);

@@ -168,8 +168,9 @@ std::vector<std::string> history_cells(const HistoryRow& r) {
 
 // The canonical text of every state.toml field, whose content_hash [checksums] holds.
 std::map<std::string, std::string> state_fields(const CheckpointState& s) {
-  std::string history;
+  std::string history, population;
   for (auto& [column, hash] : s.history) history += column + "=" + hash + "\n";
+  for (auto& [column, hash] : s.population_columns) population += column + "=" + hash + "\n";
   return {{"generation", std::to_string(s.generation)},
           {"evaluations", std::to_string(s.evaluations)},
           {"seed", std::to_string(s.seed)},
@@ -179,7 +180,8 @@ std::map<std::string, std::string> state_fields(const CheckpointState& s) {
           {"elapsed_s", format_double(s.elapsed_s)},
           {"rng_state", s.rng_state},
           {"config_text", s.config_text},
-          {"history", history}};
+          {"history", history},
+          {"population_columns", population}};
 }
 
 std::string field_checksum(const std::string& key, const std::string& value) {
@@ -454,9 +456,11 @@ std::string state_toml(const CheckpointState& s) {
   t.insert("elapsed_s", s.elapsed_s);
   t.insert("rng_state", s.rng_state);
   t.insert("config_text", s.config_text);
-  toml::table history, checksums;
+  toml::table history, population, checksums;
   for (auto& [column, hash] : s.history) history.insert(column, hash);
   t.insert("history", history);
+  for (auto& [column, hash] : s.population_columns) population.insert(column, hash);
+  t.insert("population_columns", population);
   for (auto& [key, value] : state_fields(s)) checksums.insert(key, field_checksum(key, value));
   t.insert("checksums", checksums);
   std::ostringstream out;
@@ -504,15 +508,19 @@ CheckpointState parse_state_toml(const std::string& text, const std::string& wha
   s.elapsed_s = *el;
   s.rng_state = string("rng_state");
   s.config_text = string("config_text");
-  const toml::table* history = t["history"].as_table();
-  if (!history) throw InputError("'" + what + "': 'history' is missing or not a table");
-  for (auto& [column, hash] : *history) {
-    auto v = hash.value<std::string>();
-    if (!v)
-      throw InputError("'" + what + "': 'history." + std::string(column.str()) +
-                       "' is not a string");
-    s.history[std::string(column.str())] = *v;
-  }
+  auto string_table = [&](const char* key, std::map<std::string, std::string>& into) {
+    const toml::table* table = t[key].as_table();
+    if (!table) throw InputError("'" + what + "': '" + key + "' is missing or not a table");
+    for (auto& [name, value] : *table) {
+      auto v = value.value<std::string>();
+      if (!v)
+        throw InputError("'" + what + "': '" + key + "." + std::string(name.str()) +
+                         "' is not a string");
+      into[std::string(name.str())] = *v;
+    }
+  };
+  string_table("history", s.history);
+  string_table("population_columns", s.population_columns);
   const toml::table* checksums = t["checksums"].as_table();
   if (!checksums)
     throw InputError("'" + what +
@@ -540,6 +548,16 @@ std::string content_hash(const std::string& bytes) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+std::map<std::string, std::string> column_checksums(const CsvTable& table) {
+  std::map<std::string, std::string> out;
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    std::string text;
+    for (auto& row : table.rows) text += row[c] + "\n";
+    out[table.columns[c]] = content_hash(text);
+  }
+  return out;
 }
 
 std::string escape_field(const std::string& text) {

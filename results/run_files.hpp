@@ -84,6 +84,8 @@ struct CheckpointState {
   std::string config_text;      // the run's configuration (TOML text), compared on resume
   // history_checksums() of history.csv's rows of generations 0..generation.
   std::map<std::string, std::string> history;
+  // column_checksums() of population.csv: names the column of an edited population file.
+  std::map<std::string, std::string> population_columns;
 };
 // The text also holds [checksums]: content_hash of every field above (name and canonical text),
 // so an edit of any field by hand is caught. Not cryptographic: it finds edits and damage.
@@ -95,6 +97,8 @@ CheckpointState parse_state_toml(const std::string& text, const std::string& wha
 // 64-bit FNV-1a of the bytes, as 16 lowercase hex digits: detects a population file that does
 // not belong to its state file (not a cryptographic check).
 std::string content_hash(const std::string& bytes);
+// content_hash of each column of a CSV text (cells joined by newlines), by its header name.
+std::map<std::string, std::string> column_checksums(const CsvTable& table);
 
 // Reversible escaping of a free-text field (e.g. an infeasibility reason) so it never holds a
 // comma, newline or edge space: '%' -> %25, ',' -> %2C, '\n' -> %0A, '\r' -> %0D, edge ' ' -> %20.

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "tests/temp_path.hpp"
@@ -224,6 +225,49 @@ TEST(RunFiles, StateTomlErrorsNameTheKey) {
   negative.replace(negative.find("generation = 0"), 14, "generation = -2");
   EXPECT_NE(message(negative).find("'generation'"), std::string::npos) << message(negative);
   EXPECT_NE(message(good.substr(0, good.size() / 2)).find("state.toml"), std::string::npos);
+}
+
+TEST(RunFiles, StateTomlChecksumsNameAnEditedField) {
+  CheckpointState s;
+  s.generation = 4;
+  s.evaluations = 50;
+  s.seed = 3;
+  s.optimiser = "ga";
+  s.problem = "zdt1";
+  s.rng_state = "12 34";
+  s.population_hash = "0123456789abcdef";
+  s.config_text = "a = 1\n";
+  s.history = {{"best", "aaaa"}};
+  s.population_columns = {{"x0", "bbbb"}};
+  const std::string good = state_toml(s);
+  EXPECT_NO_THROW(parse_state_toml(good, "state.toml"));
+  for (auto [from, to, key] : {std::tuple{"evaluations = 50", "evaluations = 51", "evaluations"},
+                               {"optimiser = \"ga\"", "optimiser = \"gb\"", "optimiser"},
+                               {"rng_state = \"12 34\"", "rng_state = \"12 35\"", "rng_state"},
+                               {"best = \"aaaa\"", "best = \"aaab\"", "history"},
+                               {"x0 = \"bbbb\"", "x0 = \"bbbc\"", "population_columns"}}) {
+    std::string edited = good;
+    ASSERT_NE(edited.find(from), std::string::npos) << from << "\n" << good;
+    edited.replace(edited.find(from), std::string(from).size(), to);
+    try {
+      parse_state_toml(edited, "state.toml");
+      ADD_FAILURE() << "accepted an edited " << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(
+          std::string(e.what()).find(std::string("'") + key + "' does not match its checksum"),
+          std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+TEST(RunFiles, ColumnChecksumsArePerColumn) {
+  const CsvTable a = parse_csv("x,y\n1,2\n3,4\n", "a");
+  const CsvTable b = parse_csv("x,y\n1,2\n3,5\n", "b");
+  const auto ca = column_checksums(a), cb = column_checksums(b);
+  EXPECT_EQ(ca.at("x"), cb.at("x"));
+  EXPECT_NE(ca.at("y"), cb.at("y"));
+  EXPECT_EQ(ca.at("x"), content_hash("1\n3\n"));
 }
 
 TEST(RunFiles, ContentHashIsFnv1a64) {

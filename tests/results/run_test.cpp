@@ -411,6 +411,7 @@ TEST_F(CorruptCheckpoint, EditedValueBreaksTheHash) {
   write(file("population.csv"), p);
   const auto msg = expect_resume_refused(opt, prob, resume);
   EXPECT_TRUE(contains(msg, "hash")) << msg;
+  EXPECT_TRUE(contains(msg, "column 'a_m' was edited")) << msg;
 }
 
 TEST_F(CorruptCheckpoint, BadRngText) {
