@@ -8,6 +8,7 @@
 #include "benchmarks/problems.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "results/run_files.hpp"
 
 namespace {
 
@@ -31,23 +32,32 @@ void run(const EvaluateArgs& args) {
   if (same_file(args.in, args.out))
     throw gaitlab::InputError("--out '" + args.out +
                               "' is the input file; refusing to overwrite it");
-  const gaitlab::CsvTable table = gaitlab::read_csv(args.in);
   const std::size_t n = problem->dimension();
   const auto names = problem->variable_names();
+  // A file of numbers only (no header) is all data: its columns are the variables in order.
+  gaitlab::CsvOptions options;
+  options.headerless_columns = names;
+  const gaitlab::CsvTable table = gaitlab::read_csv(args.in, options);
 
-  // Columns named x0..x{n-1} (any order, others ignored), else exactly n unnamed columns.
+  // Columns named x0..x{n-1} or, as in a front or population file, x.x0..x.x{n-1} (any order,
+  // others ignored); else exactly n columns of other names, in order.
   std::vector<std::size_t> cols;
-  bool named = true;
-  for (auto& name : names) named = named && table.has_column(name);
-  if (named) {
-    for (auto& name : names) cols.push_back(table.column(name));
-  } else if (table.columns.size() == n) {
+  auto all_named = [&](auto column_name) {
+    for (auto& name : names)
+      if (!table.has_column(column_name(name))) return false;
+    for (auto& name : names) cols.push_back(table.column(column_name(name)));
+    return true;
+  };
+  const bool named = all_named([](const std::string& v) { return v; }) ||
+                     all_named([](const std::string& v) { return gaitlab::gene_column(v); });
+  if (!named && table.columns.size() == n) {
     for (std::size_t i = 0; i < n; ++i) cols.push_back(i);
-  } else {
+  } else if (!named) {
     throw gaitlab::InputError("'" + args.in + "' has " + std::to_string(table.columns.size()) +
                               " columns; " + problem->name() + " needs " + std::to_string(n) +
                               " decision variables (all columns, or columns x0..x" +
-                              std::to_string(n - 1) + ")");
+                              std::to_string(n - 1) + " or x.x0..x.x" + std::to_string(n - 1) +
+                              ")");
   }
   if (table.rows.empty()) throw gaitlab::InputError("'" + args.in + "' has no data rows");
 
@@ -83,11 +93,14 @@ void run(const EvaluateArgs& args) {
                      {"objectives", info.size()},
                      {"variables", n},
                      {"rows", out.rows.size()},
+                     {"headerless", table.headerless},
                      {"in", args.in},
                      {"out", args.out}};
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "evaluated " << out.rows.size() << " decision vectors of " << problem->name()
+    std::cout << "read " << table.rows.size() << " rows of " << args.in
+              << (table.headerless ? " (no header: columns are the variables in order)" : "")
+              << "; evaluated " << out.rows.size() << " decision vectors of " << problem->name()
               << " -> " << args.out << "\n";
   }
 }
@@ -98,7 +111,9 @@ gaitlab::cli::Register reg{
       auto args = std::make_shared<EvaluateArgs>();
       app.add_option("--problem", args->problem, "Benchmark problem, e.g. zdt1, dtlz2")->required();
       app.add_option("--objectives", args->objectives, "Number of objectives (DTLZ; default 3)");
-      app.add_option("--in", args->in, "CSV of decision vectors: all columns, or x0..x{n-1}")
+      app.add_option("--in", args->in,
+                     "CSV of decision vectors: columns x0..x{n-1} (or x.x0.. as in front.csv), "
+                     "else n columns in order; a file of numbers only has no header")
           ->required();
       app.add_option("--out", args->out, "CSV of objective values to write")->required();
       app.add_flag("--json", args->json, "Print a JSON summary");

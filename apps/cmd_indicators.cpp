@@ -1,4 +1,5 @@
 // gaitlab indicators: hypervolume and distance indicators of an obtained front.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -27,11 +28,14 @@ constexpr std::size_t truth_points = 500;  // Deb 2002's 500 uniformly spaced tr
 struct Front {
   std::vector<std::string> names;
   std::vector<bool> maximised;
-  std::vector<gaitlab::Vector> points;  // minimised: maximised columns negated
+  std::vector<gaitlab::Vector> points;  // minimised: maximised columns negated, each point once
+  std::size_t rows = 0;                 // data rows read (points plus repeated points)
 };
 
-// A gaitlab front file names its objective columns and senses in "# objectives:"; any other
-// CSV is taken to be all objectives, minimised.
+// A gaitlab front file names its objective columns and senses in "# objectives:" (every other
+// column, genes included, is ignored); any other CSV is taken to be all objectives, minimised.
+// A front is a set: a repeated objective vector would weigh twice in GD, IGD and spread, so it
+// is kept once (its first row).
 Front read_front(const std::string& path) {
   const gaitlab::CsvTable t = gaitlab::read_csv(path);
   Front f;
@@ -67,13 +71,33 @@ Front read_front(const std::string& path) {
       const double v = t.number(r, cols[i]);  // NaN / text: InputError naming row and column
       p.push_back(f.maximised[i] ? -v : v);
     }
-    f.points.push_back(p);
+    if (std::find(f.points.begin(), f.points.end(), p) == f.points.end())
+      f.points.push_back(std::move(p));
   }
+  f.rows = t.rows.size();
   return f;
 }
 
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nullptr;
+// Every printed number is finite: an indicator that overflows is the input's fault (values near
+// the double range, whose differences or products exceed it). Names the input that causes it.
+void require_finite(double v, const char* indicator, const Front& front, const IndicatorArgs& args,
+                    const gaitlab::Vector& ref) {
+  if (std::isfinite(v)) return;
+  const gaitlab::Normalisation box = gaitlab::normalisation_of(front.points);
+  bool front_overflows = false;
+  for (std::size_t i = 0; i < box.ideal.size(); ++i)
+    front_overflows = front_overflows || !std::isfinite(box.nadir[i] - box.ideal[i]);
+  bool ref_finite = true;
+  for (double r : ref) ref_finite = ref_finite && std::isfinite(r);
+  const std::string cause = !args.reference.empty() && !front_overflows
+                                ? "--reference " + args.reference
+                                : "'" + args.front + "'";
+  throw gaitlab::InputError(cause + ": " + indicator + " is not finite (" +
+                            gaitlab::format_double(v) + "): " +
+                            (ref_finite ? "objective values and reference are so far apart that "
+                                          "their differences or products overflow a double"
+                                        : "the default reference overflows a double") +
+                            "; rescale the objectives or use --normalise");
 }
 
 void run(const IndicatorArgs& args) {
@@ -141,19 +165,29 @@ void run(const IndicatorArgs& args) {
       }
 
   nlohmann::json j;
-  j["hypervolume"] = gaitlab::hypervolume(points, hv_ref);
-  j["igd"] = problem ? number_or_null(gaitlab::igd(points, truth)) : nullptr;
-  j["igd_plus"] = problem ? number_or_null(gaitlab::igd_plus(points, truth)) : nullptr;
-  j["gd"] = problem ? number_or_null(gaitlab::gd(points, truth)) : nullptr;
-  j["convergence"] = problem ? number_or_null(gaitlab::convergence(points, truth)) : nullptr;
-  j["spread"] = problem && m == 2 ? number_or_null(gaitlab::spread(points, truth)) : nullptr;
+  auto put = [&](const char* key, double v) {
+    require_finite(v, key, front, args, hv_ref);
+    j[key] = v;
+  };
   // As used: in the file's own units and senses, or normalised and minimised with --normalise.
   const gaitlab::Vector shown = norm ? hv_ref : to_min(hv_ref);
+  for (double r : shown) require_finite(r, "the reference point", front, args, hv_ref);
+  put("hypervolume", gaitlab::hypervolume(points, hv_ref));
+  for (const char* key : {"igd", "igd_plus", "gd", "convergence", "spread"}) j[key] = nullptr;
+  if (problem) {
+    put("igd", gaitlab::igd(points, truth));
+    put("igd_plus", gaitlab::igd_plus(points, truth));
+    put("gd", gaitlab::gd(points, truth));
+    put("convergence", gaitlab::convergence(points, truth));
+    if (m == 2) put("spread", gaitlab::spread(points, truth));
+  }
   if (norm) source += " (normalised, minimised)";
   j["reference"] = shown;
   j["reference_source"] = source;
   j["normalised"] = args.normalise;
-  j["points"] = points.size();
+  j["rows"] = front.rows;       // data rows read from the file
+  j["points"] = points.size();  // distinct objective vectors, the ones every indicator used
+  j["front"] = args.front;
   j["points_beyond_reference"] = outside;
   j["objectives"] = front.names;
   j["problem"] = problem ? nlohmann::json(problem->name()) : nullptr;
@@ -162,6 +196,11 @@ void run(const IndicatorArgs& args) {
     std::cout << j.dump(2) << "\n";
     return;
   }
+  std::cout << "read " << front.rows << " rows of " << args.front << "; " << points.size()
+            << " distinct points used";
+  if (points.size() < front.rows)
+    std::cout << " (" << front.rows - points.size() << " repeated objective vectors dropped)";
+  std::cout << "\n";
   for (const char* key : {"hypervolume", "igd", "igd_plus", "gd", "convergence", "spread"})
     std::cout << key << " "
               << (j[key].is_null() ? "n/a" : gaitlab::format_double(j[key].get<double>())) << "\n";

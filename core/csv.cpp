@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <system_error>
 
@@ -77,19 +78,44 @@ std::string CsvTable::to_string() const {
   return out;
 }
 
-CsvTable read_csv(const std::string& path) {
+CsvTable read_csv(const std::string& path, const CsvOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read '" + path + "': no such file or not readable");
   std::stringstream text;
   text << in.rdbuf();
-  return parse_csv(text.str(), path);
+  return parse_csv(text.str(), path, options);
 }
 
-CsvTable parse_csv(const std::string& text, const std::string& what) {
+bool numeric_row(const std::vector<std::string>& cells) {
+  for (auto& s : cells) {
+    double v = 0;
+    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) return false;
+  }
+  return !cells.empty();
+}
+
+namespace {
+// A header names each column once: with two columns of one name a reader picks one of them
+// silently (gait fronts once had the commanded and the achieved `speed`).
+void check_unique(const std::vector<std::string>& columns, const std::string& what) {
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    auto [it, fresh] = seen.emplace(columns[i], i);
+    if (!fresh)
+      throw InputError("'" + what + "': column '" + columns[i] + "' appears twice in the header " +
+                       "(columns " + std::to_string(it->second + 1) + " and " +
+                       std::to_string(i + 1) + ")");
+  }
+}
+}  // namespace
+
+CsvTable parse_csv(const std::string& text, const std::string& what, const CsvOptions& options) {
   std::istringstream in(text);
   CsvTable t;
   std::string line;
   std::size_t lineno = 0;
+  bool header_seen = false;
   while (std::getline(in, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -101,17 +127,31 @@ CsvTable parse_csv(const std::string& text, const std::string& what) {
       continue;
     }
     auto cells = split(line);
-    if (t.columns.empty()) {
-      t.columns = cells;
-      continue;
+    if (!header_seen) {
+      header_seen = true;
+      if (!numeric_row(cells)) {
+        t.columns = cells;
+        check_unique(t.columns, what);
+        continue;
+      }
+      // A row of numbers is data: never swallow it as a header.
+      if (options.headerless_columns.empty())
+        throw InputError("'" + what + "' line " + std::to_string(lineno) +
+                         ": the first row is numbers, not a header naming the columns");
+      t.columns = options.headerless_columns;
+      t.headerless = true;
+      check_unique(t.columns, what);
     }
     if (cells.size() != t.columns.size())
       throw InputError("'" + what + "' line " + std::to_string(lineno) + ": " +
-                       std::to_string(cells.size()) + " fields, header has " +
-                       std::to_string(t.columns.size()));
+                       std::to_string(cells.size()) + " fields, " +
+                       (t.headerless ? "expected " + std::to_string(t.columns.size()) +
+                                           " (headerless: one per column " + t.columns.front() +
+                                           ".." + t.columns.back() + ")"
+                                     : "header has " + std::to_string(t.columns.size())));
     t.rows.push_back(cells);
   }
-  if (t.columns.empty()) throw InputError("'" + what + "' has no header row");
+  if (!header_seen) throw InputError("'" + what + "' has no header row");
   return t;
 }
 

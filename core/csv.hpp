@@ -1,7 +1,9 @@
 #pragma once
 // CSV in and out. Every gaitlab CSV starts with '#' comment lines (what the file is, units, and
 // for front files an "# objectives: name:min,name:max" line naming the objective columns and their
-// sense), then one header row, then data rows. Fields never contain commas.
+// sense), then one header row naming each column once, then data rows. Fields never contain
+// commas. A first row of numbers is never taken for a header: it is data when the reader says
+// what the columns are (CsvOptions::headerless_columns), else an InputError.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@ struct CsvTable {
   std::vector<std::string> comments;  // without the leading "# "
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
+  bool headerless = false;  // the file had no header row; columns came from CsvOptions
 
   // Index of a column; throws InputError naming the file's columns when absent.
   std::size_t column(const std::string& name) const;
@@ -23,10 +26,20 @@ struct CsvTable {
   std::string to_string() const;
 };
 
-// Reads a CSV file; a missing file, ragged rows or an empty header is an InputError naming it.
-CsvTable read_csv(const std::string& path);
+struct CsvOptions {
+  // Names for the columns of a file without a header row (its first row all numbers), in order;
+  // that row's width must match. Empty: such a file is an InputError.
+  std::vector<std::string> headerless_columns;
+};
+
+// Reads a CSV file; a missing file, ragged rows, an empty or numeric header or a column named
+// twice is an InputError naming the file (and the column).
+CsvTable read_csv(const std::string& path, const CsvOptions& options = {});
 // The same rules on text already in memory; `what` names it in errors.
-CsvTable parse_csv(const std::string& text, const std::string& what);
+CsvTable parse_csv(const std::string& text, const std::string& what,
+                   const CsvOptions& options = {});
+// True when every cell parses as a number (nan and inf included): a data row, never a header.
+bool numeric_row(const std::vector<std::string>& cells);
 // Writes to a temporary file beside `path` and renames it over, so a crash at any instant leaves
 // either the old file or the new one, never half of one.
 void write_file_atomic(const std::string& path, const std::string& content);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/pareto.hpp"
 
 static_assert(TOML_EXCEPTIONS, "run_files expects toml++ built with exceptions");
 
@@ -64,6 +65,9 @@ void describe_columns(const Problem& problem, std::vector<std::string>& comments
     comments.push_back("objective " + o.name + ": " +
                        (o.sense == Sense::minimise ? "minimise" : "maximise") + ", unit " +
                        (o.unit.empty() ? "1" : o.unit));
+  comments.push_back("columns: " + std::string(gene_prefix) +
+                     "<name> a decision variable (gene), <name> an objective (listed above), " +
+                     metric_prefix + "<name> a metric");
   if (!problem.metric_names().empty())
     comments.push_back("metrics (units in their names): " + join(problem.metric_names()));
   comments.push_back(
@@ -135,9 +139,10 @@ Individual parse_individual(const Problem& problem, const std::vector<std::strin
 }
 
 std::vector<std::string> value_columns(const Problem& problem) {
-  std::vector<std::string> cols = problem.variable_names();
+  std::vector<std::string> cols;
+  for (auto& v : problem.variable_names()) cols.push_back(gene_column(v));
   for (auto& o : problem.objectives()) cols.push_back(o.name);
-  for (auto& m : problem.metric_names()) cols.push_back(m);
+  for (auto& m : problem.metric_names()) cols.push_back(metric_column(m));
   return cols;
 }
 
@@ -151,11 +156,16 @@ bool has_fitness(const Problem& problem) {
 
 void check_header(const CsvTable& t, const std::vector<std::string>& expected,
                   const std::string& what, const Problem& problem) {
-  if (t.columns != expected)
-    throw InputError("'" + what + "' columns do not match problem '" + problem.name() +
-                     "': expected " + join(expected) + "; found " + join(t.columns));
+  if (t.columns == expected) return;
+  // Files from before the x./m. prefixes: say so rather than list two long headers.
+  const auto vars = problem.variable_names();
+  if (!vars.empty() && t.has_column(vars.front()) && !t.has_column(gene_column(vars.front())))
+    throw InputError("'" + what + "' has the columns of an older gaitlab (gene '" + vars.front() +
+                     "' without the '" + gene_prefix +
+                     "' prefix); it cannot be read safely: " + "rerun to rewrite it");
+  throw InputError("'" + what + "' columns do not match problem '" + problem.name() +
+                   "': expected " + join(expected) + "; found " + join(t.columns));
 }
-
 
 }  // namespace
 
@@ -271,7 +281,23 @@ Population read_front_csv(const Problem& problem, const std::string& path) {
   return pop;
 }
 
-// TODO(core/pareto): the lead folds this into core/pareto's non-dominated sort.
+namespace {
+// `indices` without repeats (same decision vector and same objectives: a copy an optimiser kept
+// twice), the first of each kept, order unchanged.
+std::vector<std::size_t> distinct_genes(const Population& population,
+                                        const std::vector<std::size_t>& indices) {
+  std::vector<std::size_t> out;
+  for (std::size_t i : indices) {
+    bool seen = false;
+    for (std::size_t j : out)
+      seen = seen || (population[j].x == population[i].x &&
+                      population[j].eval.objectives == population[i].eval.objectives);
+    if (!seen) out.push_back(i);
+  }
+  return out;
+}
+}  // namespace
+
 std::vector<std::size_t> nondominated_feasible(const Problem& problem,
                                                const Population& population) {
   const auto info = problem.objectives();
@@ -282,23 +308,12 @@ std::vector<std::size_t> nondominated_feasible(const Problem& problem,
       feasible.push_back(i);
       f.push_back(minimised(population[i].eval, info));
     }
-  // a dominates b: no worse in every objective and better in at least one.
-  auto dominates = [](const Vector& a, const Vector& b) {
-    bool better = false;
-    for (std::size_t j = 0; j < a.size(); ++j) {
-      if (a[j] > b[j]) return false;
-      if (a[j] < b[j]) better = true;
-    }
-    return better;
-  };
+  if (f.empty()) return {};
+  // core/pareto's first front is ascending in `f`'s order, i.e. in population order.
   std::vector<std::size_t> out;
-  for (std::size_t a = 0; a < f.size(); ++a) {
-    bool dominated = false;
-    for (std::size_t b = 0; b < f.size() && !dominated; ++b)
-      dominated = b != a && dominates(f[b], f[a]);
-    if (!dominated) out.push_back(feasible[a]);
-  }
-  return out;
+  const std::vector<Front> fronts = non_dominated_sort(f);
+  for (std::size_t j : fronts.front()) out.push_back(feasible[j]);
+  return distinct_genes(population, out);
 }
 
 std::vector<std::size_t> front_order(const Problem& problem, const Population& population) {
@@ -313,6 +328,7 @@ std::vector<std::size_t> front_order(const Problem& problem, const Population& p
   }
   order.resize(population.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
+  order = distinct_genes(population, order);
   auto usable = [&](std::size_t i) {
     return population[i].eval.feasible && !population[i].eval.objectives.empty() &&
            !std::isnan(population[i].eval.objectives[0]);

@@ -17,6 +17,19 @@
 namespace gaitlab {
 
 // ---- population / front CSV ----------------------------------------------------------------
+// Every column name appears once: genes are "x.<variable name>", objectives their plain names
+// (listed with their senses in the "# objectives:" comment), metrics "m.<metric name>". So a
+// gait's gene `speed` (commanded) and objective `speed` (achieved), or a fitness objective and
+// the fitness metric, never share a name. Readers pick objectives from "# objectives:".
+inline constexpr const char* gene_prefix = "x.";
+inline constexpr const char* metric_prefix = "m.";
+inline std::string gene_column(const std::string& variable) {
+  return gene_prefix + variable;
+}
+inline std::string metric_column(const std::string& metric) {
+  return metric_prefix + metric;
+}
+
 // Columns of checkpoint/population.csv: generation, individual, one per gene (variable_names),
 // one per objective, one per metric (metric_names), feasible (1/0), violation, reason.
 std::vector<std::string> population_columns(const Problem& problem);
@@ -30,8 +43,9 @@ Population parse_population_csv(const Problem& problem, const std::string& text,
 Population read_population_csv(const Problem& problem, const std::string& path,
                                std::size_t& generation);
 
-// Columns of front.csv: individual, genes, objectives, metrics, then "fitness" unless a metric or
-// objective already has that name, feasible, violation, reason.
+// Columns of front.csv: individual, genes, objectives, metrics, then "fitness" (a copy of the
+// first objective) unless a metric or objective already has that name, feasible, violation,
+// reason.
 std::vector<std::string> front_columns(const Problem& problem);
 // Rows in the order given by `order` (indices into population).
 std::string front_csv(const Problem& problem, const Population& population,
@@ -40,14 +54,16 @@ std::string front_csv(const Problem& problem, const Population& population,
 // checked to equal the first objective and dropped).
 Population read_front_csv(const Problem& problem, const std::string& path);
 
-// The indices front.csv holds: multi-objective, the non-dominated feasible individuals sorted by
-// the first objective (best first, ties in population order); single-objective, the whole
-// population, feasible ones best first then infeasible ones by increasing violation.
+// The indices front.csv holds, each point once (a repeated decision vector with the same
+// objectives is dropped, the first in population order kept):
+// multi-objective, the non-dominated feasible individuals sorted by the first objective (best
+// first, ties in population order); single-objective, the whole population, feasible ones best
+// first then infeasible ones by increasing violation.
 std::vector<std::size_t> front_order(const Problem& problem, const Population& population);
 
-// ====== TODO(core/pareto): replace with core/pareto's non-dominated filter when it lands. ======
 // Indices (in population order) of feasible individuals that no other feasible individual
-// dominates (Pareto dominance on the minimised objectives). Simple O(N^2 M).
+// dominates (core/pareto's first front on the minimised objectives), each point once: a copy an
+// optimiser kept twice (same decision vector, same objectives) counts once, the first kept.
 std::vector<std::size_t> nondominated_feasible(const Problem& problem,
                                                const Population& population);
 

@@ -2,8 +2,12 @@
 """Figures from gaitlab CSV files: 2-D fronts, gait-objective scatter matrix and parallel
 coordinates, and indicator convergence over evaluations.
 
-Reads the gaitlab CSV layout (core/csv.hpp): '#' comment lines, one header row, data rows.
-Front files name their objective columns in "# objectives: name:min,name:max,..."; units come
+Reads the gaitlab CSV layout (core/csv.hpp): '#' comment lines, one header row naming each
+column once, data rows. A header that names a column twice, or a first row of numbers, is refused
+(a reader would otherwise pick one of two same-named columns, or lose a row). Front files name
+their objective columns in "# objectives: name:min,name:max,..."; gaitlab's front and population
+files prefix genes with "x." and metrics with "m.", so an objective's plain name is the objective
+(a gait's gene x.speed is the commanded speed, objective speed the achieved one). Units come
 from "# units: col:unit,col:unit" lines, a third field in the objectives line
 ("speed:max:m/s"), or a unit suffix on the column name (forward_m, time_s, yaw_rad, ..._ratio).
 
@@ -95,6 +99,14 @@ class Table:
         return u
 
 
+def _is_number(s):
+    try:
+        float(s)
+        return True
+    except ValueError:
+        return False
+
+
 def read_csv(path, what):
     if not os.path.isfile(path):
         raise InputError("%s file not found: '%s'" % (what, path))
@@ -111,6 +123,16 @@ def read_csv(path, what):
                     continue
                 cells = [s.strip() for s in line.split(",")]
                 if columns is None:
+                    if all(_is_number(c) for c in cells):
+                        raise InputError("'%s' line %d: the first row is numbers, not a header "
+                                         "naming the columns" % (path, lineno))
+                    seen = {}
+                    for k, c in enumerate(cells):
+                        if c in seen:
+                            raise InputError("'%s': column '%s' appears twice in the header "
+                                             "(columns %d and %d)"
+                                             % (path, c, seen[c] + 1, k + 1))
+                        seen[c] = k
                     columns = cells
                     continue
                 if len(cells) != len(columns):

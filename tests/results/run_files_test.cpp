@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 
 #include "core/error.hpp"
 #include "tests/temp_path.hpp"
@@ -122,9 +123,9 @@ TEST(RunFiles, PopulationHeaderNamesGenesObjectivesMetricsAndUnits) {
     write(f, population_csv(p, awkward(), 0));
     return read_csv(f.string());
   }();
-  EXPECT_EQ(t.columns, (std::vector<std::string>{"generation", "individual", "stride_m", "period_s",
-                                                 "speed", "cost", "slip_ratio", "forward_m",
-                                                 "feasible", "violation", "reason"}));
+  EXPECT_EQ(t.columns, (std::vector<std::string>{
+                           "generation", "individual", "x.stride_m", "x.period_s", "speed", "cost",
+                           "m.slip_ratio", "m.forward_m", "feasible", "violation", "reason"}));
   EXPECT_EQ(t.comment_value("objectives"), "speed:max,cost:min");
   EXPECT_EQ(t.comment_value("objective speed"), "maximise, unit m/s");
   EXPECT_EQ(t.comment_value("objective cost"), "minimise, unit J");
@@ -240,8 +241,8 @@ TEST(RunFiles, NondominatedFeasibleRespectsSensesAndFeasibility) {
       ind({0, 0}, {1.5, 3.5}),                      // 2: dominated by 1
       ind({0, 0}, {3.0, 5.0}),                      // 3: front (fast, dear)
       ind({0, 0}, {9.0, 0.0}, false, "fell", 1.0),  // 4: would dominate all, infeasible
-      ind({0, 0}, {2.0, 3.0}),                      // 5: equal to 1: neither dominates, kept
-      ind({0, 0}, {0.5, 1.0}),                      // 6: dominated by 0 (equal cost, slower)
+      ind({0, 1}, {2.0, 3.0}),  // 5: objectives equal to 1, other genes: neither dominates, kept
+      ind({0, 0}, {0.5, 1.0}),  // 6: dominated by 0 (equal cost, slower)
   };
   EXPECT_EQ(nondominated_feasible(p, pop), (std::vector<std::size_t>{0, 1, 3, 5}));
   // front order: best speed first, ties in population order.
@@ -250,9 +251,9 @@ TEST(RunFiles, NondominatedFeasibleRespectsSensesAndFeasibility) {
 
 TEST(RunFiles, SingleObjectiveFrontOrderIsWholePopulationBestFirst) {
   Toy p(1);  // speed, maximised
-  const Population pop = {ind({0, 0}, {1.0}), ind({0, 0}, {5.0}, false, "x", 0.5),
-                          ind({0, 0}, {3.0}), ind({0, 0}, {9.0}, false, "y", 0.25),
-                          ind({0, 0}, {2.0}), ind({0, 0}, {3.0})};
+  const Population pop = {ind({0, 0}, {1.0}), ind({0, 1}, {5.0}, false, "x", 0.5),
+                          ind({0, 2}, {3.0}), ind({0, 3}, {9.0}, false, "y", 0.25),
+                          ind({0, 4}, {2.0}), ind({0, 5}, {3.0})};
   EXPECT_EQ(front_order(p, pop), (std::vector<std::size_t>{2, 5, 4, 0, 3, 1}));
 }
 
@@ -289,12 +290,98 @@ class WithFitness : public Toy {
 TEST(RunFiles, FrontUsesTheProblemsOwnFitness) {
   WithFitness p;
   const auto cols = front_columns(p);
-  EXPECT_EQ(std::count(cols.begin(), cols.end(), "fitness"), 1);
+  EXPECT_EQ(std::count(cols.begin(), cols.end(), "m.fitness"), 1);
+  EXPECT_EQ(std::count(cols.begin(), cols.end(), "fitness"), 0);
   const std::string text = front_csv(p, awkward(), {0});
   EXPECT_EQ(text.find("# fitness:"), std::string::npos);
   const fs::path f = temp_file("front_fitness.csv");
   write(f, text);
   expect_bit_identical({awkward()[0]}, read_front_csv(p, f.string()));
+}
+
+// A gait-like problem: gene `speed` (commanded) and objective `speed` (achieved), objective
+// `fitness` and metric `fitness`. Before the x./m. prefixes its front and population files named
+// `speed` and `fitness` twice, and readers took the first (the gene) as the objective.
+class SameNames : public Problem {
+ public:
+  std::string name() const override { return "same-names"; }
+  std::size_t dimension() const override { return 2; }
+  Vector lower() const override { return {0, 0}; }
+  Vector upper() const override { return {1, 1}; }
+  std::vector<std::string> variable_names() const override { return {"speed", "start.L1.x"}; }
+  std::vector<ObjectiveInfo> objectives() const override {
+    return {{"speed", Sense::maximise, "m/s"}, {"fitness", Sense::maximise, "1"}};
+  }
+  std::vector<std::string> metric_names() const override { return {"fitness", "slip_ratio"}; }
+  Evaluation evaluate(const Vector& x) const override {
+    Evaluation e;
+    e.objectives = {x[0] / 2, x[1]};
+    e.metrics = {x[1], 0.1};
+    return e;
+  }
+};
+
+TEST(RunFiles, EveryColumnNameIsUniqueAndObjectivesAreThemselves) {
+  SameNames p;
+  const Population pop = {ind({0.30, 0.7}, {0.15, 0.7}, true, "", 0, {0.7, 0.1}),
+                          ind({0.20, 0.9}, {0.10, 0.9}, true, "", 0, {0.9, 0.1})};
+  for (const auto& cols : {front_columns(p), population_columns(p)}) {
+    std::set<std::string> unique(cols.begin(), cols.end());
+    EXPECT_EQ(unique.size(), cols.size());
+  }
+  const fs::path f = temp_file("front.csv");
+  write(f, front_csv(p, pop, {0, 1}));
+  const CsvTable t = read_csv(f.string());  // would throw on a repeated name
+  EXPECT_EQ(t.comment_value("objectives"), "speed:max,fitness:max");
+  EXPECT_EQ(t.number(0, t.column("speed")), 0.15);  // achieved, not the commanded 0.30
+  EXPECT_EQ(t.number(0, t.column("x.speed")), 0.30);
+  EXPECT_EQ(t.number(1, t.column("m.fitness")), 0.9);
+  expect_bit_identical(pop, read_front_csv(p, f.string()));
+}
+
+// A front or population in the old layout (gene names unprefixed) is refused in one line naming
+// the file, not misread.
+TEST(RunFiles, OldLayoutIsRefusedNamingTheFile) {
+  Toy p;
+  std::string text = population_csv(p, awkward(), 0);
+  for (const char* gene : {"stride_m", "period_s"}) {
+    const std::string prefixed = std::string("x.") + gene;
+    text.replace(text.find("," + prefixed + ",") + 1, prefixed.size(), gene);
+  }
+  std::size_t g = 0;
+  try {
+    parse_population_csv(p, text, "old/population.csv", g);
+    FAIL() << "read an old-layout population";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'old/population.csv'"), std::string::npos) << what;
+    EXPECT_NE(what.find("older gaitlab"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+  // The old gait front named `speed` twice: the CSV layer refuses it outright.
+  EXPECT_THROW(parse_csv("individual,speed,speed\n0,0.3,0.15\n", "old/front.csv"), InputError);
+}
+
+// A front is a set: an individual an optimiser kept twice (same genes, same objectives) appears
+// once, the first in population order; same genes with other objectives is another point.
+TEST(RunFiles, FrontHoldsEachPointOnce) {
+  Toy p;
+  const Population pop = {
+      ind({0.1, 0.1}, {1.0, 1.0}),  // 0: front
+      ind({0.2, 0.2}, {2.0, 3.0}),  // 1: front
+      ind({0.1, 0.1}, {1.0, 1.0}),  // 2: copy of 0
+      ind({0.2, 0.2}, {2.0, 3.0}),  // 3: copy of 1
+      ind({0.2, 0.2}, {3.0, 5.0}),  // 4: same genes as 1, other objectives (noisy): a point
+      ind({0.1, 0.1}, {1.0, 1.0}),  // 5: copy of 0
+  };
+  EXPECT_EQ(nondominated_feasible(p, pop), (std::vector<std::size_t>{0, 1, 4}));
+  EXPECT_EQ(front_order(p, pop), (std::vector<std::size_t>{4, 1, 0}));
+  Toy single(1);
+  EXPECT_EQ(front_order(single, pop), (std::vector<std::size_t>{4, 1, 0}));
+  const std::string text = front_csv(p, pop, front_order(p, pop));
+  const fs::path f = temp_file("front.csv");
+  write(f, text);
+  EXPECT_EQ(read_csv(f.string()).rows.size(), 3u);
 }
 
 TEST(RunFiles, HistoryRowFiguresAndRoundTrip) {

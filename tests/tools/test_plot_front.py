@@ -233,6 +233,41 @@ class PlotFrontTest(unittest.TestCase):
         self.assertFails(["front2d", "--out", self.out("e.png")], "--front")  # argparse
         self.assertFalse(os.path.exists(self.out("e.png")))
 
+    def gait_layout_front(self, name, header):
+        """A 2-row gait front whose gene speed (commanded) differs from objective speed
+        (achieved); header[1] names the gene column."""
+        path = self.out(name)
+        write(path, ["objectives: speed:max,lateral:min,rotation:min,gyro:min"], header,
+              [[0, 0.30, 0.2, 0.011, 0.02, 4.0, 1, ""], [1, 0.25, 0.1, 0.001, 0.03, 5.0, 1, ""]])
+        return path
+
+    def test_objective_columns_not_the_gene_of_the_same_name(self):
+        sys.path.insert(0, os.path.join(SOURCE, "tools"))
+        import plot_front
+        path = self.gait_layout_front("g.csv", ["individual", "x.speed", "speed", "lateral",
+                                                 "rotation", "gyro", "feasible", "reason"])
+        t = plot_front.read_csv(path, "front")
+        self.assertEqual(plot_front.default_objectives(t), ["speed", "lateral", "rotation",
+                                                            "gyro"])
+        self.assertEqual(t.numbers("speed"), [0.2, 0.1])  # achieved, not 0.30/0.25 commanded
+        r = run("front2d", "--front", path, "--out", self.out("g.svg"))
+        self.assertOk(r)
+        # The old layout named gene and objective both "speed"; reading the first of them
+        # plotted the commanded speed. It is refused, naming the file and the column.
+        old = self.gait_layout_front("old.csv", ["individual", "speed", "speed", "lateral",
+                                                 "rotation", "gyro", "feasible", "reason"])
+        for cmd in ("front2d", "matrix"):
+            self.assertFails([cmd, "--front", old, "--out", self.out("old.png")],
+                             old, "'speed' appears twice")
+        with self.assertRaises(plot_front.InputError):
+            plot_front.read_csv(old, "front")
+
+    def test_numeric_first_row_is_not_a_header(self):
+        path = self.out("numbers.csv")
+        write(path, [], ["0.1", "0.2"], [[0.3, 0.4], [0.5, 0.6]])
+        self.assertFails(["front2d", "--front", path, "--out", self.out("n.png")],
+                         path, "line 1", "not a header")
+
     def test_help_on_every_subcommand(self):
         for cmd, word in (("front2d", "--true-front"), ("matrix", "_parallel"),
                           ("convergence", "--indicator")):
