@@ -114,6 +114,99 @@ TEST_F(Cli, IndicatorsRejectBadInput) {
   }
 }
 
+// Hypervolume by inclusion-exclusion over every subset of the (minimised) points: slow, but
+// shares no code with benchmarks/indicators.cpp. Points must strictly dominate `ref`.
+double brute_hypervolume(const std::vector<Vector>& pts, const Vector& ref) {
+  double total = 0;
+  for (std::size_t mask = 1; mask < (std::size_t{1} << pts.size()); ++mask) {
+    double box = 1;
+    int count = 0;
+    for (std::size_t j = 0; j < ref.size(); ++j) {
+      double worst = -INFINITY;
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        if (mask >> i & 1) worst = std::max(worst, pts[i][j]);
+      box *= ref[j] - worst;
+    }
+    for (std::size_t i = 0; i < pts.size(); ++i) count += mask >> i & 1;
+    total += count % 2 ? box : -box;
+  }
+  return total;
+}
+
+// Issue 11: a gait front names the commanded speed (gene) and the achieved speed (objective);
+// the hypervolume is of the objectives the file declares. Before, the gene and the objective
+// were both "speed" and indicators took the first (the gene).
+TEST_F(Cli, IndicatorsOfAGaitFrontUseItsObjectiveColumns) {
+  const Outcome o =
+      run("optimise --gait basic --optimiser nsga2 --population 4 --generations 1 "
+          "--seed 3 --out " +
+          path("g"));
+  ASSERT_EQ(o.code, 0) << o.err;
+  const CsvTable t = read_csv(path("g/front.csv"));  // throws on a repeated column name
+  ASSERT_EQ(t.comment_value("objectives"), "speed:max,lateral:min,rotation:min,gyro:min");
+  ASSERT_TRUE(t.has_column("x.speed"));
+  const std::vector<std::string> names{"speed", "lateral", "rotation", "gyro"};
+  std::vector<Vector> pts;
+  bool gene_differs = false;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    Vector p;
+    for (auto& n : names) p.push_back(t.number(r, t.column(n)));
+    p[0] = -p[0];  // speed is maximised
+    gene_differs = gene_differs || t.number(r, t.column("x.speed")) != -p[0];
+    if (std::find(pts.begin(), pts.end(), p) == pts.end()) pts.push_back(p);
+  }
+  ASSERT_FALSE(pts.empty());
+  ASSERT_LE(pts.size(), 12u);
+  EXPECT_TRUE(gene_differs) << "commanded and achieved speed coincide: the test proves nothing";
+  Vector ref(4, -INFINITY);
+  for (auto& p : pts)
+    for (std::size_t j = 0; j < 4; ++j) ref[j] = std::max(ref[j], p[j] + 1.0);
+  const std::string given = format_double(-ref[0]) + "," + format_double(ref[1]) + "," +
+                            format_double(ref[2]) + "," + format_double(ref[3]);
+  const auto j = run_json("indicators --front " + path("g/front.csv") + " --reference " + given);
+  ASSERT_TRUE(j.contains("hypervolume"));
+  EXPECT_NEAR(j["hypervolume"].get<double>(), brute_hypervolume(pts, ref),
+              1e-9 * brute_hypervolume(pts, ref));
+  EXPECT_EQ(j["points"], pts.size());
+  EXPECT_EQ(j["rows"], t.rows.size());
+  EXPECT_EQ(j["objectives"], nlohmann::json(names));
+  // A file in the old layout (gene and objective both "speed") is refused, naming file and column.
+  write("old.csv", "# objectives: speed:max,cost:min\nindividual,speed,speed,cost\n0,0.3,0.1,1\n");
+  expect_input_error("indicators --front " + path("old.csv"), "column 'speed' appears twice");
+  expect_input_error("indicators --front " + path("old.csv"), path("old.csv"));
+}
+
+// Duplicated objective vectors count once, and the output says how many rows and points.
+TEST_F(Cli, IndicatorsCountDistinctPoints) {
+  write("d.csv", "# objectives: f1:min,f2:min\nf1,f2\n0,1\n1,0\n0,1\n0,1\n0.5,0.5\n");
+  const auto j = run_json("indicators --front " + path("d.csv") + " --problem zdt1");
+  EXPECT_EQ(j["rows"], 5);
+  EXPECT_EQ(j["points"], 3);
+  write("u.csv", "# objectives: f1:min,f2:min\nf1,f2\n0,1\n1,0\n0.5,0.5\n");
+  const auto u = run_json("indicators --front " + path("u.csv") + " --problem zdt1");
+  for (const char* key : {"hypervolume", "igd", "gd", "spread"})
+    EXPECT_EQ(j[key], u[key]) << key;  // a repeated point changes no indicator
+  const Outcome r = run("indicators --front " + path("d.csv"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("read 5 rows of " + path("d.csv") +
+                                          "; 3 distinct points used (2 repeated"));
+}
+
+// Every printed number is finite: an overflowing hypervolume is an input error naming its cause.
+TEST_F(Cli, IndicatorsRefuseNonFiniteResults) {
+  write("f.csv", "f1,f2\n0,1\n1,0\n");
+  expect_input_error("indicators --front " + path("f.csv") + " --reference 1e308,1e308",
+                     "--reference 1e308,1e308");
+  write("big.csv", "f1,f2\n-1e308,1e308\n1e308,-1e308\n");
+  expect_input_error("indicators --front " + path("big.csv"), path("big.csv"));
+  expect_input_error("indicators --front " + path("big.csv") + " --json", "not finite");
+  // With a problem, a distance indicator that overflows is refused the same way.
+  write("far.csv", "f1,f2\n1e308,1e308\n");
+  expect_input_error(
+      "indicators --front " + path("far.csv") + " --problem zdt1 --reference " + "1.7e308,1.7e308",
+      "not finite");
+}
+
 TEST_F(Cli, EvaluateMatchesTheLibrary) {
   auto p = make_benchmark("zdt1");
   std::string named = "# decision vectors\n";
@@ -154,6 +247,47 @@ TEST_F(Cli, EvaluateMatchesTheLibrary) {
   }
   // The output feeds the indicators command directly.
   EXPECT_EQ(run("indicators --front " + path("f.csv") + " --problem zdt1").code, 0);
+}
+
+// Issue 11: a file of numbers only has no header; every row is a decision vector (before, the
+// first was taken for a header and "evaluated 2 decision vectors" of 3).
+TEST_F(Cli, EvaluateReadsEveryRowOfAHeaderlessFile) {
+  auto p = make_benchmark("zdt1");
+  std::string text;
+  for (double v : {0.0, 0.5, 1.0}) {
+    for (std::size_t i = 0; i < 30; ++i) {
+      if (i) text += ',';
+      text += format_double(i ? v : 0.25);
+    }
+    text += "\n";
+  }
+  write("plain.csv", text);
+  const std::string cmd = "evaluate --problem zdt1 --in " + path("plain.csv") + " --out ";
+  const Outcome r = run(cmd + path("f.csv"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("read 3 rows of " + path("plain.csv")));
+  EXPECT_THAT(r.out, ::testing::HasSubstr("evaluated 3 decision vectors"));
+  const CsvTable t = read_csv(path("f.csv"));
+  ASSERT_EQ(t.rows.size(), 3u);
+  Vector x(30, 0.0);
+  x[0] = 0.25;
+  EXPECT_EQ(t.number(0, 1), p->evaluate(x).objectives[1]);  // the first row is data
+  // The row width must be the problem's dimension.
+  write("narrow.csv", "0.1,0.2\n0.3,0.4\n");
+  expect_input_error(
+      "evaluate --problem zdt1 --in " + path("narrow.csv") + " --out " + path("g.csv"),
+      "expected 30");
+  // A front file's gene columns x.x0..x.x29 are read by name, in any order.
+  std::string genes, row;
+  for (std::size_t i = 0; i < 30; ++i) {
+    genes += name(i ? ",x.x" : "x.x", 29 - i);
+    row += i ? ",0" : "0";
+  }
+  write("genes.csv", "individual," + genes + "\n7," + row.substr(0, row.size() - 1) + "0.25\n");
+  const Outcome g =
+      run("evaluate --problem zdt1 --in " + path("genes.csv") + " --out " + path("h.csv"));
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_EQ(read_csv(path("h.csv")).number(0, 1), p->evaluate(x).objectives[1]);
 }
 
 TEST_F(Cli, EvaluateRejectsBadInput) {

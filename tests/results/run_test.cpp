@@ -509,7 +509,7 @@ TEST(Run, FrontHoldsOnlyNondominatedFeasiblePointsAndFitness) {
       read_population_csv(prob, (d / "checkpoint/population.csv").string(), generation);
   const CsvTable front = read_csv((d / "front.csv").string());
   EXPECT_EQ(front.comment_value("objectives"), "speed:max,cost:min");
-  ASSERT_TRUE(front.has_column("fitness"));
+  ASSERT_TRUE(front.has_column("m.fitness"));
   const std::size_t is = front.column("speed"), ic = front.column("cost"),
                     ifz = front.column("feasible"), ii = front.column("individual");
   // Brute force over the population file: every feasible individual that no feasible one
