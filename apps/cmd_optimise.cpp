@@ -106,13 +106,16 @@ gaitlab::cli::Register reg{
                                  {"population", out.run.population.size()},
                                  {"best_fitness", out.has_best ? nlohmann::json(out.best_fitness)
                                                                : nlohmann::json(nullptr)}};
-        if (a->json)
+        if (!out.start_source.empty()) j["start"] = out.start_source;
+        if (a->json) {
           std::cout << j.dump() << "\n";
-        else
-          std::cout << "done: " << out.run.generations << " generations, " << out.run.evaluations
-                    << " evaluations, " << out.run.elapsed_s << " s; best "
-                    << (out.has_best ? std::to_string(out.best_fitness) : "none") << "; results in "
-                    << job.out << "/\n";
+          return;
+        }
+        if (!out.start_source.empty()) std::cout << "start: " << out.start_source << "\n";
+        std::cout << "done: " << out.run.generations << " generations, " << out.run.evaluations
+                  << " evaluations, " << out.run.elapsed_s << " s; best "
+                  << (out.has_best ? std::to_string(out.best_fitness) : "none") << "; results in "
+                  << job.out << "/\n";
       });
     }};
 }  // namespace

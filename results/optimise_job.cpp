@@ -57,16 +57,18 @@ std::string job_config(const OptimiseJob& job, const Problem& problem) {
   return o.str();
 }
 
-Vector start_point(const Problem& problem, const std::string& path) {
+Vector start_point(const Problem& problem, const std::string& path, std::string* source) {
   if (!std::filesystem::exists(path)) throw InputError("start file '" + path + "' does not exist");
   if (path.size() > 5 && path.substr(path.size() - 5) == ".toml") {
     auto* g = dynamic_cast<const steve::GaitProblem*>(&problem);
     if (!g) throw InputError("a .toml start file needs a gait problem");
     const auto p = steve::load_walk_params(path, &g->preset());
+    if (source) *source = "walk parameters " + path;
     return g->encode(p);
   }
   const Population front = read_front_csv(problem, path);
   if (front.empty()) throw InputError("start file '" + path + "' holds no points");
+  if (source) *source = "row 1 of " + std::to_string(front.size()) + " rows read from " + path;
   return front.front().x;
 }
 
@@ -76,7 +78,7 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
   const Problem& problem = *out.problem;
   auto optimiser = make_optimiser(job.optimiser, job.optimiser_config);
   Vector start;
-  if (!job.start.empty()) start = start_point(problem, job.start);
+  if (!job.start.empty()) start = start_point(problem, job.start, &out.start_source);
   Evaluator evaluator(job.threads);
   RunOptions ro;
   ro.generations = job.generations;

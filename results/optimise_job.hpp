@@ -35,14 +35,16 @@ struct OptimiseOutcome {
   RunResult run;
   std::size_t best = 0;  // index in run.population of the best feasible point
   bool has_best = false;
-  double best_fitness = 0;  // its "fitness" metric, else its first objective
+  double best_fitness = 0;   // its "fitness" metric, else its first objective
+  std::string start_source;  // where the start point came from ("row 1 of N ..."); empty: none
 };
 
 // The run's full configuration as TOML (everything that shapes the result, never the thread
 // count or the generation/evaluation budget, which a resume may change).
 std::string job_config(const OptimiseJob& job, const Problem& problem);
 OptimiseOutcome run_job(const OptimiseJob& job);
-// The start point a file gives for `problem` (see OptimiseJob::start).
-Vector start_point(const Problem& problem, const std::string& path);
+// The start point a file gives for `problem` (see OptimiseJob::start); `source`, when given,
+// says which of how many rows of the file it is (or the .toml path).
+Vector start_point(const Problem& problem, const std::string& path, std::string* source = nullptr);
 
 }  // namespace gaitlab

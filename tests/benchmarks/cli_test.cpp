@@ -170,6 +170,14 @@ TEST_F(Cli, IndicatorsOfAGaitFrontUseItsObjectiveColumns) {
   EXPECT_EQ(j["points"], pts.size());
   EXPECT_EQ(j["rows"], t.rows.size());
   EXPECT_EQ(j["objectives"], nlohmann::json(names));
+  // A front file as start point: the command says which row of how many it took.
+  const Outcome s =
+      run("optimise --gait basic --optimiser random --population 2 --generations 1 "
+          "--start " +
+          path("g/front.csv") + " --out " + path("s"));
+  ASSERT_EQ(s.code, 0) << s.err;
+  EXPECT_THAT(s.out, ::testing::HasSubstr("start: row 1 of " + std::to_string(t.rows.size()) +
+                                          " rows read from " + path("g/front.csv")));
   // A file in the old layout (gene and objective both "speed") is refused, naming file and column.
   write("old.csv", "# objectives: speed:max,cost:min\nindividual,speed,speed,cost\n0,0.3,0.1,1\n");
   expect_input_error("indicators --front " + path("old.csv"), "column 'speed' appears twice");
