@@ -86,12 +86,20 @@ CsvTable read_csv(const std::string& path, const CsvOptions& options) {
   return parse_csv(text.str(), path, options);
 }
 
+bool parse_number(const std::string& s, double& v) {
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
+}
+
+bool parse_count(const std::string& s, std::size_t& v) {
+  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
+}
+
 bool numeric_row(const std::vector<std::string>& cells) {
-  for (auto& s : cells) {
-    double v = 0;
-    auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) return false;
-  }
+  double v = 0;
+  for (auto& s : cells)
+    if (!parse_number(s, v)) return false;
   return !cells.empty();
 }
 
@@ -118,6 +126,10 @@ CsvTable parse_csv(const std::string& text, const std::string& what, const CsvOp
   bool header_seen = false;
   while (std::getline(in, line)) {
     ++lineno;
+    if (options.keep_rows_before_damage && in.eof()) {  // no newline after it: torn
+      t.damaged = true;
+      break;
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (line[0] == '#') {
@@ -142,6 +154,10 @@ CsvTable parse_csv(const std::string& text, const std::string& what, const CsvOp
       t.headerless = true;
       check_unique(t.columns, what);
     }
+    if (cells.size() != t.columns.size() && options.keep_rows_before_damage) {
+      t.damaged = true;
+      break;
+    }
     if (cells.size() != t.columns.size())
       throw InputError("'" + what + "' line " + std::to_string(lineno) + ": " +
                        std::to_string(cells.size()) + " fields, " +
@@ -151,7 +167,7 @@ CsvTable parse_csv(const std::string& text, const std::string& what, const CsvOp
                                      : "header has " + std::to_string(t.columns.size())));
     t.rows.push_back(cells);
   }
-  if (!header_seen) throw InputError("'" + what + "' has no header row");
+  if (!header_seen && !t.damaged) throw InputError("'" + what + "' has no header row");
   return t;
 }
 

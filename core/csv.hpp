@@ -15,6 +15,7 @@ struct CsvTable {
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
   bool headerless = false;  // the file had no header row; columns came from CsvOptions
+  bool damaged = false;     // CsvOptions::keep_rows_before_damage dropped a torn tail
 
   // Index of a column; throws InputError naming the file's columns when absent.
   std::size_t column(const std::string& name) const;
@@ -30,6 +31,10 @@ struct CsvOptions {
   // Names for the columns of a file without a header row (its first row all numbers), in order;
   // that row's width must match. Empty: such a file is an InputError.
   std::vector<std::string> headerless_columns;
+  // For logs appended as a run goes: keep the rows before the first damaged line (wrong number
+  // of fields, or a last line without its newline: a write a kill cut short) and drop the rest,
+  // instead of an InputError. `damaged` is set when anything was dropped.
+  bool keep_rows_before_damage = false;
 };
 
 // Reads a CSV file; a missing file, ragged rows, an empty or numeric header or a column named
@@ -40,6 +45,9 @@ CsvTable parse_csv(const std::string& text, const std::string& what,
                    const CsvOptions& options = {});
 // True when every cell parses as a number (nan and inf included): a data row, never a header.
 bool numeric_row(const std::vector<std::string>& cells);
+// Whole-cell parses, false on anything else: a double (nan and inf accepted) and a count.
+bool parse_number(const std::string& cell, double& value);
+bool parse_count(const std::string& cell, std::size_t& value);
 // Writes to a temporary file beside `path` and renames it over, so a crash at any instant leaves
 // either the old file or the new one, never half of one.
 void write_file_atomic(const std::string& path, const std::string& content);

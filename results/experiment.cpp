@@ -147,43 +147,32 @@ std::string log_header(const Space& s) {
          objectives + "\ngeneration,evaluations,size," + join(s.columns) + "\n";
 }
 
-bool parse_size(const std::string& t, std::size_t& v) {
-  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  return ec == std::errc() && p == t.data() + t.size();
-}
-bool parse_double(const std::string& t, double& v) {
-  auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  return ec == std::errc() && p == t.data() + t.size();
-}
-
-// The complete generations of a log, in order; reading stops at the first malformed or
-// incomplete block (the tail of a write a kill cut short).
-std::vector<Block> read_log(const std::string& path, std::size_t dims) {
+// The complete generations of a log, in order. core/csv reads it, keeping the rows before a
+// torn tail (a write a kill cut short); reading stops at the first malformed or incomplete
+// block. A header other than this space's columns is another run's log: an InputError.
+std::vector<Block> read_log(const std::string& path, const Space& space) {
   std::vector<Block> blocks;
-  std::ifstream in(path);
-  if (!in) return blocks;
-  std::string line;
-  bool header = false;
+  if (!fs::exists(path)) return blocks;
+  CsvOptions options;
+  options.keep_rows_before_damage = true;
+  const CsvTable t = read_csv(path, options);
+  const std::size_t dims = space.columns.size();
+  if (t.columns.empty()) return blocks;  // torn inside the header
+  std::vector<std::string> expected = {"generation", "evaluations", "size"};
+  for (auto& c : space.columns) expected.push_back(c);
+  if (t.columns != expected)
+    throw InputError("'" + path + "' is not this run's generation log: columns " + join(t.columns) +
+                     ", expected " + join(expected));
   Block cur;
   std::size_t want = 0;
   bool open = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+  for (const auto& f : t.rows) {
     std::size_t g = 0, e = 0, n = 0;
-    if (f.size() != 3 + dims || !parse_size(f[0], g) || !parse_size(f[1], e) ||
-        !parse_size(f[2], n))
-      break;
+    if (!parse_count(f[0], g) || !parse_count(f[1], e) || !parse_count(f[2], n)) break;
     Vector v(dims);
     bool ok = true;
     for (std::size_t i = 0; i < dims; ++i)
-      ok = ok && (n == 0 ? f[3 + i] == "NA" : parse_double(f[3 + i], v[i]));
+      ok = ok && (n == 0 ? f[3 + i] == "NA" : parse_number(f[3 + i], v[i]));
     if (!ok) break;
     if (open && g != cur.generation) break;  // previous block ended short
     if (!open) {
@@ -193,7 +182,7 @@ std::vector<Block> read_log(const std::string& path, std::size_t dims) {
       open = true;
     }
     if (n > 0) cur.points.push_back(v);
-    cur.lines.push_back(line);
+    cur.lines.push_back(join(f));
     if (cur.lines.size() == want) {
       blocks.push_back(std::move(cur));
       cur = Block{};
@@ -211,7 +200,7 @@ class GenerationLog {
   void record(std::size_t generation, std::size_t evaluations, const Population& pop) {
     if (!started_) {
       std::string text = log_header(space_);
-      for (auto& b : read_log(path_, space_.columns.size()))
+      for (auto& b : read_log(path_, space_))
         if (b.generation < generation)
           for (auto& l : b.lines) text += l + "\n";
       write_file_atomic(path_, text);
@@ -439,8 +428,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   auto complete = [&](const Cell& c) {
     if (!fs::exists(c.dir / "front.csv") || !fs::exists(c.dir / "checkpoint" / "state.toml"))
       return false;
-    const auto blocks =
-        read_log((c.dir / "generations.csv").string(), info.at(c.problem).space.columns.size());
+    const auto blocks = read_log((c.dir / "generations.csv").string(), info.at(c.problem).space);
     const std::size_t g = state_of(c).generation;
     if (blocks.empty() || blocks.back().generation != g || blocks.size() != g + 1)
       throw InputError("run folder '" + c.dir.string() +
@@ -505,8 +493,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const Cell& c = cells[i];
     states[i] = state_of(c);
-    logs[i] =
-        read_log((c.dir / "generations.csv").string(), info.at(c.problem).space.columns.size());
+    logs[i] = read_log((c.dir / "generations.csv").string(), info.at(c.problem).space);
     if (logs[i].size() != states[i].generation + 1)
       throw std::logic_error("generations.csv of " + c.dir.string() + " is incomplete");
   }

@@ -28,19 +28,13 @@ const char* sense_word(Sense s) {
 // checkpoint must give them back.
 double parse_double(const std::string& s, const std::string& where) {
   double v = 0;
-  const char* first = s.data();
-  const char* last = s.data() + s.size();
-  auto [ptr, ec] = std::from_chars(first, last, v);
-  if (s.empty() || ec != std::errc() || ptr != last)
-    throw InputError(where + ": '" + s + "' is not a number");
+  if (!parse_number(s, v)) throw InputError(where + ": '" + s + "' is not a number");
   return v;
 }
 
 std::size_t parse_size(const std::string& s, const std::string& where) {
   std::size_t v = 0;
-  auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size())
-    throw InputError(where + ": '" + s + "' is not a non-negative integer");
+  if (!parse_count(s, v)) throw InputError(where + ": '" + s + "' is not a non-negative integer");
   return v;
 }
 

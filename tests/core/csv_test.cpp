@@ -64,6 +64,25 @@ TEST(Csv, HeaderlessRowsAllKeptWhenTheReaderNamesColumns) {
   EXPECT_THAT(e, HasSubstr("3 fields, expected 2"));
 }
 
+// A log appended as a run goes keeps the rows before a torn tail; a last line without its
+// newline is torn even when its field count is right (0.12 may be the start of 0.1234).
+TEST(Csv, KeepRowsBeforeDamage) {
+  CsvOptions o;
+  o.keep_rows_before_damage = true;
+  const CsvTable cut = parse_csv("g,f\n1,0.5\n2,0.12", "log.csv", o);
+  EXPECT_TRUE(cut.damaged);
+  ASSERT_EQ(cut.rows.size(), 1u);
+  const CsvTable ragged = parse_csv("g,f\n1,0.5\n2\n3,0.25\n", "log.csv", o);
+  EXPECT_TRUE(ragged.damaged);
+  EXPECT_EQ(ragged.rows.size(), 1u);
+  const CsvTable whole = parse_csv("g,f\n1,0.5\n2,0.25\n", "log.csv", o);
+  EXPECT_FALSE(whole.damaged);
+  EXPECT_EQ(whole.rows.size(), 2u);
+  EXPECT_TRUE(parse_csv("g,", "log.csv", o).columns.empty());  // torn inside the header
+  // Without the option a ragged row is an error naming the file and line.
+  EXPECT_THAT(error_of("g,f\n1,0.5\n2\n"), HasSubstr("'f.csv' line 3"));
+}
+
 TEST(Csv, NumericRow) {
   EXPECT_TRUE(numeric_row({"1", "-2.5e3", "inf", "nan"}));
   EXPECT_FALSE(numeric_row({"1", "x0"}));
