@@ -29,6 +29,7 @@ struct Front {
   std::vector<std::string> names;
   std::vector<bool> maximised;
   std::vector<gaitlab::Vector> points;  // minimised: maximised columns negated, each point once
+  std::vector<std::size_t> row_of;      // file row (0-based) of each point
   std::size_t rows = 0;                 // data rows read (points plus repeated points)
 };
 
@@ -71,8 +72,10 @@ Front read_front(const std::string& path) {
       const double v = t.number(r, cols[i]);  // NaN / text: InputError naming row and column
       p.push_back(f.maximised[i] ? -v : v);
     }
-    if (std::find(f.points.begin(), f.points.end(), p) == f.points.end())
+    if (std::find(f.points.begin(), f.points.end(), p) == f.points.end()) {
       f.points.push_back(std::move(p));
+      f.row_of.push_back(r);
+    }
   }
   f.rows = t.rows.size();
   return f;
@@ -154,7 +157,8 @@ void run(const IndicatorArgs& args) {
   if (!args.reference.empty()) {
     if (auto bad = gaitlab::point_not_dominating(points, hv_ref))
       throw gaitlab::InputError("--reference " + args.reference + " is not strictly worse than " +
-                                "every point of the front (row " + std::to_string(*bad + 1) + ")");
+                                "every point of the front (row " +
+                                std::to_string(front.row_of[*bad] + 1) + ")");
   }
   std::size_t outside = 0;
   for (auto& p : points)

@@ -194,6 +194,9 @@ TEST_F(Cli, IndicatorsCountDistinctPoints) {
   const auto u = run_json("indicators --front " + path("u.csv") + " --problem zdt1");
   for (const char* key : {"hypervolume", "igd", "gd", "spread"})
     EXPECT_EQ(j[key], u[key]) << key;  // a repeated point changes no indicator
+  // Errors name the file's row, not the index among distinct points.
+  write("late.csv", "f1,f2\n0,1\n0,1\n0,1\n1,0\n");
+  expect_input_error("indicators --front " + path("late.csv") + " --reference 0.9,1.1", "(row 4)");
   const Outcome r = run("indicators --front " + path("d.csv"));
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, ::testing::HasSubstr("read 5 rows of " + path("d.csv") +
