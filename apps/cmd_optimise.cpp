@@ -24,7 +24,8 @@ struct Args {
 gaitlab::cli::Register reg{
     "optimise",
     "Run an optimiser (ga, nsga2, random, nlopt:ALGO) on a gait or benchmark problem; writes "
-    "DIR/front.csv, DIR/history.csv, DIR/checkpoint/ and, for gaits, DIR/best.toml",
+    "DIR/front.csv, DIR/history.csv, DIR/checkpoint/ and, for gaits, DIR/best.toml (and "
+    "DIR/front/<row>.toml for every front row of a multi-objective run)",
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
       app.add_option("--optimiser", a->job.optimiser,
@@ -41,16 +42,21 @@ gaitlab::cli::Register reg{
       app.add_option("--dtlz-objectives", a->job.problem_config.objectives,
                      "Number of objectives of a DTLZ problem");
       app.add_option("--population", a->population, "Population size (default: the optimiser's)");
-      app.add_option("--generations", a->job.generations, "Generations after the initial one")
-          ->capture_default_str();
-      app.add_option("--evaluations", a->job.evaluations, "Evaluation budget (0: none)");
+      app.add_option("--generations", a->job.generations,
+                     "Generations after the initial one (default 10, none with --evaluations)");
+      app.add_option("--evaluations", a->job.evaluations,
+                     "Evaluation budget, never exceeded (the last generation is cut to fit)");
       app.add_option("--seed", a->job.seed, "Random seed")->capture_default_str();
       app.add_option("--threads", a->job.threads, "Worker threads (0: all cores)");
       app.add_option("--start", a->job.start,
                      "Start point: walk parameters (.toml) or a front file (.csv, first row)");
       app.add_option("--constraint", a->constraints,
-                     "nlopt:LN_COBYLA: objective no worse than a value, e.g. gyro<=40");
-      app.add_option("--weights", a->weights, "nlopt: weighted sum of the objectives, w1,w2,...");
+                     "NAME<=VALUE or NAME>=VALUE on an objective or metric (e.g. gyro<=40, "
+                     "slip_ratio<=0.2), in its own unit; points that break one are infeasible "
+                     "(ga, nsga2, random, nlopt:LN_COBYLA)");
+      app.add_option("--weights", a->weights,
+                     "nlopt: minimise the weighted sum of the objectives (maximised ones "
+                     "negated), w1,w2,...; with --constraint, subject to the constraints");
       app.add_flag("--around-start", a->job.optimiser_config.around_start,
                    "nsga2: initial population around the start point (default: uniform)");
       app.add_option("--out", a->job.out, "Run folder")->required();
@@ -79,40 +85,43 @@ gaitlab::cli::Register reg{
         job.problem_config.gait_objectives = names;
         job.optimiser_config.population = a->population;
         if (!a->weights.empty()) {
+          // With --constraint: the weighted sum subject to the constraints.
           job.optimiser_config.scalarisation = Scalarisation::weighted_sum;
           job.optimiser_config.weights = cli::parse_list(a->weights, "--weights", names.size());
         }
-        for (auto& c : a->constraints) {
-          const auto at = c.find("<=") != std::string::npos ? c.find("<=") : c.find(">=");
-          if (at == std::string::npos)
-            throw InputError("--constraint '" + c + "': expected NAME<=VALUE or NAME>=VALUE");
-          const std::string name = c.substr(0, at);
-          std::size_t k = names.size();
-          for (std::size_t i = 0; i < names.size(); ++i)
-            if (names[i] == name) k = i;
-          if (k == names.size())
-            throw InputError("--constraint '" + c + "': '" + name + "' is not among --objectives");
-          job.optimiser_config.constraints.push_back(
-              {k, cli::parse_list(c.substr(at + 2), "--constraint", 1)[0]});
-          job.optimiser_config.scalarisation = Scalarisation::constrained;
-        }
+        job.constraints = a->constraints;
         const auto out = run_job(job);
+        const auto info = out.problem->objectives();
+        nlohmann::ordered_json best = nullptr;
+        if (out.has_best) {
+          const auto& e = out.run.population[out.best].eval;
+          nlohmann::ordered_json objectives;
+          for (std::size_t k = 0; k < info.size(); ++k)
+            objectives[info[k].name] = {
+                {"value", e.objectives[k]},
+                {"unit", info[k].unit},
+                {"sense", info[k].sense == Sense::maximise ? "maximise" : "minimise"}};
+          best = {{"individual", out.best}, {"value", out.best_value}, {"objectives", objectives}};
+        }
         nlohmann::ordered_json j{{"out", job.out},
                                  {"optimiser", job.optimiser},
                                  {"problem", job.problem},
                                  {"generations", out.run.generations},
                                  {"evaluations", out.run.evaluations},
+                                 {"stopped_by", describe(out.run.stop)},
                                  {"seconds", out.run.elapsed_s},
                                  {"population", out.run.population.size()},
-                                 {"best_fitness", out.has_best ? nlohmann::json(out.best_fitness)
-                                                               : nlohmann::json(nullptr)}};
+                                 {"criterion", out.criterion.describe(*out.problem)},
+                                 {"front_size", out.front_size},
+                                 {"best", best},
+                                 {"summary", out.best_text}};
         if (a->json)
           std::cout << j.dump() << "\n";
         else
           std::cout << "done: " << out.run.generations << " generations, " << out.run.evaluations
-                    << " evaluations, " << out.run.elapsed_s << " s; best "
-                    << (out.has_best ? std::to_string(out.best_fitness) : "none") << "; results in "
-                    << job.out << "/\n";
+                    << " evaluations, " << out.run.elapsed_s << " s; stopped by the "
+                    << describe(out.run.stop) << "; " << out.best_text << "; results in " << job.out
+                    << "/\n";
       });
     }};
 }  // namespace

@@ -53,8 +53,10 @@ gaitlab::cli::Register reg{
     "degrees CCW from forward (90 = left); --turn in deg/s CCW",
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
-      app.add_option("--gait", a->gait, "Gait preset: basic or tripod (robots/steve/gaits/)")
-          ->capture_default_str();
+      auto* gait_option =
+          app.add_option("--gait", a->gait,
+                         "Gait preset: basic or tripod (robots/steve/gaits/); default: the "
+                         "--params file's gait, else basic");
       app.add_option("--params", a->params, "Walk parameters file (TOML), over the preset");
       app.add_option("--direction", a->direction, "Walk direction, degrees CCW from forward");
       app.add_option("--speed", a->speed, "Commanded speed, m/s");
@@ -63,13 +65,24 @@ gaitlab::cli::Register reg{
       app.add_option("--trace", a->trace, "Write one CSV row per control step to this file");
       app.add_option("--urdf", a->urdf, "Robot description")->capture_default_str();
       app.add_flag("--json", a->json, "Machine-readable output");
-      app.callback([a] {
+      app.callback([a, gait_option] {
         using namespace gaitlab;
         steve::RobotOptions ro;
         ro.urdf = a->urdf;
         const auto robot = steve::Robot::load(ro);
         steve::WalkParams p = steve::gait_preset(a->gait, robot->kinematics());
-        if (!a->params.empty()) p = steve::load_walk_params(a->params, &p);
+        if (!a->params.empty()) {
+          p = steve::load_walk_params(a->params, &p);
+          if (p.gait != a->gait && (p.gait == "basic" || p.gait == "tripod")) {
+            // A file of another preset would silently walk over the wrong preset's fields.
+            if (gait_option->count() > 0)
+              throw InputError("--params '" + a->params + "' is a " + p.gait +
+                               " walk but --gait is " + a->gait + "; give --gait " + p.gait +
+                               " or leave --gait out");
+            const steve::WalkParams base = steve::gait_preset(p.gait, robot->kinematics());
+            p = steve::load_walk_params(a->params, &base);
+          }
+        }
         constexpr double deg = M_PI / 180.0;
         auto check = [](double v, const char* what) {
           if (!std::isfinite(v)) throw InputError(std::string(what) + " must be a finite number");

@@ -2,15 +2,29 @@
 
 #include <algorithm>
 #include <exception>
+#include <limits>
+#include <string>
 #include <thread>
+
+#include "core/error.hpp"
 
 namespace gaitlab {
 
 Evaluator::Evaluator(unsigned threads)
     : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {}
 
+std::size_t Evaluator::remaining() const {
+  if (limit_ == 0) return std::numeric_limits<std::size_t>::max();
+  const std::size_t n = count();
+  return n < limit_ ? limit_ - n : 0;
+}
+
 std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
                                             const std::vector<Vector>& batch) const {
+  if (batch.size() > remaining())
+    throw InputError("the evaluation budget of " + std::to_string(limit_) + " (" +
+                     std::to_string(count()) + " spent) cannot hold a batch of " +
+                     std::to_string(batch.size()) + " evaluations (e.g. the initial population)");
   std::vector<Evaluation> out(batch.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {

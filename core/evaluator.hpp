@@ -20,10 +20,18 @@ class Evaluator {
   // Total number of single evaluations done through this evaluator.
   std::size_t count() const { return count_.load(); }
   void set_count(std::size_t n) { count_.store(n); }
+  // Budget: total evaluations allowed (0 = no limit). An optimiser sizes each batch to
+  // remaining(); a batch larger than that is an InputError (it names the budget), never an
+  // overrun.
+  void set_limit(std::size_t total) { limit_ = total; }
+  std::size_t limit() const { return limit_; }
+  // Evaluations still allowed; SIZE_MAX when there is no limit.
+  std::size_t remaining() const;
 
  private:
   unsigned threads_;
   mutable std::atomic<std::size_t> count_{0};
+  std::size_t limit_ = 0;
 };
 
 }  // namespace gaitlab

@@ -5,6 +5,7 @@
 // only place that runs them in parallel.
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gaitlab {
@@ -18,6 +19,17 @@ struct ObjectiveInfo {
 };
 
 using Vector = std::vector<double>;
+
+// A bound on one objective or metric of an evaluation, in that value's own unit:
+// value <= bound (upper) or value >= bound. core/constrained_problem.hpp turns a list of them
+// into Evaluation::feasible / violation.
+struct Constraint {
+  std::string name;        // the objective's or metric's name, e.g. "rotation", "slip_ratio"
+  bool on_metric = false;  // false: Evaluation::objectives[index]; true: Evaluation::metrics[index]
+  std::size_t index = 0;
+  bool upper = true;   // true: value <= bound; false: value >= bound
+  double bound = 0.0;  // in the value's unit
+};
 
 struct Evaluation {
   Vector objectives;       // raw values, in the problem's declared senses and units
@@ -52,6 +64,20 @@ class Problem {
   virtual std::vector<std::string> metric_names() const { return {}; }
   // A point optimisers may start from (the default walk, say); empty when there is none.
   virtual Vector default_point() const { return {}; }
+  // The constraints its evaluations are judged by (feasible only when all hold); none by default.
+  virtual std::vector<Constraint> constraints() const { return {}; }
+  // Settings beyond name() and objectives() that shape the evaluations (parameter space,
+  // rollout length, ...) as (key, value) text pairs; a run's stored configuration includes them.
+  virtual std::vector<std::pair<std::string, std::string>> settings() const { return {}; }
+  // The text of a file that describes point x for users (a gait's walk-parameters TOML, loadable
+  // by `gaitlab walk --params`), `comment` as its leading comment lines; empty when the problem
+  // has no point files.
+  virtual std::string point_file(const Vector& /*x*/, const std::string& /*comment*/) const {
+    return {};
+  }
+  // The point a file written by point_file (or edited by hand) gives; empty when the problem has
+  // no point files. InputError naming the file when it is not one of this problem's.
+  virtual Vector read_point_file(const std::string& /*path*/) const { return {}; }
   // Thread-safe single evaluation.
   virtual Evaluation evaluate(const Vector& x) const = 0;
 };

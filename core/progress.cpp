@@ -63,7 +63,10 @@ std::string Progress::report(std::size_t step, std::size_t evaluations,
   // One clock read so elapsed and ETA agree with each other.
   const double el = elapsed();
   const std::size_t left = step < options_.total ? options_.total - step : 0;
-  const double eta_s = el / static_cast<double>(reports_) * static_cast<double>(left);
+  const double done = options_.steps_per_report_vary
+                          ? static_cast<double>(step > options_.start ? step - options_.start : 0)
+                          : static_cast<double>(reports_);
+  const double eta_s = done > 0 ? el / done * static_cast<double>(left) : -1.0;
   std::string line =
       format_line(options_.label, step, options_.total, evaluations, summary, el, eta_s);
   if (!options_.quiet) {

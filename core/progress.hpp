@@ -17,6 +17,9 @@ struct ProgressOptions {
   // default 0: the step the job stands at before this session's first report (a resumed run's
   // checkpoint generation); a fresh run reports step 0 (its initial population) as a step.
   std::size_t start = 0;
+  // default false: true when one report may advance several steps (steps are evaluations, say):
+  // the ETA is then the wall time per step since `start`, not per report, times the steps left.
+  bool steps_per_report_vary = false;
   bool quiet = false;             // default false: true prints nothing
   std::ostream* out = nullptr;    // default nullptr: std::cerr
   std::function<double()> clock;  // default empty: monotonic seconds from std::chrono::steady_clock

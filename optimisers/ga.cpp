@@ -126,7 +126,9 @@ Population Ga::evolve(const Problem& problem, const Population& current, const E
   const std::vector<std::size_t> order = ranking(problem, current);
   const std::vector<double> weights = selection_weights(problem, current);
   const std::size_t n_elites = std::min(options_.elites, current.size());
-  const std::size_t n_children = options_.population - std::min(options_.population, n_elites);
+  // The generation that reaches the evaluation budget breeds only what is left of it.
+  const std::size_t n_children = std::min(
+      options_.population - std::min(options_.population, n_elites), evaluator.remaining());
 
   std::vector<Vector> children;
   while (children.size() < n_children) {

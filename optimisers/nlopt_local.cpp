@@ -6,6 +6,7 @@
 #include <nlopt.hpp>
 #include <stdexcept>
 
+#include "core/constrained_problem.hpp"
 #include "core/error.hpp"
 #include "optimisers/operators.hpp"
 
@@ -38,13 +39,6 @@ double minimised_value(const Evaluation& e, const std::vector<ObjectiveInfo>& in
   return info[k].sense == Sense::maximise ? -e.objectives[k] : e.objectives[k];
 }
 
-// How far objective b.objective is on the wrong side of b.value (<= 0: satisfied).
-double bound_gap(const Evaluation& e, const std::vector<ObjectiveInfo>& info,
-                 const ObjectiveBound& b) {
-  const double f = e.objectives[b.objective];
-  return info[b.objective].sense == Sense::maximise ? b.value - f : f - b.value;
-}
-
 }  // namespace
 
 std::vector<std::string> NloptLocal::algorithms() {
@@ -62,26 +56,14 @@ bool NloptOptions::valid(std::string* why) const {
   if (!find_algorithm(algorithm))
     return fail("nlopt: unknown algorithm '" + algorithm +
                 "'; valid: " + joined(NloptLocal::algorithms()));
-  if (evaluations_per_generation < 2)
-    return fail(me + ": evaluations_per_generation must be >= 2, got " +
-                std::to_string(evaluations_per_generation));
+  if (evaluations_per_generation < 1)
+    return fail(me + ": evaluations_per_generation must be >= 1, got 0");
   if (scalarisation == Scalarisation::weighted_sum) {
     if (weights.empty())
       return fail(me + ": weighted_sum needs one weight per objective, got none");
     for (double w : weights)
       if (!(w >= 0.0) || !std::isfinite(w))
         return fail(me + ": weights must be finite and >= 0, got " + std::to_string(w));
-  }
-  if (scalarisation == Scalarisation::constrained) {
-    if (constraints.empty()) return fail(me + ": constrained scalarisation needs >= 1 constraint");
-    if (algorithm != "LN_COBYLA")
-      return fail(me + " does not support constraints; only nlopt:LN_COBYLA does");
-    for (const ObjectiveBound& b : constraints)
-      if (!std::isfinite(b.value))
-        return fail(me + ": constraint bound on objective " + std::to_string(b.objective) +
-                    " must be finite, got " + std::to_string(b.value));
-  } else if (!constraints.empty()) {
-    return fail(me + ": constraints given but scalarisation is not 'constrained'");
   }
   if (!(initial_step > 0.0 && initial_step <= 1.0))
     return fail(me + ": initial_step must be in (0, 1], got " + std::to_string(initial_step));
@@ -114,7 +96,9 @@ void check_fit(const NloptOptions& o, const Problem& problem) {
   if (o.scalarisation == Scalarisation::weighted_sum && o.weights.size() != m)
     throw InputError(me + ": " + std::to_string(o.weights.size()) + " weight(s) given; '" +
                      problem.name() + "' has " + std::to_string(m) + " objective(s)");
-  for (const ObjectiveBound& b : o.constraints) index_ok(b.objective, "constraint objective");
+  if (!problem.constraints().empty() && o.algorithm != "LN_COBYLA")
+    throw InputError(me + " does not support constraints; use nlopt:LN_COBYLA (or ga, nsga2, " +
+                     "random, which rank by constraint-domination)");
 }
 
 std::vector<std::size_t> free_genes(const Problem& problem) {
@@ -126,62 +110,29 @@ std::vector<std::size_t> free_genes(const Problem& problem) {
   return out;
 }
 
-// Ordering key for "best": (class, value), smaller is better. Class 0: feasible (and all
-// constraints met); 1: feasible but a constraint is violated (value = total gap); 2: infeasible
-// (value = violation).
-struct Merit {
-  int cls;
-  double value;
-  bool operator<(const Merit& o) const { return cls != o.cls ? cls < o.cls : value < o.value; }
-};
-
-Merit merit(const NloptLocal& self, const Problem& problem, const Evaluation& e) {
-  if (!e.feasible) return {2, e.violation};
-  const std::vector<ObjectiveInfo> info = problem.objectives();
-  double gap = 0.0;
-  for (const ObjectiveBound& b : self.options().constraints) {
-    const double g = bound_gap(e, info, b);
-    if (g > self.options().constraint_tolerance) gap += g;
-  }
-  if (gap > 0.0) return {1, gap};
-  const double s = self.scalarise(problem, e);
-  return {std::isfinite(s) ? 0 : 2, std::isfinite(s) ? s : e.violation};
-}
-
-std::size_t best_index(const NloptLocal& self, const Problem& problem, const Population& pop) {
-  std::size_t best = 0;
-  Merit best_merit = merit(self, problem, pop[0].eval);
-  for (std::size_t i = 1; i < pop.size(); ++i) {
-    const Merit m = merit(self, problem, pop[i].eval);
-    if (m < best_merit) {
-      best = i;
-      best_merit = m;
-    }
-  }
-  return best;
-}
-
-// State shared with NLopt's C callbacks for one run.
+// State shared with NLopt's C callbacks for one replay of the run.
 struct Run {
   const NloptLocal* self;
   const Problem* problem;
-  const Evaluator* evaluator;
+  const Evaluator* evaluator;  // nullptr: replay only, never evaluate
   std::vector<std::size_t> free;
   Vector base;  // full point; free genes overwritten per call
   Vector lower, upper;
-  std::size_t budget;
-  Population records;                  // [0] = the run's start (already evaluated), then new points
+  std::size_t budget;                  // new evaluations allowed in this replay
+  std::size_t fresh = 0;               // new evaluations so far
+  Population records;                  // the run's points, start first, in evaluation order
   std::map<Vector, std::size_t> seen;  // point -> index in records
-  std::vector<ObjectiveInfo> info;
+  std::vector<Constraint> constraints;
 
   const Evaluation& at(const double* z) {
     Vector x = base;
     for (std::size_t j = 0; j < free.size(); ++j)
       x[free[j]] = std::clamp(z[j], lower[free[j]], upper[free[j]]);
     if (auto it = seen.find(x); it != seen.end()) return records[it->second].eval;
-    // Never exceed the generation's budget, whatever NLopt's own counting does.
-    if (records.size() - 1 >= budget) throw nlopt::forced_stop();
+    // Never exceed the generation's budget: the next evolve() replays up to here and goes on.
+    if (!evaluator || fresh >= budget) throw nlopt::forced_stop();
     std::vector<Evaluation> e = evaluator->evaluate(*problem, {x});
+    ++fresh;
     seen.emplace(x, records.size());
     records.push_back({std::move(x), std::move(e[0])});
     return records.back().eval;
@@ -195,22 +146,90 @@ double objective_callback(unsigned, const double* z, double*, void* data) {
 
 struct ConstraintData {
   Run* run;
-  ObjectiveBound bound;
+  Constraint constraint;
 };
 
 double constraint_callback(unsigned, const double* z, double*, void* data) {
   const ConstraintData& c = *static_cast<ConstraintData*>(data);
   const Evaluation& e = c.run->at(z);
-  if (!e.feasible) return c.run->self->options().penalty + e.violation;
-  const double g = bound_gap(e, c.run->info, c.bound);
-  return std::isfinite(g) ? g : c.run->self->options().penalty;
+  const double penalty = c.run->self->options().penalty;
+  if (evaluation_failed(*c.run->problem, e))
+    return penalty + (std::isfinite(e.violation) ? e.violation : 0.0);
+  const double g = constraint_gap(c.constraint, e);
+  return std::isfinite(g) ? g : penalty;
+}
+
+// NLopt's own call limit: a safety net against an algorithm cycling on cached points. A constant,
+// so every replay of a run stops at the same place.
+constexpr int kMaxNloptCalls = 100000;
+
+// Replays the NLopt run over `current` (current[0] its start) and continues it for at most
+// `budget` new evaluations. Returns the records (current, then the new points); `converged` is
+// true when NLopt stopped on its own rather than on the budget.
+Population replay(const NloptLocal& self, const Problem& problem, const Population& current,
+                  const Evaluator* evaluator, std::size_t budget, bool& converged) {
+  const std::string me = self.name();
+  if (current.empty()) throw InputError(me + ": cannot evolve an empty population");
+  const Individual& start = current.front();
+  Run run{&self,
+          &problem,
+          evaluator,
+          free_genes(problem),
+          start.x,
+          problem.lower(),
+          problem.upper(),
+          budget,
+          0,
+          current,
+          {},
+          problem.constraints()};
+  if (run.free.empty())
+    throw InputError(me + ": '" + problem.name() +
+                     "' has no continuous gene with lower < upper to refine");
+  for (std::size_t i = 0; i < run.records.size(); ++i) run.seen.emplace(run.records[i].x, i);
+
+  const std::size_t n = run.free.size();
+  std::vector<double> lb(n), ub(n), z(n), step(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t i = run.free[j];
+    lb[j] = run.lower[i];
+    ub[j] = run.upper[i];
+    z[j] = std::clamp(start.x[i], lb[j], ub[j]);
+    step[j] = self.options().initial_step * (ub[j] - lb[j]);
+  }
+  nlopt::opt opt(find_algorithm(self.options().algorithm)->id, static_cast<unsigned>(n));
+  opt.set_lower_bounds(lb);
+  opt.set_upper_bounds(ub);
+  opt.set_min_objective(objective_callback, &run);
+  std::vector<ConstraintData> constraint_data;
+  constraint_data.reserve(run.constraints.size());
+  for (const Constraint& c : run.constraints) {
+    constraint_data.push_back({&run, c});
+    opt.add_inequality_constraint(constraint_callback, &constraint_data.back(),
+                                  self.options().constraint_tolerance);
+  }
+  opt.set_maxeval(kMaxNloptCalls);
+  opt.set_xtol_rel(self.options().xtol_rel);
+  opt.set_initial_step(step);
+  double value = 0.0;
+  converged = true;
+  try {
+    opt.optimize(z, value);
+  } catch (const nlopt::roundoff_limited&) {
+    // Progress stalled at rounding level: the run is over.
+  } catch (const nlopt::forced_stop&) {
+    converged = false;  // our budget guard stopped it; the next generation goes on
+  } catch (const std::invalid_argument& e) {
+    throw InputError(me + ": NLopt rejected the problem '" + problem.name() + "': " + e.what());
+  }
+  return std::move(run.records);
 }
 
 }  // namespace
 
 double NloptLocal::scalarise(const Problem& problem, const Evaluation& e) const {
   const double bad = options_.penalty + (std::isfinite(e.violation) ? e.violation : 0.0);
-  if (!e.feasible) return bad;
+  if (evaluation_failed(problem, e)) return bad;
   const std::vector<ObjectiveInfo> info = problem.objectives();
   double s = 0.0;
   if (options_.scalarisation == Scalarisation::weighted_sum) {
@@ -244,72 +263,27 @@ Population NloptLocal::initialise(const Problem& problem, const Vector& start,
 Population NloptLocal::evolve(const Problem& problem, const Population& current,
                               const Evaluator& evaluator, Rng&) const {
   check_fit(options_, problem);
-  if (current.empty()) throw InputError(name() + ": cannot evolve an empty population");
-  const Individual& best = current[best_index(*this, problem, current)];
-
-  Run run{this,
-          &problem,
-          &evaluator,
-          free_genes(problem),
-          best.x,
-          problem.lower(),
-          problem.upper(),
-          options_.evaluations_per_generation,
-          {best},
-          {},
-          problem.objectives()};
-  if (run.free.empty())
-    throw InputError(name() + ": '" + problem.name() +
-                     "' has no continuous gene with lower < upper to refine");
-  run.seen.emplace(best.x, 0);
-
-  const std::size_t n = run.free.size();
-  std::vector<double> lb(n), ub(n), z(n), step(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    const std::size_t i = run.free[j];
-    lb[j] = run.lower[i];
-    ub[j] = run.upper[i];
-    z[j] = std::clamp(best.x[i], lb[j], ub[j]);
-    step[j] = options_.initial_step * (ub[j] - lb[j]);
-  }
-  nlopt::opt opt(find_algorithm(options_.algorithm)->id, static_cast<unsigned>(n));
-  opt.set_lower_bounds(lb);
-  opt.set_upper_bounds(ub);
-  opt.set_min_objective(objective_callback, &run);
-  std::vector<ConstraintData> constraint_data;
-  constraint_data.reserve(options_.constraints.size());
-  for (const ObjectiveBound& b : options_.constraints) {
-    constraint_data.push_back({&run, b});
-    opt.add_inequality_constraint(constraint_callback, &constraint_data.back(),
-                                  options_.constraint_tolerance);
-  }
-  // The budget counts new evaluations and is enforced by Run::at (forced stop). NLopt's own
-  // count includes repeated points (cache hits: the start, COBYLA revisits), so its limit is only
-  // a safety net against an algorithm cycling on cached points. Hence fewer new evaluations than
-  // the budget means NLopt stopped by its own tolerance (what done() tests).
-  opt.set_maxeval(static_cast<int>(10 * options_.evaluations_per_generation + 10));
-  opt.set_xtol_rel(options_.xtol_rel);
-  opt.set_initial_step(step);
-  double value = 0.0;
-  try {
-    opt.optimize(z, value);
-  } catch (const nlopt::roundoff_limited&) {
-    // Progress stalled at rounding level: keep what was evaluated.
-  } catch (const nlopt::forced_stop&) {
-    // Our budget guard stopped it.
-  } catch (const std::invalid_argument& e) {
-    throw InputError(name() + ": NLopt rejected the problem '" + problem.name() + "': " + e.what());
-  }
-
-  Population out;
-  out.push_back(run.records[best_index(*this, problem, run.records)]);
-  for (std::size_t i = 1; i < run.records.size(); ++i) out.push_back(std::move(run.records[i]));
-  return out;
+  bool converged = false;
+  return replay(*this, problem, current, &evaluator,
+                std::min(options_.evaluations_per_generation, evaluator.remaining()), converged);
 }
 
-bool NloptLocal::done(const Problem&, const Population& population) const {
-  return options_.stop_when_converged && population.size() >= 2 &&
-         population.size() - 1 < options_.evaluations_per_generation;
+bool NloptLocal::done(const Problem& problem, const Population& population) const {
+  if (!options_.stop_when_converged || population.empty()) return false;
+  bool converged = false;
+  (void)replay(*this, problem, population, nullptr, 0, converged);
+  return converged;
+}
+
+std::size_t NloptLocal::best(const Problem& problem, const Population& pop) const {
+  // (class, value), smaller is better: feasible by scalarise(), infeasible by violation.
+  auto key = [&](const Evaluation& e) {
+    return e.feasible ? std::pair{0, scalarise(problem, e)} : std::pair{1, e.violation};
+  };
+  std::size_t out = 0;
+  for (std::size_t i = 1; i < pop.size(); ++i)
+    if (key(pop[i].eval) < key(pop[out].eval)) out = i;
+  return out;
 }
 
 }  // namespace gaitlab

@@ -75,8 +75,11 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
   for (std::size_t i = 0; i < fit.size(); ++i) f[i] = fit[i].f;
   const std::vector<double> crowding = crowding_distances(f, fronts);
 
+  // The generation that reaches the evaluation budget breeds only what is left of it; survivors
+  // are still `population` of parents plus offspring.
+  const std::size_t n_offspring = std::min(options_.population, evaluator.remaining());
   std::vector<Vector> offspring;
-  while (offspring.size() < options_.population) {
+  while (offspring.size() < n_offspring) {
     const Vector& a = current[crowded_tournament(rank, crowding, rng)].x;
     const Vector& b = current[crowded_tournament(rank, crowding, rng)].x;
     auto [c1, c2] = sbx_crossover(a, b, lo, hi, options_.eta_c, options_.p_c, rng);
@@ -85,7 +88,7 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
       repair(*c, lo, hi, integer);
     }
     offspring.push_back(std::move(c1));
-    offspring.push_back(std::move(c2));
+    if (offspring.size() < n_offspring) offspring.push_back(std::move(c2));
   }
 
   // (mu + lambda): parents then offspring, survivors by front, the split front by crowding.

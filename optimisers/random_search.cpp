@@ -79,7 +79,8 @@ Population RandomSearch::evolve(const Problem& problem, const Population& curren
                                 const Evaluator& evaluator, Rng& rng) const {
   Population all = current;
   for (Individual& ind :
-       evaluate_points(problem, evaluator, samples(problem, options_.population, rng)))
+       evaluate_points(problem, evaluator,
+                       samples(problem, std::min(options_.population, evaluator.remaining()), rng)))
     all.push_back(std::move(ind));
   return archive_of(problem, all);
 }

@@ -48,7 +48,6 @@ Factory make_nlopt(const std::string& algorithm) {
     o.scalarisation = c.scalarisation;
     o.objective = c.objective;
     o.weights = c.weights;
-    o.constraints = c.constraints;
     return std::make_unique<NloptLocal>(o);
   };
 }

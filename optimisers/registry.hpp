@@ -11,16 +11,16 @@
 
 namespace gaitlab {
 
-// Settings a driver may pass to any optimiser; each takes what applies to it.
+// Settings a driver may pass to any optimiser; each takes what applies to it. Constraints are the
+// problem's (core/constrained_problem.hpp), not an optimiser setting.
 struct OptimiserConfig {
   std::size_t population = 0;    // 0: the optimiser's default (ga 10, nsga2 100, random 100)
-  std::size_t objective = 0;     // ga: objective optimised; nlopt: objective / constrained target
+  std::size_t objective = 0;     // ga, nlopt (Scalarisation::objective): objective optimised
   std::optional<double> target;  // ga: stopping target (see GaOptions::target)
   std::size_t archive = 1000;    // random: archive cap
-  std::size_t evaluations_per_generation = 50;             // nlopt: evaluations per NLopt run
+  std::size_t evaluations_per_generation = 50;             // nlopt: new evaluations per generation
   Scalarisation scalarisation = Scalarisation::objective;  // nlopt
   std::vector<double> weights;                             // nlopt weighted_sum
-  std::vector<ObjectiveBound> constraints;                 // nlopt constrained (LN_COBYLA)
   bool around_start = false;  // nsga2: initial population around the start point
 };
 

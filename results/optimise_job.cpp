@@ -3,67 +3,234 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 
+#include "core/constrained_problem.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
 #include "results/run_files.hpp"
-#include "robots/steve/gait_problem.hpp"
 
 namespace gaitlab {
 
+namespace fs = std::filesystem;
+
 namespace {
-int metric_index(const Problem& p, const std::string& name) {
-  const auto names = p.metric_names();
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return static_cast<int>(i);
-  return -1;
+
+std::string number(double v) {
+  return format_double(v);
 }
 
-// Larger is better: the fitness metric when the problem records it, else the first objective.
-double score(const Problem& p, const Individual& ind) {
-  const int f = metric_index(p, "fitness");
-  if (f >= 0) return ind.eval.metrics[f];
-  const double v = ind.eval.objectives[0];
-  return p.objectives()[0].sense == Sense::maximise ? v : -v;
+std::string list(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) {
+    if (!out.empty()) out += ',';
+    out += number(x);
+  }
+  return out;
 }
+
+std::string short_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string with_unit(double v, const std::string& unit) {
+  std::string out = short_number(v);
+  if (!unit.empty() && unit != "-") out += " " + unit;
+  return out;
+}
+
+bool is_nlopt(const std::string& optimiser) {
+  return optimiser.rfind("nlopt:", 0) == 0;
+}
+
+// Index of the best point by `c` among feasible points (Kind::front: front_order's first row);
+// population.size() when there is none.
+std::size_t best_index(const Criterion& c, const Problem& problem, const Population& pop) {
+  if (c.kind == Criterion::Kind::front) {
+    const auto order = front_order(problem, pop);
+    return order.empty() ? pop.size() : order.front();
+  }
+  const auto info = problem.objectives();
+  const bool larger =
+      c.kind == Criterion::Kind::objective && info[c.objective].sense == Sense::maximise;
+  std::size_t best = pop.size();
+  for (std::size_t i = 0; i < pop.size(); ++i) {
+    if (!pop[i].eval.feasible) continue;
+    const double v = criterion_value(c, problem, pop[i].eval);
+    if (std::isnan(v)) continue;
+    if (best == pop.size()) {
+      best = i;
+      continue;
+    }
+    const double b = criterion_value(c, problem, pop[best].eval);
+    if (larger ? v > b : v < b) best = i;
+  }
+  return best;
+}
+
+// Words for the progress and closing lines: the run's own criterion, in its sense and unit.
+std::string best_words(const Criterion& c, const Problem& problem, const Population& pop,
+                       std::size_t best) {
+  const auto info = problem.objectives();
+  if (c.kind == Criterion::Kind::front) {
+    const std::size_t n = nondominated_feasible(problem, pop).size();
+    if (n == 0) return "front empty (no point meets the constraints)";
+    return "front of " + std::to_string(n) + " feasible non-dominated points (best " +
+           info[0].name + " " + with_unit(pop[best].eval.objectives[0], info[0].unit) + ")";
+  }
+  if (best == pop.size()) {
+    double least = INFINITY;
+    for (auto& ind : pop) least = std::min(least, ind.eval.violation);
+    return "no point meets the constraints (least violation " + short_number(least) + ")";
+  }
+  const double v = criterion_value(c, problem, pop[best].eval);
+  if (c.kind == Criterion::Kind::weighted_sum) return "best weighted sum " + short_number(v);
+  return "best " + info[c.objective].name + " " + with_unit(v, info[c.objective].unit);
+}
+
+std::string feasible_words(const Population& pop) {
+  std::size_t n = 0;
+  for (auto& ind : pop) n += ind.eval.feasible ? 1 : 0;
+  return "feasible " + std::to_string(n) + "/" + std::to_string(pop.size());
+}
+
+std::string constraint_words(const Problem& problem) {
+  std::string out;
+  for (const Constraint& c : problem.constraints()) {
+    if (!out.empty()) out += ", ";
+    out += constraint_text(c);
+  }
+  return out.empty() ? "none" : out;
+}
+
 }  // namespace
+
+std::string Criterion::describe(const Problem& problem) const {
+  const auto info = problem.objectives();
+  switch (kind) {
+    case Kind::objective: {
+      const auto& o = info.at(objective);
+      return o.name + (o.sense == Sense::maximise ? " (maximised" : " (minimised") +
+             (o.unit.empty() || o.unit == "-" ? "" : ", " + o.unit) + ")";
+    }
+    case Kind::weighted_sum: {
+      std::string s = "weighted sum ";
+      for (std::size_t k = 0; k < weights.size(); ++k) {
+        if (k) s += " + ";
+        s += short_number(weights[k]);
+        s += '*';
+        s += info[k].name;
+      }
+      return s + " (minimised; maximised objectives negated)";
+    }
+    case Kind::front:
+      return "Pareto front of " + std::to_string(info.size()) + " objectives";
+  }
+  return "?";
+}
+
+Criterion criterion_of(const OptimiseJob& job, const Problem& problem) {
+  Criterion c;
+  const auto& oc = job.optimiser_config;
+  if (is_nlopt(job.optimiser) && oc.scalarisation == Scalarisation::weighted_sum) {
+    c.kind = Criterion::Kind::weighted_sum;
+    c.weights = oc.weights;
+  } else if (job.optimiser == "ga" || is_nlopt(job.optimiser)) {
+    c.objective = oc.objective;
+  } else if (problem.objectives().size() > 1) {
+    c.kind = Criterion::Kind::front;
+  }
+  if (c.kind == Criterion::Kind::objective && c.objective >= problem.objectives().size())
+    throw InputError("objective index " + std::to_string(c.objective) + " out of range; '" +
+                     problem.name() + "' has " + std::to_string(problem.objectives().size()) +
+                     " objective(s)");
+  if (c.kind == Criterion::Kind::weighted_sum && c.weights.size() != problem.objectives().size())
+    throw InputError(std::to_string(c.weights.size()) + " weight(s) given; '" + problem.name() +
+                     "' has " + std::to_string(problem.objectives().size()) + " objective(s)");
+  return c;
+}
+
+double criterion_value(const Criterion& c, const Problem& problem, const Evaluation& e) {
+  if (c.kind == Criterion::Kind::objective) return e.objectives.at(c.objective);
+  if (c.kind == Criterion::Kind::front) return e.objectives.at(0);
+  const Vector m = minimised(e, problem.objectives());
+  double s = 0.0;
+  for (std::size_t k = 0; k < c.weights.size(); ++k) s += c.weights[k] * m.at(k);
+  return s;
+}
+
+std::vector<std::pair<std::string, std::string>> job_fields(const OptimiseJob& job) {
+  const OptimiserConfig& o = job.optimiser_config;
+  const ProblemConfig& p = job.problem_config;
+  std::string objectives;
+  for (const auto& n : p.gait_objectives) {
+    if (!objectives.empty()) objectives += ',';
+    objectives += n;
+  }
+  std::string constraints;
+  for (const auto& c : job.constraints) {
+    if (!constraints.empty()) constraints += ' ';
+    constraints += c;
+  }
+  return {
+      {"optimiser", job.optimiser},
+      {"problem", job.problem},
+      {"seed", std::to_string(job.seed)},
+      {"start", job.start},
+      {"constraints", constraints},
+      {"population", std::to_string(o.population)},
+      {"objective", std::to_string(o.objective)},
+      {"target", o.target ? number(*o.target) : "none"},
+      {"archive", std::to_string(o.archive)},
+      {"evaluations_per_generation", std::to_string(o.evaluations_per_generation)},
+      {"scalarisation",
+       o.scalarisation == Scalarisation::weighted_sum ? "weighted_sum" : "objective"},
+      {"weights", list(o.weights)},
+      {"around_start", o.around_start ? "true" : "false"},
+      {"dtlz_objectives", std::to_string(p.objectives)},
+      {"gait_objectives", objectives},
+      {"space", p.space},
+  };
+}
 
 std::string job_config(const OptimiseJob& job, const Problem& problem) {
   toml::table t;
-  t.insert("optimiser", job.optimiser);
-  t.insert("problem", job.problem);
-  t.insert("seed", std::to_string(job.seed));
-  t.insert("population", static_cast<int64_t>(job.optimiser_config.population));
-  t.insert("objective", static_cast<int64_t>(job.optimiser_config.objective));
-  t.insert("around_start", job.optimiser_config.around_start);
-  t.insert("evaluations_per_generation",
-           static_cast<int64_t>(job.optimiser_config.evaluations_per_generation));
+  for (const auto& [k, v] : job_fields(job)) t.insert(k, v);
+  t.insert("criterion", criterion_of(job, problem).describe(problem));
   toml::array objectives;
   for (auto& o : problem.objectives()) objectives.push_back(o.name);
   t.insert("objectives", objectives);
-  t.insert("dtlz_objectives", static_cast<int64_t>(job.problem_config.objectives));
-  t.insert("start", job.start);
-  if (auto* g = dynamic_cast<const steve::GaitProblem*>(&problem)) {
-    t.insert("space", g->space().describe());
-    t.insert("rollout_seconds", g->rollout().seconds);
-    t.insert("physics_substeps", g->rollout().physics.substeps);
-    t.insert("preset", steve::to_toml(g->preset()));
-  }
+  toml::table settings;
+  for (const auto& [k, v] : problem.settings()) settings.insert(k, v);
+  t.insert("problem_settings", settings);
   std::ostringstream o;
   o << toml::toml_formatter(t, toml::format_flags::none);
   return o.str();
 }
 
+std::unique_ptr<Problem> job_problem(const OptimiseJob& job) {
+  std::unique_ptr<Problem> inner = make_problem(job.problem, job.problem_config);
+  if (job.constraints.empty()) return inner;
+  std::vector<Constraint> constraints;
+  for (const auto& text : job.constraints) constraints.push_back(parse_constraint(*inner, text));
+  return std::make_unique<ConstrainedProblem>(std::shared_ptr<const Problem>(std::move(inner)),
+                                              std::move(constraints));
+}
+
 Vector start_point(const Problem& problem, const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError("start file '" + path + "' does not exist");
+  if (!fs::exists(path)) throw InputError("start file '" + path + "' does not exist");
   if (path.size() > 5 && path.substr(path.size() - 5) == ".toml") {
-    auto* g = dynamic_cast<const steve::GaitProblem*>(&problem);
-    if (!g) throw InputError("a .toml start file needs a gait problem");
-    const auto p = steve::load_walk_params(path, &g->preset());
-    return g->encode(p);
+    Vector x = problem.read_point_file(path);
+    if (x.empty())
+      throw InputError("start file '" + path + "': problem '" + problem.name() +
+                       "' has no point files; give a front .csv");
+    return x;
   }
   const Population front = read_front_csv(problem, path);
   if (front.empty()) throw InputError("start file '" + path + "' holds no points");
@@ -72,14 +239,17 @@ Vector start_point(const Problem& problem, const std::string& path) {
 
 OptimiseOutcome run_job(const OptimiseJob& job) {
   OptimiseOutcome out;
-  out.problem = make_problem(job.problem, job.problem_config);
+  out.problem = job_problem(job);
   const Problem& problem = *out.problem;
+  if (!job.optimiser_config.weights.empty() && !is_nlopt(job.optimiser))
+    throw InputError("--weights applies to nlopt:* only, not '" + job.optimiser + "'");
+  out.criterion = criterion_of(job, problem);
   auto optimiser = make_optimiser(job.optimiser, job.optimiser_config);
   Vector start;
   if (!job.start.empty()) start = start_point(problem, job.start);
   Evaluator evaluator(job.threads);
   RunOptions ro;
-  ro.generations = job.generations;
+  ro.generations = job.generations == 0 && job.evaluations == 0 ? 10 : job.generations;
   ro.max_evaluations = job.evaluations;
   ro.seed = job.seed;
   ro.out_dir = job.out;
@@ -87,32 +257,53 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
   ro.quiet = job.quiet;
   ro.config_text = job_config(job, problem);
   ro.on_generation = job.on_generation;
-  ro.summary = [&problem](const Population& pop) {
-    double best = -INFINITY;
-    std::size_t feasible = 0;
-    for (auto& ind : pop)
-      if (ind.eval.feasible) best = std::max(best, score(problem, ind)), ++feasible;
-    std::ostringstream s;
-    s << (metric_index(problem, "fitness") >= 0 ? "best fitness " : "best ") << best
-      << "  feasible " << feasible << "/" << pop.size();
-    return s.str();
+  const Criterion criterion = out.criterion;
+  ro.summary = [&problem, criterion](const Population& pop) {
+    return best_words(criterion, problem, pop, best_index(criterion, problem, pop)) + "  " +
+           feasible_words(pop);
   };
   out.run = run_optimisation(*optimiser, problem, evaluator, ro, start);
-  for (std::size_t i = 0; i < out.run.population.size(); ++i) {
-    const auto& ind = out.run.population[i];
-    if (!ind.eval.feasible) continue;
-    if (!out.has_best || score(problem, ind) > out.best_fitness) {
-      out.best = i;
-      out.has_best = true;
-      out.best_fitness = score(problem, ind);
-    }
+  const Population& pop = out.run.population;
+  const std::size_t best = best_index(criterion, problem, pop);
+  out.has_best = best < pop.size();
+  out.best = out.has_best ? best : 0;
+  if (out.has_best) out.best_value = criterion_value(criterion, problem, pop[best].eval);
+  const auto order = front_order(problem, pop);
+  for (std::size_t i : order) out.front_size += pop[i].eval.feasible ? 1 : 0;
+  out.best_text = best_words(criterion, problem, pop, best);
+
+  // Point files. A multi-objective run writes every front row, so any member can be walked.
+  const std::string head = "gaitlab optimise: " + job.optimiser + " on " + job.problem + ", seed " +
+                           std::to_string(job.seed) + "\nconstraints: " + constraint_words(problem);
+  if (out.has_best) {
+    std::string why;
+    if (criterion.kind == Criterion::Kind::front)
+      why = "front.csv row 0 of " + std::to_string(order.size()) + " (individual " +
+            std::to_string(best) + "): the feasible non-dominated point best in " +
+            problem.objectives()[0].name +
+            "; a multi-objective run has no single best, front/<row>.toml holds every row";
+    else
+      why = "best point by " + criterion.describe(problem) +
+            " among the points that meet every constraint: " + out.best_text;
+    const std::string text = problem.point_file(pop[best].x, head + "\n" + why);
+    if (!text.empty()) write_file_atomic(job.out + "/best.toml", text);
   }
-  if (auto* g = dynamic_cast<const steve::GaitProblem*>(&problem); g && out.has_best) {
-    std::ostringstream o;
-    o << "# best feasible point of " << job.optimiser << " on " << job.problem << ", seed "
-      << job.seed << " (fitness " << format_double(out.best_fitness) << ")\n";
-    o << steve::to_toml(g->decode(out.run.population[out.best].x));
-    write_file_atomic(job.out + "/best.toml", o.str());
+  if (criterion.kind == Criterion::Kind::front && !order.empty() &&
+      !problem.point_file(pop[order[0]].x, "").empty()) {
+    const fs::path dir = fs::path(job.out) / "front";
+    if (fs::exists(dir))  // rows of an earlier, larger front must not linger
+      for (const auto& f : fs::directory_iterator(dir))
+        if (std::regex_match(f.path().filename().string(), std::regex("[0-9]+\\.toml")))
+          fs::remove(f.path());
+    fs::create_directories(dir);
+    for (std::size_t r = 0; r < order.size(); ++r) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%03zu.toml", r);
+      write_file_atomic((dir / name).string(),
+                        problem.point_file(pop[order[r]].x,
+                                           head + "\nfront.csv row " + std::to_string(r) +
+                                               " (individual " + std::to_string(order[r]) + ")"));
+    }
   }
   return out;
 }

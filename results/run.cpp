@@ -65,9 +65,13 @@ Loaded load_checkpoint(const Paths& p, const Optimiser& optimiser, const Problem
     throw InputError(
         where + "the configuration differs from the checkpoint's (" +
         first_difference(options.config_text, s.config_text, "here", "in the checkpoint") + ")");
-  if (s.generation > options.generations)
+  if (options.generations > 0 && s.generation > options.generations)
     throw InputError(where + "the checkpoint is at generation " + std::to_string(s.generation) +
                      ", beyond generations " + std::to_string(options.generations));
+  if (options.max_evaluations > 0 && s.evaluations > options.max_evaluations)
+    throw InputError(where + "the checkpoint has spent " + std::to_string(s.evaluations) +
+                     " evaluations, beyond the budget of " +
+                     std::to_string(options.max_evaluations));
 
   // The population the state belongs to: population.csv, or the pending file when a kill fell
   // between committing state.toml and renaming the pending file.
@@ -131,8 +135,21 @@ double now_s() {
 
 }  // namespace
 
+const char* describe(StopReason reason) {
+  switch (reason) {
+    case StopReason::generations:
+      return "generation limit";
+    case StopReason::evaluations:
+      return "evaluation budget";
+    case StopReason::optimiser:
+      return "optimiser's own stopping rule";
+  }
+  return "?";
+}
+
 void validate(const RunOptions& o) {
-  if (o.generations < 1) throw InputError("generations must be >= 1 (got 0)");
+  if (o.generations < 1 && o.max_evaluations < 1)
+    throw InputError("give a generation limit or an evaluation budget (both are 0)");
   if (o.out_dir.empty()) throw InputError("out_dir must not be empty");
   try {
     (void)toml::parse(o.config_text, std::string("config_text"));
@@ -189,6 +206,7 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     if (l.finish_pending) fs::rename(p.pending, p.population);
     rng.set_state(l.state.rng_state);
     evaluator.set_count(l.state.evaluations);
+    evaluator.set_limit(options.max_evaluations);
     pop = std::move(l.population);
     generation = l.state.generation;
     history = std::move(l.history);
@@ -202,19 +220,26 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
                          "); use --resume or another --out");
   }
 
+  // With no generation limit the progress steps are evaluations, so the ETA counts the budget.
+  const bool by_evaluations = options.generations == 0;
   ProgressOptions po;
-  po.total = options.generations;
-  po.start = generation;
+  po.label = by_evaluations ? "evaluation" : "generation";
+  po.total = by_evaluations ? options.max_evaluations : options.generations;
+  po.start = by_evaluations ? evaluator.count() : generation;
+  if (!options.resume) po.start = 0;
+  po.steps_per_report_vary = by_evaluations;
   po.quiet = options.quiet;
   po.out = options.log;
   Progress progress(po);
   auto report = [&] {
-    progress.report(generation, evaluator.count(),
-                    options.summary ? options.summary(pop) : default_summary(problem, pop));
+    std::string summary = options.summary ? options.summary(pop) : default_summary(problem, pop);
+    if (by_evaluations) summary = "generation " + std::to_string(generation) + "  " + summary;
+    progress.report(by_evaluations ? evaluator.count() : generation, evaluator.count(), summary);
   };
 
   if (!options.resume) {
     evaluator.set_count(0);
+    evaluator.set_limit(options.max_evaluations);
     pop = optimiser.initialise(problem, start, evaluator, rng);
     check_population("initialise");
     write_generation();
@@ -223,7 +248,10 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   auto budget_reached = [&] {
     return options.max_evaluations > 0 && evaluator.count() >= options.max_evaluations;
   };
-  while (generation < options.generations && !budget_reached() && !optimiser.done(problem, pop)) {
+  auto generations_left = [&] {
+    return options.generations == 0 || generation < options.generations;
+  };
+  while (generations_left() && !budget_reached() && !optimiser.done(problem, pop)) {
     pop = optimiser.evolve(problem, pop, evaluator, rng);
     check_population("evolve");
     ++generation;
@@ -238,6 +266,9 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   result.evaluations = evaluator.count();
   result.optimiser_done = optimiser.done(problem, pop);
   result.budget_reached = budget_reached();
+  result.stop = result.optimiser_done   ? StopReason::optimiser
+                : result.budget_reached ? StopReason::evaluations
+                                        : StopReason::generations;
   result.session_s = now_s() - t0;
   result.elapsed_s = elapsed_before + result.session_s;
   result.population = std::move(pop);

@@ -29,11 +29,16 @@
 namespace gaitlab {
 
 struct RunOptions {
-  // default 100: generations to run (evolve calls after the initial population, generation 0).
-  // Must be >= 1. May be raised on resume, so it must NOT appear in config_text.
+  // default 100: generations to run (evolve calls after the initial population, generation 0);
+  // 0 = no generation limit (then max_evaluations must be > 0). May be raised on resume, so it
+  // must NOT appear in config_text.
   std::size_t generations = 100;
-  // default 0 (unlimited): the run stops after the first generation whose total evaluation count
-  // reaches this. Like generations, a budget: keep it out of config_text if it may be raised.
+  // default 0 (unlimited): total evaluations, never exceeded. The driver sets it as the
+  // Evaluator's limit; optimisers size each batch to Evaluator::remaining(), so the generation
+  // that reaches the budget is truncated to what is left and the run ends at exactly this count
+  // (an initial population larger than the budget is an InputError). Whichever of generations and
+  // max_evaluations comes first stops the run (RunResult::stop says which). Like generations, a
+  // budget: keep it out of config_text if it may be raised.
   std::size_t max_evaluations = 0;
   std::uint64_t seed = 1;  // default 1: seeds the run's Rng; checked against the checkpoint
   std::string out_dir;     // default empty (invalid): the run's folder, created if absent
@@ -56,6 +61,14 @@ struct RunOptions {
 // Throws InputError naming the violated field.
 void validate(const RunOptions& options);
 
+enum class StopReason {
+  generations,  // the generation limit was reached
+  evaluations,  // the evaluation budget was spent
+  optimiser,    // the optimiser's own rule (Optimiser::done: converged, target reached)
+};
+// "generation limit", "evaluation budget", "optimiser's own stopping rule".
+const char* describe(StopReason reason);
+
 struct RunResult {
   Population population;        // the final population
   std::size_t generations = 0;  // generation number of `population` (0 = initial)
@@ -64,7 +77,9 @@ struct RunResult {
   double session_s = 0.0;       // wall time of this call [s]
   bool optimiser_done = false;  // the optimiser's done() held for the final population
   bool budget_reached = false;  // max_evaluations was reached
-  bool resumed = false;         // continued from a checkpoint
+  StopReason stop = StopReason::generations;  // what ended the run (first that held, in the
+                                              // order optimiser, evaluations, generations)
+  bool resumed = false;                       // continued from a checkpoint
 };
 
 // Runs (or resumes) an optimisation into options.out_dir. The driver owns `evaluator`'s count:

@@ -21,7 +21,6 @@
 #include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "results/optimise_job.hpp"
-#include "robots/steve/gait_problem.hpp"
 
 namespace gaitlab {
 
@@ -116,8 +115,10 @@ TableResult run_table(const TableOptions& o) {
 
   // Jobs: per gait, GA and NSGA-II for every seed, then one BOBYQA refinement.
   const std::vector<std::string> gaits{"basic", "tripod"};
-  const std::size_t ga_evals = 10 + 6 * o.generations;        // 4 elites are not re-evaluated
-  const std::size_t nsga_generations = (ga_evals - 10) / 10;  // population 10: <= GA's budget
+  const std::size_t ga_evals = 10 + 6 * o.generations;  // 4 elites are not re-evaluated
+  // NSGA-II (population 10) gets exactly the GA's rollout budget; its last generation is truncated
+  // to what is left (results/run.hpp), so even one GA generation leaves it a generation to run.
+  const std::size_t nsga_generations = (ga_evals - 10 + 9) / 10;
   ProgressOptions po;
   po.label = "job";
   po.total = gaits.size() * (2 * o.seeds) + 1;
@@ -139,12 +140,10 @@ TableResult run_table(const TableOptions& o) {
     TableRow untrained = row_from(gait, base.metrics);
     untrained.evaluations = 1;
     result.evaluations += 1;
-    {
-      auto* g = dynamic_cast<const steve::GaitProblem*>(problem.get());
-      write_file_atomic(o.out + "/params/" + gait + ".toml",
-                        "# " + gait + ": the preset walk, as `gaitlab walk --gait " + gait + "`\n" +
-                            steve::to_toml(g->decode(problem->default_point())));
-    }
+    write_file_atomic(
+        o.out + "/params/" + gait + ".toml",
+        problem->point_file(problem->default_point(),
+                            gait + ": the preset walk, as `gaitlab walk --gait " + gait + "`"));
 
     // Trained rows: the thesis GA per seed.
     std::vector<OptimiseOutcome> ga;
@@ -164,12 +163,12 @@ TableResult run_table(const TableOptions& o) {
       result.evaluations += ga.back().run.evaluations;
       progress.report(++job_count, result.evaluations,
                       "ga " + gait + " seed " + std::to_string(s) + " best fitness " +
-                          fmt(ga.back().best_fitness, 1));
+                          fmt(ga.back().best_value, 1));
     }
     std::vector<std::size_t> order(ga.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(),
-              [&](auto a, auto b) { return ga[a].best_fitness < ga[b].best_fitness; });
+              [&](auto a, auto b) { return ga[a].best_value < ga[b].best_value; });
     const std::size_t med = order[(order.size() - 1) / 2];  // lower median for even counts
     const Individual& best = ga[med].run.population[ga[med].best];
     TableRow trained = row_from("trained_" + gait, best.eval.metrics);
@@ -216,7 +215,7 @@ TableResult run_table(const TableOptions& o) {
       job.optimiser_config.population = 10;
       // Deb's uniform initial population (with the default walk as one member): starting
       // around the default, as the GA does, explores less and finds slower fronts here.
-      job.generations = nsga_generations;
+      job.evaluations = ga_evals;
       job.seed = s;
       job.threads = o.threads;
       job.out = work + "/nsga2-" + gait + "/seed" + std::to_string(s);
@@ -310,8 +309,7 @@ TableResult run_table(const TableOptions& o) {
     job.optimiser = "nlopt:LN_BOBYQA";
     job.problem = "gait-basic";
     job.problem_config.gait_objectives = {"fitness"};
-    job.optimiser_config.evaluations_per_generation = o.refine_evaluations;
-    job.generations = 1;
+    job.evaluations = o.refine_evaluations;  // one NLopt run of this many rollouts
     job.start = median_ga_best;
     job.threads = o.threads;
     job.out = work + "/bobyqa-basic";
@@ -319,7 +317,7 @@ TableResult run_table(const TableOptions& o) {
     const auto out = run_job(job);
     result.evaluations += out.run.evaluations;
     result.refine_start = median_ga_fitness;
-    result.refine_gain = out.best_fitness - median_ga_fitness;
+    result.refine_gain = out.best_value - median_ga_fitness;
     result.refine_evaluations = out.run.evaluations;
     progress.report(++job_count, result.evaluations,
                     "bobyqa refinement gain " + fmt(result.refine_gain, 2));
@@ -410,7 +408,8 @@ TableResult run_table(const TableOptions& o) {
   md << "\n## Past the thesis: NSGA-II on (speed, lateral, rotation, gyro), same budget\n\n"
         "Population 10, "
      << nsga_generations
-     << " generations per seed. Hypervolume in the minimised space (−speed, |lateral|, rotation, "
+     << " generations per seed (the last one cut to the GA's rollout budget). Hypervolume in the "
+        "minimised space (−speed, |lateral|, rotation, "
         "gyro) against the reference point r = nadir of (NSGA-II front ∪ GA final population) + "
         "10% of its range, per seed; medians over seeds. Eq. (19) rises with speed and falls "
         "with |lateral|, rotation and gyro, so a front point that dominates the median GA row is "

@@ -1,7 +1,9 @@
 #include "robots/steve/gait_problem.hpp"
 
 #include <filesystem>
+#include <sstream>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 
@@ -52,6 +54,28 @@ Vector GaitProblem::metrics(const RolloutResult& r) {
           r.support_ratio,
           static_cast<double>(r.unreachable_updates),
           r.seconds};
+}
+
+std::vector<std::pair<std::string, std::string>> GaitProblem::settings() const {
+  return {{"space", space_.describe()},
+          {"rollout_seconds", format_double(rollout_.seconds)},
+          {"physics_substeps", std::to_string(rollout_.physics.substeps)},
+          {"preset", to_toml(preset_)}};
+}
+
+std::string GaitProblem::point_file(const Vector& x, const std::string& comment) const {
+  std::string out;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) out += "# " + line + "\n";
+  return out + to_toml(decode(x));
+}
+
+Vector GaitProblem::read_point_file(const std::string& path) const {
+  const WalkParams p = load_walk_params(path, &preset_);
+  if (p.gait != gait_)
+    throw InputError("walk parameters '" + path + "' are of gait '" + p.gait + "', not '" + gait_ +
+                     "'");
+  return encode(p);
 }
 
 WalkParams GaitProblem::decode(const Vector& x) const {
