@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
+#include "core/constrained_problem.hpp"
 #include "core/error.hpp"
 #include "test_problems.hpp"
 
@@ -25,6 +27,11 @@ double dist2(const Individual& ind) {
   return ind.eval.objectives[0];
 }
 
+// The run's best point (the population holds the whole NLopt run, start first).
+const Individual& top(const NloptLocal& opt, const Problem& problem, const Population& pop) {
+  return pop.at(opt.best(problem, pop));
+}
+
 TEST(NloptLocal, BobyqaConvergesFromTheDefaultPointAndNeverGetsWorse) {
   const test::Bowl problem({1.0, -2.0, 0.5}, {4.0, 3.0, -4.0});
   const NloptLocal opt(with("LN_BOBYQA"));
@@ -38,19 +45,23 @@ TEST(NloptLocal, BobyqaConvergesFromTheDefaultPointAndNeverGetsWorse) {
   int generations = 0;
   for (; generations < 20 && !opt.done(problem, pop); ++generations) {
     const std::size_t before = ev.count();
+    const Population previous_pop = pop;
     pop = opt.evolve(problem, pop, ev, rng);
-    EXPECT_LE(ev.count() - before, 50u);             // the generation's budget
-    EXPECT_EQ(pop.size(), 1 + ev.count() - before);  // best + every evaluated point
-    EXPECT_LE(dist2(pop[0]), previous);              // best first, never worse
-    for (const Individual& ind : pop) EXPECT_LE(dist2(pop[0]), dist2(ind));
-    previous = dist2(pop[0]);
+    EXPECT_LE(ev.count() - before, 50u);  // the generation's budget
+    EXPECT_EQ(pop.size(), ev.count());    // the start + every evaluated point, in order
+    EXPECT_TRUE(test::identical(Population(pop.begin(), pop.begin() + previous_pop.size()),
+                                previous_pop));          // the run so far is kept as it was
+    EXPECT_LE(dist2(top(opt, problem, pop)), previous);  // never worse
+    for (const Individual& ind : pop) EXPECT_LE(dist2(top(opt, problem, pop)), dist2(ind));
+    previous = dist2(top(opt, problem, pop));
   }
-  std::cout << "[ info ] BOBYQA: " << start << " -> " << dist2(pop[0]) << " in " << generations
+  const Individual& best = top(opt, problem, pop);
+  std::cout << "[ info ] BOBYQA: " << start << " -> " << dist2(best) << " in " << generations
             << " generations, " << ev.count() << " evaluations\n";
-  EXPECT_LT(dist2(pop[0]), 1e-8);
-  EXPECT_NEAR(pop[0].x[0], 1.0, 1e-4);
-  EXPECT_NEAR(pop[0].x[1], -2.0, 1e-4);
-  EXPECT_NEAR(pop[0].x[2], 0.5, 1e-4);
+  EXPECT_LT(dist2(best), 1e-8);
+  EXPECT_NEAR(best.x[0], 1.0, 1e-4);
+  EXPECT_NEAR(best.x[1], -2.0, 1e-4);
+  EXPECT_NEAR(best.x[2], 0.5, 1e-4);
   EXPECT_TRUE(opt.done(problem, pop));  // stopped on its tolerance before the budget
 }
 
@@ -65,14 +76,15 @@ TEST(NloptLocal, BobyqaConvergesOnRosenbrockOverSeveralGenerations) {
   int generations = 0;
   for (; generations < 100 && !opt.done(problem, pop); ++generations) {
     pop = opt.evolve(problem, pop, ev, rng);
-    EXPECT_LE(dist2(pop[0]), previous);
-    previous = dist2(pop[0]);
+    EXPECT_LE(dist2(top(opt, problem, pop)), previous);
+    previous = dist2(top(opt, problem, pop));
   }
-  std::cout << "[ info ] BOBYQA on Rosenbrock: " << start << " -> " << dist2(pop[0]) << " in "
+  const Individual& best = top(opt, problem, pop);
+  std::cout << "[ info ] BOBYQA on Rosenbrock: " << start << " -> " << dist2(best) << " in "
             << generations << " generations, " << ev.count() << " evaluations\n";
-  EXPECT_GT(generations, 1);  // needed more than one 50-evaluation run
-  EXPECT_NEAR(pop[0].x[0], 1.0, 1e-4);
-  EXPECT_NEAR(pop[0].x[1], 1.0, 1e-4);
+  EXPECT_GT(generations, 1);  // needed more than one 50-evaluation generation
+  EXPECT_NEAR(best.x[0], 1.0, 1e-4);
+  EXPECT_NEAR(best.x[1], 1.0, 1e-4);
 }
 
 TEST(NloptLocal, BudgetLimitedRunIsNotDone) {
@@ -94,8 +106,9 @@ TEST(NloptLocal, BudgetLimitedRunIsNotDone) {
 TEST(NloptLocal, EveryAlgorithmImprovesOnTheBowl) {
   const test::Bowl problem({1.0, -2.0}, {4.0, 3.0});
   for (const std::string& a : NloptLocal::algorithms()) {
-    const Population pop = test::drive(NloptLocal(with(a)), problem, 10, 1, 1);
-    EXPECT_LT(dist2(pop[0]), 1e-4) << a;
+    const NloptLocal opt(with(a));
+    const Population pop = test::drive(opt, problem, 10, 1, 1);
+    EXPECT_LT(dist2(top(opt, problem, pop)), 1e-4) << a;
   }
 }
 
@@ -113,8 +126,10 @@ TEST(NloptLocal, MaximisedObjectiveIsNegated) {
   // Objective 1 is "height" = x0, maximised: the refiner pushes x0 to its upper bound 5.
   NloptOptions o = with("LN_SBPLX");
   o.objective = 1;
-  const Population pop = test::drive(NloptLocal(o), test::Bowl({0, 0}, {0, 0}), 5, 1, 1);
-  EXPECT_NEAR(pop[0].x[0], 5.0, 1e-6);
+  const NloptLocal opt(o);
+  const test::Bowl problem({0, 0}, {0, 0});
+  const Population pop = test::drive(opt, problem, 5, 1, 1);
+  EXPECT_NEAR(top(opt, problem, pop).x[0], 5.0, 1e-6);
 }
 
 TEST(NloptLocal, WeightedSumOfMinimisedObjectives) {
@@ -122,29 +137,87 @@ TEST(NloptLocal, WeightedSumOfMinimisedObjectives) {
   NloptOptions o = with("LN_BOBYQA");
   o.scalarisation = Scalarisation::weighted_sum;
   o.weights = {1.0, 2.0};
-  const Population pop = test::drive(NloptLocal(o), test::Bowl({1, 0}, {-3, 3}), 10, 1, 1);
-  EXPECT_NEAR(pop[0].x[0], 2.0, 1e-4);
-  EXPECT_NEAR(pop[0].x[1], 0.0, 1e-4);
+  const NloptLocal opt(o);
+  const test::Bowl problem({1, 0}, {-3, 3});
+  const Population pop = test::drive(opt, problem, 10, 1, 1);
+  EXPECT_NEAR(top(opt, problem, pop).x[0], 2.0, 1e-4);
+  EXPECT_NEAR(top(opt, problem, pop).x[1], 0.0, 1e-4);
 }
 
 TEST(NloptLocal, CobylaRespectsObjectiveConstraints) {
   // minimise (x0^2 + x1^2) subject to height = x0 >= 1.5  ->  (1.5, 0), value 2.25.
   NloptOptions o = with("LN_COBYLA");
-  o.scalarisation = Scalarisation::constrained;
   o.objective = 0;
-  o.constraints = {{1, 1.5}};
-  const Population pop = test::drive(NloptLocal(o), test::Bowl({0, 0}, {4, 4}), 20, 1, 1);
-  EXPECT_NEAR(pop[0].x[0], 1.5, 1e-4);
-  EXPECT_NEAR(pop[0].x[1], 0.0, 1e-4);
-  EXPECT_GE(pop[0].x[0], 1.5 - 1e-6);
+  const NloptLocal opt(o);
+  const ConstrainedProblem problem(std::make_shared<test::Bowl>(Vector{0, 0}, Vector{4, 4}),
+                                   {{"height", false, 1, false, 1.5}});
+  const Population pop = test::drive(opt, problem, 20, 1, 1);
+  const Individual& best = top(opt, problem, pop);
+  EXPECT_TRUE(best.eval.feasible);
+  EXPECT_NEAR(best.x[0], 1.5, 1e-4);
+  EXPECT_NEAR(best.x[1], 0.0, 1e-4);
+  EXPECT_GE(best.x[0], 1.5);
+  // Points that break the constraint carry a violation; those that meet it carry none.
+  bool broke = false;
+  for (const Individual& ind : pop) {
+    EXPECT_EQ(ind.eval.feasible, ind.x[0] >= 1.5);
+    EXPECT_EQ(ind.eval.violation > 0, ind.x[0] < 1.5);
+    broke = broke || ind.x[0] < 1.5;
+  }
+  EXPECT_TRUE(broke);  // the unconstrained optimum (0, 0) pulls it across the bound
+}
+
+TEST(NloptLocal, OnlyCobylaAcceptsConstraints) {
+  const ConstrainedProblem problem(std::make_shared<test::Bowl>(Vector{0, 0}, Vector{4, 4}),
+                                   {{"height", false, 1, false, 1.5}});
+  Evaluator ev(1);
+  Rng rng(1);
+  try {
+    NloptLocal(with("LN_BOBYQA")).initialise(problem, {}, ev, rng);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("nlopt:LN_BOBYQA does not support constraints; use "
+                                    "nlopt:LN_COBYLA"));
+  }
+}
+
+// One NLopt run, not a restart per generation: BOBYQA needs 2n+1 evaluations to build its model,
+// so a restart every few evaluations (the old behaviour: each generation a new run from the best
+// point, with its initial step) never gets past that, and on ZDT1 lowered f1 by exactly the initial
+// step (0.1 of the range) per restart. One run of the same budget goes much further.
+TEST(NloptLocal, GenerationsContinueOneRunOnZdt1) {
+  const test::Zdt1 problem(10);
+  NloptOptions o = with("LN_BOBYQA");
+  o.evaluations_per_generation = 10;  // < 2n + 1 = 21: a restarting refiner would never model
+  const NloptLocal opt(o);
+  Evaluator ev(1);
+  Rng rng(1);
+  Population pop = opt.initialise(problem, {}, ev, rng);  // the centre, f1 = 0.5
+  for (int g = 0; g < 3 && !opt.done(problem, pop); ++g) pop = opt.evolve(problem, pop, ev, rng);
+  EXPECT_EQ(ev.count(), 31u);
+  const double f1 = top(opt, problem, pop).eval.objectives[0];
+  // Three restarts reach 0.5 - 3 * 0.1 = 0.2 (each probes +-0.1 and stops before modelling).
+  std::cout << "[ info ] BOBYQA on ZDT1 f1: 0.5 -> " << f1 << " in " << ev.count()
+            << " evaluations\n";
+  EXPECT_LT(f1, 0.5 - 0.1 * 3 - 0.05);
+  // Same points as one evolve() with the whole budget: generations only checkpoint the run.
+  NloptOptions whole = o;
+  whole.evaluations_per_generation = 30;
+  const NloptLocal one(whole);
+  Evaluator ev2(1);
+  Population once = one.initialise(problem, {}, ev2, rng);
+  once = one.evolve(problem, once, ev2, rng);
+  ASSERT_EQ(once.size(), pop.size());
+  EXPECT_TRUE(test::identical(once, pop));
 }
 
 TEST(NloptLocal, IntegerGenesAreHeldAtTheirStartValues) {
   const test::Bowl problem({1.0, 2.3, -1.0}, {4.0, 3.0, 2.0}, {false, true, false});
-  const Population pop = test::drive(NloptLocal(), problem, 10, 1, 1);
+  const NloptLocal opt;
+  const Population pop = test::drive(opt, problem, 10, 1, 1);
   for (const Individual& ind : pop) EXPECT_EQ(ind.x[1], 3.0);
-  EXPECT_NEAR(pop[0].x[0], 1.0, 1e-4);
-  EXPECT_NEAR(pop[0].x[2], -1.0, 1e-4);
+  EXPECT_NEAR(top(opt, problem, pop).x[0], 1.0, 1e-4);
+  EXPECT_NEAR(top(opt, problem, pop).x[2], -1.0, 1e-4);
 }
 
 // Infeasible for x0 < 0.5: the unconstrained optimum x0 = 0 is off limits.
@@ -165,10 +238,12 @@ class Walled : public test::Bowl {
 
 TEST(NloptLocal, InfeasiblePointsArePenalisedAndNeverBest) {
   const Walled problem;
-  const Population pop = test::drive(NloptLocal(with("LN_NELDERMEAD")), problem, 10, 1, 1);
-  EXPECT_TRUE(pop[0].eval.feasible);
-  EXPECT_GE(pop[0].x[0], 0.5);
-  EXPECT_LT(pop[0].eval.objectives[0], 0.25 + 1e-3);  // near (0.5, 0)
+  const NloptLocal opt(with("LN_NELDERMEAD"));
+  const Population pop = test::drive(opt, problem, 10, 1, 1);
+  const Individual& best = top(opt, problem, pop);
+  EXPECT_TRUE(best.eval.feasible);
+  EXPECT_GE(best.x[0], 0.5);
+  EXPECT_LT(best.eval.objectives[0], 0.25 + 1e-3);  // near (0.5, 0)
   EXPECT_EQ(NloptLocal().scalarise(problem, problem.evaluate({0.0, 0.0})), 1e10 + 0.5);
 }
 
@@ -183,24 +258,15 @@ TEST(NloptLocal, SameSeedSamePopulationWithOneOrTwoThreads) {
 
 TEST(NloptLocal, OptionErrorsNameTheProblem) {
   std::string why;
-  NloptOptions o = with("LN_BOBYQA");
-  o.scalarisation = Scalarisation::constrained;
-  o.constraints = {{1, 0.0}};
-  EXPECT_FALSE(o.valid(&why));
-  EXPECT_EQ(why, "nlopt:LN_BOBYQA does not support constraints; only nlopt:LN_COBYLA does");
-  o = with("LN_FOO");
+  NloptOptions o = with("LN_FOO");
   EXPECT_FALSE(o.valid(&why));
   EXPECT_EQ(why,
             "nlopt: unknown algorithm 'LN_FOO'; valid: LN_BOBYQA, LN_COBYLA, LN_NELDERMEAD, "
             "LN_SBPLX");
   o = with("LN_COBYLA");
-  o.evaluations_per_generation = 1;
+  o.evaluations_per_generation = 0;
   EXPECT_FALSE(o.valid(&why));
-  EXPECT_EQ(why, "nlopt:LN_COBYLA: evaluations_per_generation must be >= 2, got 1");
-  o = with("LN_COBYLA");
-  o.constraints = {{1, 0.0}};
-  EXPECT_FALSE(o.valid(&why));
-  EXPECT_EQ(why, "nlopt:LN_COBYLA: constraints given but scalarisation is not 'constrained'");
+  EXPECT_EQ(why, "nlopt:LN_COBYLA: evaluations_per_generation must be >= 1, got 0");
   o = with("LN_SBPLX");
   o.scalarisation = Scalarisation::weighted_sum;
   EXPECT_FALSE(o.valid(&why));

@@ -80,17 +80,6 @@ TEST(Registry, InvalidOptionsAreInputErrorsWithTheOptimisersMessage) {
     EXPECT_STREQ(e.what(), "nsga2: population must be even and >= 4, got 7");
   }
   c = {};
-  c.scalarisation = Scalarisation::constrained;
-  c.constraints = {{1, 0.5}};
-  try {
-    make_optimiser("nlopt:LN_NELDERMEAD", c);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "nlopt:LN_NELDERMEAD does not support constraints; only nlopt:LN_COBYLA does");
-  }
-  EXPECT_NO_THROW(make_optimiser("nlopt:LN_COBYLA", c));
-  c = {};
   c.population = 3;  // ga: elites 4 >= population 3
   try {
     make_optimiser("ga", c);

@@ -7,9 +7,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -98,8 +100,8 @@ TEST(OptimiseJob, KillNineThenResumeEndsByteIdentical) {
     std::size_t gen = 0;
     if (fs::exists(killed + "/checkpoint/state.toml")) {
       const std::string s = bytes(killed + "/checkpoint/state.toml");
-      const auto at = s.find("generation = ");
-      if (at != std::string::npos) gen = std::stoul(s.substr(at + 13));
+      const auto at = s.find("\ngeneration = ");  // not evaluations_per_generation in config
+      if (at != std::string::npos) gen = std::stoul(s.substr(at + 14));
     }
     if (gen >= 2 || std::chrono::steady_clock::now() > deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -132,9 +134,9 @@ TEST(OptimiseJob, ThesisGaBeatsTheDefaultBasicWalkByFivePercent) {
     job.quiet = true;
     const auto out = run_job(job);
     ASSERT_TRUE(out.has_best);
-    ASSERT_GE(out.best_fitness, base);  // elitism: never worse than the default it starts from
-    best.push_back(out.best_fitness);
-    std::cout << "ga seed " << seed << ": best fitness " << out.best_fitness << " (default " << base
+    ASSERT_GE(out.best_value, base);  // elitism: never worse than the default it starts from
+    best.push_back(out.best_value);
+    std::cout << "ga seed " << seed << ": best fitness " << out.best_value << " (default " << base
               << ")\n";
   }
   std::sort(best.begin(), best.end());
@@ -153,7 +155,7 @@ TEST(OptimiseJob, BobyqaFromTheDefaultWalkEndsNoWorse) {
   job.quiet = true;
   const auto out = run_job(job);
   ASSERT_TRUE(out.has_best);
-  EXPECT_GE(out.best_fitness, base);
+  EXPECT_GE(out.best_value, base);
 }
 
 TEST(OptimiseJob, UnknownNamesAndAMismatchedResumeAreInputErrors) {
@@ -176,4 +178,258 @@ TEST(OptimiseJob, UnknownNamesAndAMismatchedResumeAreInputErrors) {
   job.generations = 2;
   EXPECT_THROW(run_job(job), InputError);
   EXPECT_EQ(before, bytes(job.out + "/front.csv"));
+}
+
+// ---- constraints and "best" (issue 18), budgets and stored configuration (issue 11) ----------
+
+namespace {
+OptimiseJob zdt1_job(const std::string& optimiser, const std::string& out) {
+  OptimiseJob job;
+  job.optimiser = optimiser;
+  job.problem = "zdt1";
+  job.seed = 3;
+  job.out = out;
+  job.quiet = true;
+  return job;
+}
+
+// Every point of the final population and of front.csv: feasible / violation say exactly whether
+// f1 >= bound holds.
+void expect_violation_exactly_where_broken(const OptimiseOutcome& out, const std::string& dir,
+                                           double bound) {
+  std::size_t generation = 0;
+  const Population pop =
+      read_population_csv(*out.problem, dir + "/checkpoint/population.csv", generation);
+  std::size_t broken = 0;
+  for (const auto& ind : pop) {
+    const bool breaks = ind.eval.objectives[0] < bound;
+    broken += breaks;
+    EXPECT_EQ(ind.eval.violation > 0, breaks) << ind.eval.objectives[0];
+    EXPECT_EQ(ind.eval.feasible, !breaks);
+  }
+  for (const auto& ind : read_front_csv(*out.problem, dir + "/front.csv"))
+    EXPECT_EQ(ind.eval.violation > 0, ind.eval.objectives[0] < bound);
+  std::cout << "[ info ] " << broken << " of " << pop.size() << " points break f1>=" << bound
+            << "\n";
+}
+}  // namespace
+
+// The unconstrained optimum of f1 (ga, nlopt) or the front's best-f1 end (nsga2, random) is
+// f1 = 0; f1 >= 0.3 rules it out. Each optimiser's reported best meets the constraint.
+TEST(OptimiseJob, EveryOptimiserHonoursAConstraintItsOptimumBreaks) {
+  for (const std::string optimiser : {"ga", "nsga2", "random", "nlopt:LN_COBYLA"}) {
+    OptimiseJob job = zdt1_job(optimiser, fresh_dir("c-" + optimiser.substr(0, 5)));
+    job.constraints = {"f1>=0.3"};
+    job.evaluations = 600;
+    if (optimiser == "nsga2" || optimiser == "random") job.optimiser_config.population = 20;
+    // Every generation (the initial ones hold plenty of breakers): violation > 0 exactly there.
+    std::size_t seen = 0, broken = 0;
+    job.on_generation = [&](std::size_t, std::size_t, const Population& pop) {
+      for (const auto& ind : pop) {
+        const bool breaks = ind.eval.objectives[0] < 0.3;
+        ++seen;
+        broken += breaks;
+        EXPECT_EQ(ind.eval.violation > 0, breaks) << optimiser;
+        EXPECT_EQ(ind.eval.feasible, !breaks) << optimiser;
+      }
+    };
+    const auto out = run_job(job);
+    // random keeps only its archive, which holds no breaker once a point meets the constraint.
+    if (optimiser != "random") {
+      EXPECT_GT(broken, 0u) << optimiser;
+    }
+    EXPECT_LT(broken, seen) << optimiser;
+    ASSERT_TRUE(out.has_best) << optimiser;
+    const auto& best = out.run.population[out.best];
+    EXPECT_TRUE(best.eval.feasible) << optimiser;
+    EXPECT_GE(best.eval.objectives[0], 0.3) << optimiser;
+    EXPECT_LT(best.eval.objectives[0], 0.5) << optimiser;  // it did pursue f1 downwards
+    expect_violation_exactly_where_broken(out, job.out, 0.3);
+    // Without the constraint the same run's best breaks it: the test means something.
+    OptimiseJob free = zdt1_job(optimiser, fresh_dir("u-" + optimiser.substr(0, 5)));
+    free.evaluations = 600;
+    free.optimiser_config.population = job.optimiser_config.population;
+    const auto u = run_job(free);
+    ASSERT_TRUE(u.has_best);
+    EXPECT_LT(u.run.population[u.best].eval.objectives[0], 0.3) << optimiser;
+  }
+}
+
+TEST(OptimiseJob, AConstraintNothingMeetsGivesNoBest) {
+  OptimiseJob job = zdt1_job("random", fresh_dir("c-impossible"));
+  job.constraints = {"f1>=2"};
+  job.optimiser_config.population = 20;
+  job.generations = 2;
+  const auto out = run_job(job);
+  EXPECT_FALSE(out.has_best);
+  EXPECT_EQ(out.front_size, 0u);
+  EXPECT_NE(out.best_text.find("no point meets the constraints"), std::string::npos);
+  for (const auto& ind : out.run.population) {
+    EXPECT_FALSE(ind.eval.feasible);
+    EXPECT_GT(ind.eval.violation, 0.0);
+  }
+}
+
+TEST(OptimiseJob, ConstraintsOnMetricsWork) {
+  // The gait problem records slip_ratio as a metric, not an objective.
+  auto problem = job_problem([] {
+    OptimiseJob j;
+    j.problem = "gait-basic";
+    j.constraints = {"slip_ratio<=0.2", "support_ratio>=0.5"};
+    return j;
+  }());
+  const auto c = problem->constraints();
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_TRUE(c[0].on_metric);
+  const Evaluation e = problem->evaluate(problem->default_point());
+  const auto names = problem->metric_names();
+  const double slip =
+      e.metrics[std::find(names.begin(), names.end(), "slip_ratio") - names.begin()];
+  EXPECT_EQ(e.feasible, slip <= 0.2 && e.reason.find("support") == std::string::npos);
+}
+
+// The issue's command, on a smaller budget: COBYLA on the tripod under the thesis's stability.
+// best.toml must meet both constraints when walked again (or there is no best.toml).
+TEST(OptimiseJob, CobylaTripodBestMeetsBothConstraints) {
+  OptimiseJob job;
+  job.optimiser = "nlopt:LN_COBYLA";
+  job.problem = "gait-tripod";
+  job.problem_config.gait_objectives = {"speed", "rotation", "gyro"};
+  job.constraints = {"rotation<=4.8228", "gyro<=88.1472"};
+  job.evaluations = 40;
+  job.out = fresh_dir("cobyla-tripod");
+  job.quiet = true;
+  const auto out = run_job(job);
+  EXPECT_EQ(out.run.evaluations, 40u);
+  EXPECT_EQ(out.run.stop, StopReason::evaluations);
+  if (!out.has_best) {
+    EXPECT_FALSE(fs::exists(job.out + "/best.toml"));
+    EXPECT_NE(out.best_text.find("no point meets the constraints"), std::string::npos);
+    return;
+  }
+  const Vector x = out.problem->read_point_file(job.out + "/best.toml");
+  const Evaluation e = out.problem->evaluate(x);
+  EXPECT_TRUE(e.feasible) << e.reason;
+  EXPECT_LE(e.objectives[1], 4.8228);
+  EXPECT_LE(e.objectives[2], 88.1472);
+  EXPECT_EQ(e.objectives[0], out.best_value);  // speed, m/s, as the run reported it
+  EXPECT_NE(bytes(job.out + "/best.toml").find("among the points that meet every constraint"),
+            std::string::npos);
+}
+
+TEST(OptimiseJob, AnEvaluationBudgetIsSpentExactlyAndResumesBitIdentically) {
+  // random, population 100: generations of 100, 100 and a last one cut to 50.
+  OptimiseJob job = zdt1_job("random", fresh_dir("budget"));
+  job.evaluations = 250;
+  const auto out = run_job(job);
+  EXPECT_EQ(out.run.evaluations, 250u);
+  EXPECT_EQ(out.run.generations, 2u);
+  EXPECT_EQ(out.run.stop, StopReason::evaluations);
+  // Stopped after generation 1, then resumed with the budget alone: the same files.
+  OptimiseJob part = zdt1_job("random", fresh_dir("budget-part"));
+  part.evaluations = 250;
+  part.generations = 1;
+  EXPECT_EQ(run_job(part).run.stop, StopReason::generations);
+  part.generations = 0;
+  part.resume = true;
+  const auto resumed = run_job(part);
+  EXPECT_EQ(resumed.run.evaluations, 250u);
+  EXPECT_EQ(bytes(job.out + "/front.csv"), bytes(part.out + "/front.csv"));
+  EXPECT_EQ(bytes(job.out + "/checkpoint/population.csv"),
+            bytes(part.out + "/checkpoint/population.csv"));
+  // Both budgets: whichever comes first.
+  OptimiseJob both = zdt1_job("ga", fresh_dir("budget-both"));
+  both.generations = 3;
+  both.evaluations = 10000;
+  const auto b = run_job(both);
+  EXPECT_EQ(b.run.stop, StopReason::generations);
+  EXPECT_EQ(b.run.evaluations, 10u + 3u * 6u);
+  // An NLopt refiner spends the budget it is given, not whole 50-evaluation runs.
+  OptimiseJob nl = zdt1_job("nlopt:LN_BOBYQA", fresh_dir("budget-nlopt"));
+  nl.evaluations = 30;
+  const auto n = run_job(nl);
+  EXPECT_LE(n.run.evaluations, 30u);
+  EXPECT_TRUE(n.run.stop == StopReason::evaluations || n.run.stop == StopReason::optimiser);
+}
+
+TEST(OptimiseJob, BestIsReportedInTheObjectivesOwnSense) {
+  // ga minimises f1 of ZDT1: the best is a small positive f1, not its negation.
+  OptimiseJob job = zdt1_job("ga", fresh_dir("sense"));
+  job.generations = 2;
+  const auto out = run_job(job);
+  ASSERT_TRUE(out.has_best);
+  EXPECT_GE(out.best_value, 0.0);
+  EXPECT_EQ(out.best_value, out.run.population[out.best].eval.objectives[0]);
+  EXPECT_EQ(out.best_text.rfind("best f1 ", 0), 0u) << out.best_text;
+  EXPECT_EQ(out.best_text.find("-"), std::string::npos) << out.best_text;
+  // A multi-objective run reports its front, not a scalar.
+  OptimiseJob mo = zdt1_job("nsga2", fresh_dir("sense-mo"));
+  mo.generations = 2;
+  mo.optimiser_config.population = 20;
+  const auto m = run_job(mo);
+  EXPECT_EQ(m.best_text.rfind("front of ", 0), 0u) << m.best_text;
+  EXPECT_EQ(m.criterion.kind, Criterion::Kind::front);
+}
+
+// Every result-changing option is part of the stored configuration: a resume that changes any
+// of them is refused, and the folder is left as it was.
+TEST(OptimiseJob, ResumeRefusesAChangeToAnyResultChangingOption) {
+  const std::vector<std::pair<std::string, std::function<void(OptimiseJob&)>>> changes = {
+      {"optimiser", [](OptimiseJob& j) { j.optimiser = "random"; }},
+      {"problem", [](OptimiseJob& j) { j.problem = "zdt2"; }},
+      {"seed", [](OptimiseJob& j) { j.seed = 4; }},
+      {"start", [](OptimiseJob& j) { j.start = "elsewhere.csv"; }},
+      {"constraints", [](OptimiseJob& j) { j.constraints = {"f1<=0.5"}; }},
+      {"population", [](OptimiseJob& j) { j.optimiser_config.population = 12; }},
+      {"objective", [](OptimiseJob& j) { j.optimiser_config.objective = 1; }},
+      {"target", [](OptimiseJob& j) { j.optimiser_config.target = 0.1; }},
+      {"archive", [](OptimiseJob& j) { j.optimiser_config.archive = 7; }},
+      {"evaluations_per_generation",
+       [](OptimiseJob& j) { j.optimiser_config.evaluations_per_generation = 9; }},
+      {"scalarisation",
+       [](OptimiseJob& j) { j.optimiser_config.scalarisation = Scalarisation::weighted_sum; }},
+      {"weights",
+       [](OptimiseJob& j) {
+         j.optimiser_config.weights = {1, 0};
+       }},
+      {"around_start", [](OptimiseJob& j) { j.optimiser_config.around_start = true; }},
+      {"dtlz_objectives", [](OptimiseJob& j) { j.problem_config.objectives = 3; }},
+      {"gait_objectives", [](OptimiseJob& j) { j.problem_config.gait_objectives = {"speed"}; }},
+      {"space", [](OptimiseJob& j) { j.problem_config.space = "other.toml"; }},
+  };
+  const OptimiseJob base = zdt1_job("ga", fresh_dir("refuse"));
+  // One change per stored field: a field added to job_fields without a case here fails.
+  const auto fields = job_fields(base);
+  ASSERT_EQ(fields.size(), changes.size());
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    EXPECT_EQ(fields[i].first, changes[i].first);
+    OptimiseJob changed = base;
+    changes[i].second(changed);
+    EXPECT_NE(job_fields(changed)[i].second, fields[i].second) << fields[i].first;
+  }
+  OptimiseJob first = base;
+  first.generations = 1;
+  run_job(first);
+  const std::string before = bytes(base.out + "/checkpoint/state.toml");
+  // Changes the ga run can be asked to resume with (the rest fail earlier or the same way).
+  for (const char* name : {"seed", "constraints", "population", "target", "archive",
+                           "evaluations_per_generation", "around_start", "dtlz_objectives"}) {
+    OptimiseJob again = base;
+    again.resume = true;
+    again.generations = 2;
+    for (auto& [n, change] : changes)
+      if (n == name) change(again);
+    EXPECT_THROW(run_job(again), InputError) << name;
+    EXPECT_EQ(before, bytes(base.out + "/checkpoint/state.toml")) << name;
+  }
+  // Weights (nlopt): a resume with other weights is refused.
+  OptimiseJob w = zdt1_job("nlopt:LN_BOBYQA", fresh_dir("refuse-w"));
+  w.optimiser_config.scalarisation = Scalarisation::weighted_sum;
+  w.optimiser_config.weights = {1, 0};
+  w.evaluations = 5;
+  run_job(w);
+  w.resume = true;
+  w.evaluations = 10;
+  w.optimiser_config.weights = {0, 1};
+  EXPECT_THROW(run_job(w), InputError);
 }
