@@ -87,7 +87,8 @@ gaitlab::cli::Register reg{
         if (!a->weights.empty()) {
           // With --constraint: the weighted sum subject to the constraints.
           job.optimiser_config.scalarisation = Scalarisation::weighted_sum;
-          job.optimiser_config.weights = cli::parse_list(a->weights, "--weights", names.size());
+          // One per objective of the problem (run_job checks the count against it).
+          job.optimiser_config.weights = cli::parse_list(a->weights, "--weights");
         }
         job.constraints = a->constraints;
         const auto out = run_job(job);

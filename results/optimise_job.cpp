@@ -151,8 +151,9 @@ Criterion criterion_of(const OptimiseJob& job, const Problem& problem) {
                      problem.name() + "' has " + std::to_string(problem.objectives().size()) +
                      " objective(s)");
   if (c.kind == Criterion::Kind::weighted_sum && c.weights.size() != problem.objectives().size())
-    throw InputError(std::to_string(c.weights.size()) + " weight(s) given; '" + problem.name() +
-                     "' has " + std::to_string(problem.objectives().size()) + " objective(s)");
+    throw InputError("--weights: " + std::to_string(c.weights.size()) + " weight(s) given; '" +
+                     problem.name() + "' has " + std::to_string(problem.objectives().size()) +
+                     " objective(s)");
   return c;
 }
 

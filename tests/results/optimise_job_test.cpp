@@ -18,6 +18,7 @@
 
 #include "core/error.hpp"
 #include "results/run_files.hpp"
+#include "tests/cli_fixture.hpp"
 #include "tests/gaitlab_binary.hpp"
 #include "tests/temp_path.hpp"
 
@@ -432,4 +433,85 @@ TEST(OptimiseJob, ResumeRefusesAChangeToAnyResultChangingOption) {
   w.evaluations = 10;
   w.optimiser_config.weights = {0, 1};
   EXPECT_THROW(run_job(w), InputError);
+}
+
+// ---- the optimise and walk commands as a user runs them -------------------------------------
+
+namespace {
+class OptimiseCli : public gaitlab::testing::CliTest {};
+
+// The last "best ..." words of a line: up to the two spaces before "feasible" or the ";".
+std::string best_words_of(const std::string& line) {
+  const auto at = line.rfind("best f1 ");
+  if (at == std::string::npos) return "";
+  return line.substr(at, line.find_first_of(" ;", at + 8) - at);
+}
+}  // namespace
+
+TEST_F(OptimiseCli, ProgressClosingLineAndJsonAgreeInTheObjectivesSense) {
+  const auto r = run("optimise --problem zdt1 --optimiser ga --generations 3 --out " + path("a"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string last_progress = r.err.substr(r.err.rfind("generation 3/3"));
+  const std::string progress = best_words_of(last_progress), closing = best_words_of(r.out);
+  EXPECT_FALSE(progress.empty()) << r.err;
+  EXPECT_EQ(progress, closing) << r.out;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("stopped by the generation limit"));
+  const auto j =
+      run_json("optimise --problem zdt1 --optimiser ga --generations 3 --out " + path("b"));
+  ASSERT_TRUE(j["best"].is_object());
+  const double value = j["best"]["value"];
+  EXPECT_GE(value, 0.0);  // f1 as the CSVs print it, not -f1
+  EXPECT_EQ(j["best"]["objectives"]["f1"]["value"].get<double>(), value);
+  EXPECT_EQ(closing, "best f1 " + std::string(j["summary"]).substr(8, closing.size() - 8));
+  EXPECT_EQ(j["stopped_by"], "generation limit");
+  // Multi-objective: a front, not a scalar.
+  const auto m =
+      run("optimise --problem zdt1 --optimiser nsga2 --population 20 --evaluations 70 "
+          "--out " +
+          path("c"));
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_THAT(m.out, ::testing::HasSubstr("70 evaluations"));
+  EXPECT_THAT(m.out, ::testing::HasSubstr("stopped by the evaluation budget"));
+  EXPECT_THAT(m.out, ::testing::HasSubstr("front of "));
+}
+
+TEST_F(OptimiseCli, WeightsWithConstraintsAreAWeightedSumSubjectToThem) {
+  // minimise 1*f1 + 0*f2 subject to f1 >= 0.3: the best is f1 = 0.3 or a little above.
+  const auto j = run_json(
+      "optimise --problem zdt1 --optimiser nlopt:LN_COBYLA --weights 1,0 "
+      "--constraint 'f1>=0.3' --evaluations 200 --out " +
+      path("w"));
+  EXPECT_THAT(std::string(j["criterion"]), ::testing::HasSubstr("weighted sum 1*f1 + 0*f2"));
+  ASSERT_TRUE(j["best"].is_object());
+  const double f1 = j["best"]["objectives"]["f1"]["value"];
+  EXPECT_GE(f1, 0.3);
+  EXPECT_LT(f1, 0.31);
+  EXPECT_EQ(j["best"]["value"].get<double>(), f1);
+  expect_input_error(
+      "optimise --problem zdt1 --optimiser nlopt:LN_BOBYQA --constraint 'f1>=0.3' "
+      "--out " +
+          path("x"),
+      "nlopt:LN_BOBYQA does not support constraints; use nlopt:LN_COBYLA");
+  expect_input_error("optimise --problem zdt1 --optimiser ga --weights 1,0 --out " + path("y"),
+                     "--weights applies to nlopt:* only, not 'ga'");
+  expect_input_error(
+      "optimise --problem zdt1 --optimiser nlopt:LN_COBYLA --weights 1 --out " + path("z"),
+      "--weights: 1 weight(s) given; 'zdt1' has 2 objective(s)");
+  expect_input_error("optimise --problem zdt1 --constraint 'speed<=1' --out " + path("v"),
+                     "'speed' is neither an objective nor a metric of 'zdt1'");
+  EXPECT_FALSE(fs::exists(path("x")));
+}
+
+TEST_F(OptimiseCli, WalkRefusesAParamsFileOfAnotherGait) {
+  ProblemConfig pc;
+  auto basic = make_problem("gait-basic", pc);
+  write("basic.toml", basic->point_file(basic->default_point(), "the basic preset"));
+  expect_input_error("walk --gait tripod --params " + path("basic.toml") + " --seconds 0.1",
+                     "--params '" + path("basic.toml") + "' is a basic walk but --gait is tripod");
+  // Without --gait the file's gait wins, and the output says which gait walked.
+  auto tripod = make_problem("gait-tripod", pc);
+  write("tripod.toml", tripod->point_file(tripod->default_point(), "the tripod preset"));
+  const auto r = run("walk --params " + path("tripod.toml") + " --seconds 0.2");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, ::testing::HasSubstr("tripod walk"));
 }

@@ -20,7 +20,7 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   TableOptions o;
   o.out = out;
   o.seeds = 1;
-  o.generations = 2;
+  o.generations = 1;  // the smallest table: NSGA-II still gets a (cut) generation of its own
   o.refine_evaluations = 4;
   o.quiet = true;
   const auto r = run_table(o);
