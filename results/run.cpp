@@ -149,7 +149,8 @@ const char* describe(StopReason reason) {
 
 void validate(const RunOptions& o) {
   if (o.generations < 1 && o.max_evaluations < 1)
-    throw InputError("give a generation limit or an evaluation budget (both are 0)");
+    throw InputError(
+        "generations and max_evaluations are both 0: give a generation limit or a budget");
   if (o.out_dir.empty()) throw InputError("out_dir must not be empty");
   try {
     (void)toml::parse(o.config_text, std::string("config_text"));

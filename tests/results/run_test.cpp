@@ -116,6 +116,7 @@ class RandomWalk : public Optimiser {
     const Vector lo = p.lower(), hi = p.upper();
     std::vector<Vector> xs;
     for (auto& ind : cur) {
+      if (xs.size() == ev.remaining()) break;  // the budget's last generation is cut
       Vector x = ind.x;
       for (std::size_t i = 0; i < x.size(); ++i)
         x[i] = std::clamp(x[i] + step * (2 * rng.uniform() - 1) * (hi[i] - lo[i]), lo[i], hi[i]);
@@ -123,7 +124,7 @@ class RandomWalk : public Optimiser {
     }
     Population children = evaluate_all(p, xs, ev);
     Population next = cur;
-    for (std::size_t i = 0; i < next.size(); ++i)
+    for (std::size_t i = 0; i < children.size(); ++i)
       if (badness(p, children[i]) < badness(p, next[i])) next[i] = children[i];
     return next;
   }
@@ -263,7 +264,8 @@ TEST(Run, InterruptedAfterEveryGenerationEndsByteIdentical) {
       // killed run is the same, since it is written before the next generation starts).
       if (k == 0) {
         RunOptions o = opts(part, 1);
-        o.max_evaluations = 1;  // stop right after the initial population
+        // Stop right after the initial population (8 or 10 points): the budget is never overrun.
+        o.max_evaluations = opt == &walk ? 8 : 10;
         run(*opt, *prob, o);
       } else {
         run(*opt, *prob, opts(part, k));
@@ -547,7 +549,7 @@ TEST(Run, SingleObjectiveFrontIsThePopulationBestFirstWithAFitnessColumn) {
   const fs::path d = fresh_dir("front_single");
   // Start from an infeasible point and stop after the initial population, so it holds one.
   RunOptions o = opts(d, 1);
-  o.max_evaluations = 1;
+  o.max_evaluations = 8;
   run(opt, prob, o, 1, {4.9, 4.9, 4.9});
   const CsvTable front = read_csv((d / "front.csv").string());
   EXPECT_EQ(front.comment_value("objectives"), "f:min");
@@ -629,17 +631,29 @@ TEST(Run, DeterministicWithOneAndTwoThreads) {
   EXPECT_NE(bytes(c / "checkpoint/population.csv"), bytes(f / "checkpoint/population.csv"));
 }
 
-TEST(Run, MaxEvaluationsStopsAfterTheGenerationThatReachesIt) {
+TEST(Run, MaxEvaluationsIsSpentExactlyNeverOverrun) {
   Sphere prob;
   RandomWalk opt;
   const fs::path d = fresh_dir("budget");
   RunOptions o = opts(d, 50);
-  o.max_evaluations = 20;  // 8 per generation: 8, 16, 24 -> stop after generation 2
+  o.max_evaluations = 20;  // 8 per generation: 8, 16, then a generation cut to 4 -> 20
   const RunResult r = run(opt, prob, o);
   EXPECT_EQ(r.generations, 2u);
-  EXPECT_EQ(r.evaluations, 24u);
+  EXPECT_EQ(r.evaluations, 20u);
   EXPECT_TRUE(r.budget_reached);
+  EXPECT_EQ(r.stop, StopReason::evaluations);
   EXPECT_FALSE(r.optimiser_done);
+  // No generation limit: the budget alone runs to its end.
+  o = opts(fresh_dir("budget_only"), 0);
+  o.max_evaluations = 44;
+  const RunResult b = run(opt, prob, o);
+  EXPECT_EQ(b.evaluations, 44u);
+  EXPECT_EQ(b.generations, 5u);
+  EXPECT_EQ(b.stop, StopReason::evaluations);
+  // An initial population larger than the budget is refused, not overrun.
+  o = opts(fresh_dir("budget_small"), 3);
+  o.max_evaluations = 5;
+  EXPECT_THROW(run(opt, prob, o), InputError);
 }
 
 TEST(Run, OptimiserDoneStopsTheRun) {
