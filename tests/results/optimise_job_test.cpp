@@ -303,11 +303,9 @@ TEST(OptimiseJob, CobylaTripodBestMeetsBothConstraints) {
   const auto out = run_job(job);
   EXPECT_EQ(out.run.evaluations, 40u);
   EXPECT_EQ(out.run.stop, StopReason::evaluations);
-  if (!out.has_best) {
-    EXPECT_FALSE(fs::exists(job.out + "/best.toml"));
-    EXPECT_NE(out.best_text.find("no point meets the constraints"), std::string::npos);
-    return;
-  }
+  // Seed 1 finds walks that meet both within 40 rollouts (a run that found none would say so
+  // and write no best.toml: AConstraintNothingMeetsGivesNoBest).
+  ASSERT_TRUE(out.has_best) << out.best_text;
   const Vector x = out.problem->read_point_file(job.out + "/best.toml");
   const Evaluation e = out.problem->evaluate(x);
   EXPECT_TRUE(e.feasible) << e.reason;
