@@ -78,11 +78,14 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
   for (std::size_t i = 0; i < fit.size(); ++i) f[i] = fit[i].f;
   const std::vector<double> crowding = crowding_distances(f, fronts);
 
-  // Tournament without replacement: every parent enters exactly two tournaments.
+  // Tournament without replacement: every parent enters exactly two tournaments. The generation
+  // that reaches the evaluation budget breeds only what is left of it (the first pairs of
+  // winners); survivors are still `population` of parents plus offspring.
   const std::vector<std::size_t> winners = mating_selection(rank, crowding, rng);
+  const std::size_t n_offspring = std::min(options_.population, evaluator.remaining());
   std::vector<Vector> offspring;
-  offspring.reserve(options_.population);
-  for (std::size_t j = 0; j + 1 < winners.size(); j += 2) {
+  offspring.reserve(n_offspring);
+  for (std::size_t j = 0; j + 1 < winners.size() && offspring.size() < n_offspring; j += 2) {
     auto [c1, c2] = sbx_crossover(current[winners[j]].x, current[winners[j + 1]].x, lo, hi,
                                   options_.eta_c, options_.p_c, rng);
     for (Vector* c : {&c1, &c2}) {
@@ -90,7 +93,7 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
       repair(*c, lo, hi, integer);
     }
     offspring.push_back(std::move(c1));
-    offspring.push_back(std::move(c2));
+    if (offspring.size() < n_offspring) offspring.push_back(std::move(c2));
   }
 
   // (mu + lambda): parents then offspring, survivors by front, the split front by crowding.

@@ -16,6 +16,9 @@ class Optimiser {
  public:
   virtual ~Optimiser() = default;
   virtual std::string name() const = 0;
+  // InputError when this optimiser cannot run on `problem` (say, constraints it cannot honour).
+  // The job calls it before it creates or writes anything, so a refused run leaves no trace.
+  virtual void check(const Problem&) const {}
   // The first, evaluated population. `start` may be empty; otherwise a point to seed from.
   virtual Population initialise(const Problem& problem, const Vector& start,
                                 const Evaluator& evaluator, Rng& rng) const = 0;
