@@ -56,6 +56,8 @@ target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Ceres::ceres NLopt::nlopt
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(gaitlab ${APP_SOURCES})
 target_link_libraries(gaitlab PRIVATE gaitlab_lib CLI11::CLI11)
+# `gaitlab --version`; only the CLI objects see it.
+target_compile_definitions(gaitlab PRIVATE GAITLAB_VERSION="${PROJECT_VERSION}")
 
 # Microbenchmarks print figures; they are never timed tests.
 find_package(benchmark QUIET)

@@ -291,17 +291,22 @@ gaitlab::cli::Register reg{
       app.add_option("--seconds-per-case", a->seconds_per_case,
                      "Wall time spent on each timed case after its warm-up, s (the threaded "
                      "batches get twice this, shared by 1 and 2 threads)")
+          ->check(gaitlab::cli::real_in(0.001, 3600, "s"))
           ->capture_default_str();
-      app.add_option("--rollouts", a->rollouts, "Rollouts per Evaluator batch")
+      gaitlab::cli::add_count(app, "--rollouts", a->rollouts,
+                              "Rollouts per Evaluator batch (at least one per thread)", 2, 10000)
           ->capture_default_str();
-      app.add_option("--evaluations", a->evaluations,
-                     "Also run --optimiser on gait-basic for this many evaluations into a "
-                     "temporary folder (deleted after) and report wall time and peak RSS; 0 skips "
-                     "(10000 takes several minutes)")
+      gaitlab::cli::add_count(
+          app, "--evaluations", a->evaluations,
+          "Also run --optimiser on gait-basic for this many evaluations into a "
+          "temporary folder (deleted after) and report wall time and peak RSS; 0 skips "
+          "(10000 takes several minutes)",
+          0, gaitlab::cli::kMaxEvaluations)
           ->capture_default_str();
       app.add_option("--optimiser", a->optimiser, "Optimiser of the --evaluations run")
           ->capture_default_str();
       app.add_option("--threads", a->job_threads, "Threads of the --evaluations run")
+          ->check(gaitlab::cli::count_in(1, gaitlab::cli::kMaxThreads))
           ->capture_default_str();
       app.add_flag("--json", a->json, "Print every figure as one JSON object");
       app.callback([a] {

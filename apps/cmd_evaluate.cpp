@@ -97,8 +97,11 @@ gaitlab::cli::Register reg{
     [](CLI::App& app) {
       auto args = std::make_shared<EvaluateArgs>();
       app.add_option("--problem", args->problem, "Benchmark problem, e.g. zdt1, dtlz2")->required();
-      app.add_option("--objectives", args->objectives, "Number of objectives (DTLZ; default 3)");
-      app.add_option("--in", args->in, "CSV of decision vectors: all columns, or x0..x{n-1}")
+      gaitlab::cli::add_count(app, "--objectives", args->objectives,
+                              "Number of objectives (DTLZ; default 3)", 2,
+                              gaitlab::cli::kMaxObjectives);
+      gaitlab::cli::add_input_file(app, "--in", args->in,
+                                   "CSV of decision vectors: all columns, or x0..x{n-1}")
           ->required();
       app.add_option("--out", args->out, "CSV of objective values to write")->required();
       app.add_flag("--json", args->json, "Print a JSON summary");

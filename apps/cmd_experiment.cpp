@@ -3,7 +3,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/command.hpp"
 #include "core/error.hpp"
@@ -18,13 +17,6 @@ struct Args {
   bool json = false;
 };
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string n; std::getline(in, n, ',');) out.push_back(n);
-  return out;
-}
-
 gaitlab::cli::Register reg{
     "experiment",
     "Run every optimiser on every problem for seeds 1..N (resumable), then write DIR/runs.csv, "
@@ -36,19 +28,26 @@ gaitlab::cli::Register reg{
                      "gait-basic, gait-tripod");
       app.add_option("--optimisers", a->optimisers,
                      "Comma-separated optimisers: ga, nsga2, random, nlopt:ALGO");
-      app.add_option("--seeds", a->seeds, "Runs per cell; run k uses seed k (k = 1..N)");
-      app.add_option("--evaluations", a->evaluations, "Evaluation budget per run");
-      app.add_option("--generations", a->generations, "Generation budget per run");
-      app.add_option("--population", a->population, "Population size (default: each optimiser's)");
+      gaitlab::cli::add_count(app, "--seeds", a->seeds,
+                              "Runs per cell; run k uses seed k (k = 1..N)", 1,
+                              gaitlab::cli::kMaxSeeds);
+      gaitlab::cli::add_count(app, "--evaluations", a->evaluations, "Evaluation budget per run", 1,
+                              gaitlab::cli::kMaxEvaluations);
+      gaitlab::cli::add_count(app, "--generations", a->generations, "Generation budget per run", 1,
+                              gaitlab::cli::kMaxGenerations);
+      gaitlab::cli::add_count(app, "--population", a->population,
+                              "Population size (default: each optimiser's)", 1,
+                              gaitlab::cli::kMaxPopulation);
       app.add_option("--out", a->options.out, "Experiment folder")->required();
-      app.add_option("--threads", a->options.threads,
-                     "Evaluator threads per run (0: all cores); results never depend on it");
+      gaitlab::cli::add_threads(
+          app, a->options.threads,
+          "Evaluator threads per run (0: all cores); results never depend on it");
       app.add_option("--baseline", a->options.baseline,
                      "Optimiser the rank-sum tests compare against (default: the first)");
       app.add_option("--preset", a->preset,
                      "deb2002: NSGA-II, population 100, 250 generations, 10 seeds on ZDT1-4, ZDT6 "
                      "and DTLZ2, compared with Deb et al. 2002 Tables II/III");
-      app.add_flag("--json", a->json, "Machine-readable summary on stdout");
+      gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");
       app.callback([a] {
         using namespace gaitlab;
         ExperimentOptions o;
@@ -62,8 +61,11 @@ gaitlab::cli::Register reg{
                 "--evaluations, --generations and --population");
           o = deb2002_options();
         } else {
-          o.problems = split(a->problems);
-          o.optimisers = split(a->optimisers);
+          o.problems = a->problems.empty() ? std::vector<std::string>{}
+                                           : gaitlab::cli::parse_names(a->problems, "--problems");
+          o.optimisers = a->optimisers.empty()
+                             ? std::vector<std::string>{}
+                             : gaitlab::cli::parse_names(a->optimisers, "--optimisers");
           o.seeds = a->seeds;
           o.evaluations = a->evaluations;
           o.generations = a->generations;

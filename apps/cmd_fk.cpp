@@ -24,7 +24,8 @@ void run(const Options& o) {
   using namespace gaitlab::steve;
   const SteveModel model = SteveModel::load(o.urdf);
   const LegGeometry& leg = model.leg(o.leg);
-  const auto a = gaitlab::cli::parse_list(o.angles, "--angles", 3);
+  const auto a = gaitlab::cli::parse_list(o.angles, "--angles", 3, -gaitlab::cli::kMaxAngle,
+                                          gaitlab::cli::kMaxAngle);
   const Eigen::Vector3d q(a[0], a[1], a[2]);
   const Eigen::Vector3d foot_leg = leg_fk(leg, q);
   const Eigen::Vector3d foot = leg_to_body(leg, foot_leg);
@@ -53,10 +54,11 @@ gaitlab::cli::Register reg{
           "Foot = centre of the foot sphere, in m: body frame = base_link (x forward, y left, z "
           "up); leg frame = origin at the leg's mount, x along psi, z up.");
       app.add_option("--leg", o->leg, "Leg name: L1..L4 (left, front to back), R1..R4")->required();
-      app.add_option("--angles", o->angles, "Joint angles a,b,c in rad (hip yaw, hip pitch, knee)")
+      app.add_option("--angles", o->angles,
+                     "Joint angles a,b,c in rad (hip yaw, hip pitch, knee), each within +-10")
           ->required();
       app.add_flag("--json", o->json, "Print JSON {leg, angles_rad, foot_body_m, foot_leg_m}");
-      app.add_option("--urdf", o->urdf, "Robot URDF file")->capture_default_str();
+      gaitlab::cli::add_urdf(app, o->urdf);
       app.callback([o] { run(*o); });
     }};
 

@@ -28,12 +28,14 @@ void run(const Options& o) {
     throw gaitlab::InputError("--solver: unknown solver '" + o.solver + "' (valid: closed, ceres)");
   const SteveModel model = SteveModel::load(o.urdf);
   const LegGeometry& leg = model.leg(o.leg);
-  const auto p = gaitlab::cli::parse_list(o.point, "--point", 3);
+  const auto p = gaitlab::cli::parse_list(o.point, "--point", 3, -gaitlab::cli::kMaxCoordinate,
+                                          gaitlab::cli::kMaxCoordinate);
   const Eigen::Vector3d point(p[0], p[1], p[2]);
   const Eigen::Vector3d p_leg = o.frame == "leg" ? point : body_to_leg(leg, point);
   Eigen::Vector3d seed = standing_angles(leg);
   if (!o.seed.empty()) {
-    const auto s = gaitlab::cli::parse_list(o.seed, "--seed", 3);
+    const auto s = gaitlab::cli::parse_list(o.seed, "--seed", 3, -gaitlab::cli::kMaxAngle,
+                                            gaitlab::cli::kMaxAngle);
     seed = Eigen::Vector3d(s[0], s[1], s[2]);
   }
   const std::optional<Eigen::Vector3d> q =
@@ -61,7 +63,7 @@ gaitlab::cli::Register reg{
           "straight, < 0 folds down). Both solvers give the knee-down branch (knee <= 0) within "
           "the URDF joint limits; an unreachable point prints reachable=false (exit 0).");
       app.add_option("--leg", o->leg, "Leg name: L1..L4 (left, front to back), R1..R4")->required();
-      app.add_option("--point", o->point, "Foot point x,y,z in m")->required();
+      app.add_option("--point", o->point, "Foot point x,y,z in m, each within +-10")->required();
       app.add_option("--frame", o->frame, "Frame of --point: body or leg")->capture_default_str();
       app.add_option("--solver", o->solver,
                      "closed (closed form) or ceres (least squares on the URDF chain)")
@@ -70,7 +72,7 @@ gaitlab::cli::Register reg{
                      "Ceres start angles a,b,c in rad (default: the standing angles)");
       app.add_flag("--json", o->json,
                    "Print JSON {leg, reachable, angles_rad (null if unreachable)}");
-      app.add_option("--urdf", o->urdf, "Robot URDF file")->capture_default_str();
+      gaitlab::cli::add_urdf(app, o->urdf);
       app.callback([o] { run(*o); });
     }};
 

@@ -178,13 +178,16 @@ gaitlab::cli::Register reg{
     "Quality indicators of a front: hypervolume, IGD, IGD+, GD, Deb's convergence and spread",
     [](CLI::App& app) {
       auto args = std::make_shared<IndicatorArgs>();
-      app.add_option("--front", args->front,
-                     "Front CSV: all columns minimised objectives, or a gaitlab front file whose "
-                     "'# objectives: name:min,name:max' line names them")
+      gaitlab::cli::add_input_file(
+          app, "--front", args->front,
+          "Front CSV: all columns minimised objectives, or a gaitlab front file whose "
+          "'# objectives: name:min,name:max' line names them")
           ->required();
       app.add_option("--problem", args->problem,
                      "Benchmark problem (zdt1, dtlz2, ...) for the true-front indicators");
-      app.add_option("--objectives", args->objectives, "Number of objectives (DTLZ; default 3)");
+      gaitlab::cli::add_count(app, "--objectives", args->objectives,
+                              "Number of objectives (DTLZ; default 3)", 2,
+                              gaitlab::cli::kMaxObjectives);
       app.add_option("--reference", args->reference,
                      "Hypervolume reference r1,r2,... in the file's units and senses; must be "
                      "strictly worse than every point. Default: 1.1 per objective for a problem, "

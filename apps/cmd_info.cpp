@@ -78,7 +78,7 @@ gaitlab::cli::Register reg{
           "Mounts in m in base_link (x forward, y left, z up); psi = the leg's sector-centre "
           "azimuth, CCW from +x; limits in rad, effort in N*m, velocity in rad/s, masses in kg.");
       app.add_flag("--json", o->json, "Print JSON");
-      app.add_option("--urdf", o->urdf, "Robot URDF file")->capture_default_str();
+      gaitlab::cli::add_urdf(app, o->urdf);
       app.callback([o] { run(*o); });
     }};
 

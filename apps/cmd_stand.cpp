@@ -20,15 +20,15 @@ gaitlab::cli::Register reg{
     "stand", "Set STEVE down in its standing pose and hold it (the drift and weight tests)",
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
-      app.add_option("--seconds", a->seconds, "Simulated time, s")->capture_default_str();
+      gaitlab::cli::add_sim_seconds(app, a->seconds);
       app.add_option("--others-mass", a->others_mass,
-                     "Mass of the 'others section' (battery, electronics), kg; default: URDF's");
-      app.add_option("--urdf", a->urdf, "Robot description")->capture_default_str();
-      app.add_flag("--json", a->json, "Machine-readable output");
+                     "Mass of the 'others section' (battery, electronics), kg; default: URDF's")
+          ->check(gaitlab::cli::real_in(gaitlab::cli::kMinOthersMass, gaitlab::cli::kMaxOthersMass,
+                                        "kg"));
+      gaitlab::cli::add_urdf(app, a->urdf);
+      gaitlab::cli::add_json(app, a->json, "Machine-readable output");
       app.callback([a] {
         using namespace gaitlab;
-        if (!std::isnan(a->others_mass) && !(a->others_mass > 0 && std::isfinite(a->others_mass)))
-          throw InputError("--others-mass must be a positive number of kg");
         steve::RobotOptions ro;
         ro.urdf = a->urdf;
         ro.others_mass = a->others_mass;

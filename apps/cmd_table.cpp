@@ -20,16 +20,21 @@ gaitlab::cli::Register reg{
       auto json = std::make_shared<bool>(false);
       auto no_plot = std::make_shared<bool>(false);
       app.add_option("--out", o->out, "Output folder")->capture_default_str();
-      app.add_option("--seeds", o->seeds, "Training seeds per gait")->capture_default_str();
-      app.add_option("--first-seed", o->first_seed,
-                     "First seed (seeds F..F+N-1), e.g. to check the figures on held-out seeds")
+      gaitlab::cli::add_count(app, "--seeds", o->seeds, "Training seeds per gait", 1,
+                              gaitlab::cli::kMaxSeeds)
           ->capture_default_str();
-      app.add_option("--generations", o->generations, "GA generations (population 10)")
+      gaitlab::cli::add_count(
+          app, "--first-seed", o->first_seed,
+          "First seed (seeds F..F+N-1), e.g. to check the figures on held-out seeds", 1,
+          gaitlab::cli::kMaxSeed - gaitlab::cli::kMaxSeeds)
           ->capture_default_str();
-      app.add_option("--threads", o->threads, "Worker threads (0: all cores)");
+      gaitlab::cli::add_count(app, "--generations", o->generations,
+                              "GA generations (population 10)", 1, gaitlab::cli::kMaxGenerations)
+          ->capture_default_str();
+      gaitlab::cli::add_threads(app, o->threads);
       app.add_option("--work", o->work, "Keep the run folders here (default: a temporary folder)");
       app.add_flag("--no-plot", *no_plot, "Skip front.png (no matplotlib needed)");
-      app.add_flag("--json", *json, "Machine-readable rows on stdout");
+      gaitlab::cli::add_json(app, *json, "Machine-readable rows on stdout");
       app.callback([o, json, no_plot] {
         using namespace gaitlab;
         o->plot = !*no_plot;

@@ -57,11 +57,15 @@ gaitlab::cli::Register reg{
     [](CLI::App& app) {
       auto args = std::make_shared<TruefrontArgs>();
       app.add_option("--problem", args->problem, "Benchmark problem, e.g. zdt1, dtlz2")->required();
-      app.add_option("--objectives", args->objectives, "Number of objectives (DTLZ; default 3)");
-      app.add_option("--points", args->points, "Number of points (DTLZ1-4: largest lattice <= N)")
+      gaitlab::cli::add_count(app, "--objectives", args->objectives,
+                              "Number of objectives (DTLZ; default 3)", 2,
+                              gaitlab::cli::kMaxObjectives);
+      gaitlab::cli::add_count(app, "--points", args->points,
+                              "Number of points (DTLZ1-4: largest lattice <= N)", 1,
+                              gaitlab::cli::kMaxFrontPoints)
           ->required();
       app.add_option("--out", args->out, "CSV file to write")->required();
-      app.add_flag("--json", args->json, "Print a JSON summary");
+      gaitlab::cli::add_json(app, args->json, "Print a JSON summary");
       app.callback([args] { run(*args); });
     }};
 

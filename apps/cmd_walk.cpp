@@ -55,14 +55,18 @@ gaitlab::cli::Register reg{
       auto a = std::make_shared<Args>();
       app.add_option("--gait", a->gait, "Gait preset: basic or tripod (robots/steve/gaits/)")
           ->capture_default_str();
-      app.add_option("--params", a->params, "Walk parameters file (TOML), over the preset");
-      app.add_option("--direction", a->direction, "Walk direction, degrees CCW from forward");
-      app.add_option("--speed", a->speed, "Commanded speed, m/s");
-      app.add_option("--turn", a->turn, "Turn rate, deg/s CCW");
-      app.add_option("--seconds", a->seconds, "Simulated time, s")->capture_default_str();
+      gaitlab::cli::add_input_file(app, "--params", a->params,
+                                   "Walk parameters file (TOML), over the preset");
+      app.add_option("--direction", a->direction, "Walk direction, degrees CCW from forward")
+          ->check(gaitlab::cli::real_in(-360, 360, "deg"));
+      app.add_option("--speed", a->speed, "Commanded speed, m/s")
+          ->check(gaitlab::cli::real_in(0, gaitlab::cli::kMaxWalkSpeed, "m/s"));
+      app.add_option("--turn", a->turn, "Turn rate, deg/s CCW")
+          ->check(gaitlab::cli::real_in(-360, 360, "deg/s"));
+      gaitlab::cli::add_sim_seconds(app, a->seconds);
       app.add_option("--trace", a->trace, "Write one CSV row per control step to this file");
-      app.add_option("--urdf", a->urdf, "Robot description")->capture_default_str();
-      app.add_flag("--json", a->json, "Machine-readable output");
+      gaitlab::cli::add_urdf(app, a->urdf);
+      gaitlab::cli::add_json(app, a->json, "Machine-readable output");
       app.callback([a] {
         using namespace gaitlab;
         steve::RobotOptions ro;
@@ -71,17 +75,10 @@ gaitlab::cli::Register reg{
         steve::WalkParams p = steve::gait_preset(a->gait, robot->kinematics());
         if (!a->params.empty()) p = steve::load_walk_params(a->params, &p);
         constexpr double deg = M_PI / 180.0;
-        auto check = [](double v, const char* what) {
-          if (!std::isfinite(v)) throw InputError(std::string(what) + " must be a finite number");
-        };
-        if (!std::isnan(a->direction))
-          check(a->direction, "--direction"), p.direction = a->direction * deg;
-        if (!std::isnan(a->speed)) {
-          check(a->speed, "--speed");
-          if (a->speed < 0) throw InputError("--speed must be >= 0 m/s");
-          p.speed = a->speed;
-        }
-        if (!std::isnan(a->turn)) check(a->turn, "--turn"), p.turn_rate = a->turn * deg;
+        // NaN = not given (the validators refuse NaN from the user).
+        if (!std::isnan(a->direction)) p.direction = a->direction * deg;
+        if (!std::isnan(a->speed)) p.speed = a->speed;
+        if (!std::isnan(a->turn)) p.turn_rate = a->turn * deg;
         steve::RolloutOptions opt;
         opt.seconds = a->seconds;
         opt.trace = !a->trace.empty();

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/options.hpp"
+
 namespace gaitlab::cli {
 
 struct Command {
@@ -20,9 +22,5 @@ struct Register {
     commands().push_back({std::move(name), std::move(description), std::move(setup)});
   }
 };
-
-// "1.5,2,-3" -> {1.5, 2, -3}; rejects non-numbers, NaN/inf and (when expected > 0) a wrong count.
-std::vector<double> parse_list(const std::string& text, const std::string& what,
-                               std::size_t expected = 0);
 
 }  // namespace gaitlab::cli

@@ -1,9 +1,9 @@
 // gaitlab: one program, one subcommand per task. Exit codes: 0 success, 2 usage or input error,
-// 1 internal failure.
+// 1 internal failure. Every error is one line on stderr, whatever produced it.
+#include <glog/logging.h>
+
 #include <algorithm>
-#include <cmath>
 #include <iostream>
-#include <sstream>
 
 #include "apps/command.hpp"
 #include "core/error.hpp"
@@ -15,55 +15,65 @@ std::vector<Command>& commands() {
   return list;
 }
 
-std::vector<double> parse_list(const std::string& text, const std::string& what,
-                               std::size_t expected) {
-  std::vector<double> values;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
-    if (item.empty() || used != item.size())
-      throw InputError(what + ": '" + item + "' is not a number");
-    if (!std::isfinite(v)) throw InputError(what + ": '" + item + "' is not finite");
-    values.push_back(v);
-  }
-  if (expected && values.size() != expected)
-    throw InputError(what + ": expected " + std::to_string(expected) + " comma-separated values, got " +
-                     std::to_string(values.size()));
-  return values;
-}
-
 }  // namespace gaitlab::cli
 
+namespace {
+
+// One line, printable, bounded: a message may quote a file's bytes (a binary CSV) or list
+// several problems on lines of their own.
+std::string one_line(const std::string& what) {
+  std::string flat;
+  for (char c : what) {
+    if (c == '\n') {
+      if (!flat.empty() && flat.back() != ' ') flat += ';';
+      flat += ' ';
+    } else {
+      flat += c;
+    }
+  }
+  while (!flat.empty() && (flat.back() == ' ' || flat.back() == ';')) flat.pop_back();
+  return gaitlab::cli::excerpt(flat, 2000);
+}
+
+int fail(int code, const std::string& kind, const std::string& what) {
+  std::cerr << "gaitlab: " << kind << ": " << one_line(what) << "\n";
+  return code;
+}
+
+// An argument no option took, in the subcommand or at the top: CLI11 checks required options
+// before it reports extras, so `optimise --bogus` would say "--out is required" otherwise.
+std::string unknown_argument(const CLI::App& app) {
+  for (const auto* sub : app.get_subcommands())
+    for (auto& r : sub->remaining()) return r;
+  for (auto& r : app.remaining()) return r;
+  return {};
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"gaitlab: multi-objective optimisation of legged-robot gaits (STEVE, an octopod).\n"
-               "Units are SI inside (m, s, rad); degrees only where an option says DEG."};
+  // Ceres logs solver warnings through glog; the commands report their own results.
+  FLAGS_minloglevel = google::GLOG_FATAL;
+  CLI::App app{
+      "gaitlab: multi-objective optimisation of legged-robot gaits (STEVE, an octopod).\n"
+      "Units are SI inside (m, s, rad); degrees only where an option says DEG."};
+  app.set_version_flag("--version", std::string("gaitlab ") + GAITLAB_VERSION);
   app.require_subcommand(1);
   auto& list = gaitlab::cli::commands();
   std::sort(list.begin(), list.end(), [](auto& a, auto& b) { return a.name < b.name; });
   for (auto& c : list) c.setup(*app.add_subcommand(c.name, c.description));
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return e.get_exit_code() == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    const std::string extra = unknown_argument(app);
+    if (!extra.empty() && !dynamic_cast<const CLI::ExtrasError*>(&e))
+      return fail(2, "error", "unknown argument '" + extra + "' (see --help)");
+    return fail(2, "error", e.what());
   } catch (const gaitlab::InputError& e) {
-    std::cerr << "gaitlab: error: " << e.what() << "\n";
-    return 2;
+    return fail(2, "error", e.what());
   } catch (const std::exception& e) {
-    std::cerr << "gaitlab: internal error: " << e.what() << "\n";
-    return 1;
+    return fail(1, "internal error", e.what());
   }
   return 0;
 }

@@ -1,0 +1,169 @@
+#include "apps/options.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/physics.hpp"
+
+namespace gaitlab::cli {
+namespace {
+
+std::string range_text(std::uint64_t lo, std::uint64_t hi) {
+  return std::to_string(lo) + ".." + std::to_string(hi);
+}
+
+// Six significant digits: the bounds as a reader wants them (5/720 s shows as 0.00694444).
+std::string range_text(double lo, double hi, const std::string& unit) {
+  std::ostringstream s;
+  s << lo << ".." << hi << (unit.empty() ? "" : " ") << unit;
+  return s.str();
+}
+
+// A plain decimal number: what from_chars reads in full (no hex, leading '+' or spaces).
+bool parse_real(const std::string& s, double& v) {
+  if (s.empty()) return false;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+}  // namespace
+
+std::string excerpt(const std::string& text, std::size_t limit) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (out.size() >= limit) return out + "...";
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+CLI::Validator count_in(std::uint64_t lo, std::uint64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& s) -> std::string {
+        const std::string want =
+            "must be a whole number in " + range_text(lo, hi) + ", got '" + excerpt(s, 40) + "'";
+        if (s.empty() || s.size() > 19 || s.find_first_not_of("0123456789") != std::string::npos)
+          return want;
+        std::uint64_t v = 0;
+        std::from_chars(s.data(), s.data() + s.size(), v);
+        return v < lo || v > hi ? want : std::string();
+      },
+      "in " + range_text(lo, hi));
+}
+
+CLI::Validator real_in(double lo, double hi, const std::string& unit) {
+  return CLI::Validator(
+      [lo, hi, unit](std::string& s) -> std::string {
+        double v = 0;
+        if (!parse_real(s, v) || !std::isfinite(v) || v < lo || v > hi)
+          return "must be a number in " + range_text(lo, hi, unit) + ", got '" + excerpt(s, 40) +
+                 "'";
+        return {};
+      },
+      "in " + range_text(lo, hi, unit));
+}
+
+CLI::Validator regular_file() {
+  return CLI::Validator(
+      [](std::string& path) -> std::string {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        const auto st = fs::status(path, ec);
+        if (!fs::exists(st)) return "no file '" + excerpt(path) + "'";
+        if (!fs::is_regular_file(st))
+          return "'" + excerpt(path) + "' is " +
+                 (fs::is_directory(st) ? "a folder" : "a device, pipe or socket") +
+                 ", not a regular file";
+        return {};
+      },
+      "FILE");
+}
+
+CLI::Option* add_count(CLI::App& app, const std::string& flag, std::size_t& value,
+                       const std::string& help, std::uint64_t lo, std::uint64_t hi) {
+  return app.add_option(flag, value, help)->check(count_in(lo, hi));
+}
+
+CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed, const std::string& help) {
+  return app.add_option("--seed", seed, help)->check(count_in(0, kMaxSeed))->capture_default_str();
+}
+
+CLI::Option* add_threads(CLI::App& app, unsigned& threads, const std::string& help) {
+  return app.add_option("--threads", threads, help)->check(count_in(0, kMaxThreads));
+}
+
+CLI::Option* add_json(CLI::App& app, bool& json, const std::string& help) {
+  return app.add_flag("--json", json, help);
+}
+
+CLI::Option* add_sim_seconds(CLI::App& app, double& seconds) {
+  return app.add_option("--seconds", seconds, "Simulated time, s")
+      ->check(real_in(PhysicsOptions{}.control_period, kMaxSimSeconds, "s"))
+      ->capture_default_str();
+}
+
+CLI::Option* add_urdf(CLI::App& app, std::string& urdf) {
+  return add_input_file(app, "--urdf", urdf, "Robot description (URDF)")->capture_default_str();
+}
+
+CLI::Option* add_input_file(CLI::App& app, const std::string& flag, std::string& path,
+                            const std::string& help) {
+  return app.add_option(flag, path, help)->check(regular_file());
+}
+
+std::vector<double> parse_list(const std::string& text, const std::string& what,
+                               std::size_t expected, double lo, double hi) {
+  std::vector<double> values;
+  std::size_t begin = 0;
+  while (true) {
+    const auto comma = text.find(',', begin);
+    const std::string item =
+        text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    double v = 0;
+    if (!parse_real(item, v))
+      throw InputError(what + ": '" + excerpt(item, 40) + "' is not a number (in '" +
+                       excerpt(text) + "')");
+    if (!std::isfinite(v)) throw InputError(what + ": '" + excerpt(item, 40) + "' is not finite");
+    if (v < lo || v > hi)
+      throw InputError(what + ": " + item + " is outside " + range_text(lo, hi, ""));
+    values.push_back(v);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  if (expected && values.size() != expected)
+    throw InputError(what + ": expected " + std::to_string(expected) +
+                     " comma-separated values, got " + std::to_string(values.size()));
+  return values;
+}
+
+std::vector<std::string> parse_names(const std::string& text, const std::string& what) {
+  std::vector<std::string> names;
+  std::set<std::string> seen;
+  std::size_t begin = 0;
+  while (true) {
+    const auto comma = text.find(',', begin);
+    const std::string item =
+        text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (item.empty()) throw InputError(what + ": empty name in '" + excerpt(text) + "'");
+    if (!seen.insert(item).second)
+      throw InputError(what + ": '" + excerpt(item, 40) + "' is named twice");
+    names.push_back(item);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return names;
+}
+
+}  // namespace gaitlab::cli
