@@ -26,8 +26,9 @@ ParamSpace ParamSpace::load(const std::string& path, const Defaults& defaults,
   }
   ParamSpace space;
   space.source = path;
-  space.base = t["base"].value_or(std::string{});
   std::vector<std::string> problems;
+  if (auto b = t["base"]; b && !b.is_string()) problems.push_back("'base' must be a string");
+  space.base = t["base"].value_or(std::string{});
   const std::set<std::string> known(known_names.begin(), known_names.end());
   std::set<std::string> seen;
   auto* params = t["parameter"].as_array();
@@ -48,12 +49,36 @@ ParamSpace ParamSpace::load(const std::string& path, const Defaults& defaults,
         problems.push_back(where + ": unknown key '" + std::string(k.str()) + "'");
       (void)v;
     }
+    if (auto n = (*p)["name"]; n && !n.is_string()) {
+      problems.push_back(where + ": 'name' must be a string");
+      continue;
+    }
     auto name = (*p)["name"].value<std::string>();
     if (!name) {
       problems.push_back(where + ": missing 'name'");
       continue;
     }
-    const std::string type = (*p)["type"].value_or(std::string("float"));
+    // A value of the wrong TOML type is an error, never its default: `free = 0` read as
+    // "free" would turn a fixed parameter into a free one.
+    auto text = [&](const char* key, const std::string& fallback) -> std::optional<std::string> {
+      auto n = (*p)[key];
+      if (!n) return fallback;
+      if (n.is_string()) return *n.value<std::string>();
+      problems.push_back(*name + ": '" + key + "' must be a string");
+      return std::nullopt;
+    };
+    auto flag = [&](const char* key, bool fallback) -> std::optional<bool> {
+      auto n = (*p)[key];
+      if (!n) return fallback;
+      if (n.is_boolean()) return *n.value<bool>();
+      problems.push_back(*name + ": '" + key + "' must be true or false");
+      return std::nullopt;
+    };
+    const auto type_of = text("type", "float");
+    const auto free_of = flag("free", true), per_leg_of = flag("per_leg", false),
+               relative_of = flag("relative", false);
+    if (!type_of || !free_of || !per_leg_of || !relative_of) continue;
+    const std::string type = *type_of;
     if (type != "float" && type != "int") {
       problems.push_back(*name + ": type must be 'float' or 'int', got '" + type + "'");
       continue;
@@ -61,14 +86,12 @@ ParamSpace ParamSpace::load(const std::string& path, const Defaults& defaults,
     auto num = [&](const char* key) -> std::optional<double> {
       auto n = (*p)[key];
       if (!n) return std::nullopt;
-      if (auto v = n.value<double>()) return *v;
+      if (n.is_number()) return *n.value<double>();
       problems.push_back(*name + ": '" + key + "' must be a number");
       return std::nullopt;
     };
     const auto lo = num("lower"), hi = num("upper"), def = num("default");
-    const bool free = (*p)["free"].value_or(true);
-    const bool per_leg = (*p)["per_leg"].value_or(false);
-    const bool relative = (*p)["relative"].value_or(false);
+    const bool free = *free_of, per_leg = *per_leg_of, relative = *relative_of;
     if (!lo || !hi) {
       problems.push_back(*name + ": needs 'lower' and 'upper'");
       continue;
@@ -120,7 +143,7 @@ ParamSpace ParamSpace::load(const std::string& path, const Defaults& defaults,
   if (!problems.empty()) {
     std::string msg = "parameter space '" + path + "' has " + std::to_string(problems.size()) +
                       " problem" + (problems.size() > 1 ? "s" : "") + ":";
-    for (auto& p : problems) msg += "\n  " + p;
+    for (std::size_t i = 0; i < problems.size(); ++i) msg += (i ? "; " : " ") + problems[i];
     throw InputError(msg);
   }
   if (space.free_genes().empty())

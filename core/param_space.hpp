@@ -29,7 +29,8 @@ struct ParamSpace {
   // Default value of a gene name, for entries that leave `default` out; throws when unknown.
   using Defaults = std::function<double(const std::string& name)>;
   // Reads and validates a space. Every problem (lower > upper, a default outside its range, a
-  // duplicate or unknown name, a bad type) is collected into one InputError, one per line.
+  // duplicate or unknown name, a bad type, a key of the wrong TOML type) is collected into one
+  // one-line InputError naming the file, each problem after a "; ".
   static ParamSpace load(const std::string& path, const Defaults& defaults,
                          const std::vector<std::string>& known_names,
                          const std::vector<std::string>& per_leg_suffixes);

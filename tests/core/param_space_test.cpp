@@ -97,7 +97,37 @@ upper = 1
     EXPECT_NE(m.find("a: duplicate parameter"), std::string::npos) << m;
     EXPECT_NE(m.find("zzz: unknown parameter name"), std::string::npos) << m;
     EXPECT_NE(m.find("n: type must be 'float' or 'int', got 'complex'"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;  // one line: the CLI prints it as is
   }
+}
+
+// A key of the wrong TOML type is an error naming file, parameter and key, never its default:
+// `free = 0` once made a fixed parameter free, `type = 5` made an int parameter a float.
+TEST(ParamSpace, RejectsKeysOfTheWrongType) {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"type = 5", "a: 'type' must be a string"},
+      {"free = 0", "a: 'free' must be true or false"},
+      {"per_leg = \"yes\"", "a: 'per_leg' must be true or false"},
+      {"relative = 1", "a: 'relative' must be true or false"},
+      {"default = true", "a: 'default' must be a number"},
+      {"default = \"0.5\"", "a: 'default' must be a number"},
+  };
+  for (const auto& [line, what] : cases) {
+    const std::string path = write("typed.toml",
+                                   "[[parameter]]\nname = \"a\"\nlower = 0\n"
+                                   "upper = 1\n" +
+                                       line + "\n");
+    try {
+      ParamSpace::load(path, [](const std::string&) { return 0.5; }, kKnown, {"A", "B"});
+      ADD_FAILURE() << line << ": no error";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(what), std::string::npos) << line << ": " << m;
+      EXPECT_NE(m.find(path), std::string::npos) << line << ": " << m;
+    }
+  }
+  EXPECT_THROW(load("base = 3\n[[parameter]]\nname = \"a\"\nlower = 0\nupper = 1\n"), InputError);
+  EXPECT_THROW(load("[[parameter]]\nname = 7\nlower = 0\nupper = 1\n"), InputError);
 }
 
 TEST(ParamSpace, RejectsMalformedAndMissingFiles) {
