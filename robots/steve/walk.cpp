@@ -425,6 +425,11 @@ std::array<Eigen::Vector3d, kLegCount> WalkController::initial_angles() const {
   std::array<Eigen::Vector3d, kLegCount> q;
   for (int i = 0; i < kLegCount; ++i) {
     const auto& leg = model_.leg(i);
+    // A huge speed or stride overflows the stride plan to NaN; say so, not "(nan, nan) m".
+    if (!foot_[i].allFinite())
+      throw InputError("walk parameters give leg " + leg.name +
+                       " no finite initial foot point (speed " + format_double(p_.speed) +
+                       " m/s, walk height " + format_double(p_.walk_height) + " m)");
     auto a = leg_ik(leg, body_to_leg(leg, foot_[i]));
     if (!a)
       throw InputError("initial foot point of leg " + leg.name + " (" +
