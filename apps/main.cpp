@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     const std::string extra = unknown_argument(app);
-    if (!extra.empty() && !dynamic_cast<const CLI::ExtrasError*>(&e))
+    if (!extra.empty() && dynamic_cast<const CLI::RequiredError*>(&e))
       return fail(2, "error", "unknown argument '" + extra + "' (see --help)");
     return fail(2, "error", e.what());
   } catch (const gaitlab::InputError& e) {
