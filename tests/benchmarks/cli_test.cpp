@@ -105,7 +105,7 @@ TEST_F(Cli, IndicatorsRejectBadInput) {
   expect_input_error("indicators" + front + " --reference 0.5,1.1", "not strictly worse");
   expect_input_error("indicators" + front + " --reference 1.1,1.1,1.1", "expected 2");
   expect_input_error("indicators" + front + " --normalise", "--normalise needs --problem");
-  expect_input_error("indicators --front " + path("missing.csv"), "cannot read");
+  expect_input_error("indicators --front " + path("missing.csv"), "--front: no file");
   expect_input_error("indicators" + front + " --objectives 3", "--objectives 3 needs --problem");
   for (const char* cmd : {"indicators", "evaluate", "truefront"}) {
     const Outcome help = run(std::string(cmd) + " --help");

@@ -248,7 +248,7 @@ TEST_F(Experiment, BadInputsExitTwo) {
       "unknown optimiser 'cmaes' (valid: ga, nsga2, random");
   expect_input_error(
       "experiment --problems zdt1 --optimisers nsga2 --seeds 0 --generations 2" + out,
-      "seeds must be >= 1");
+      "--seeds: must be a whole number in 1..1000");
   expect_input_error(
       "experiment --problems zdt1 --optimisers nsga2 --seeds 2 --generations 2 --evaluations 50" +
           out,
