@@ -103,7 +103,7 @@ gaitlab::cli::Register reg{
       gaitlab::cli::add_input_file(app, "--in", args->in,
                                    "CSV of decision vectors: all columns, or x0..x{n-1}")
           ->required();
-      app.add_option("--out", args->out, "CSV of objective values to write")->required();
+      gaitlab::cli::add_out(app, args->out, "CSV of objective values to write");
       app.add_flag("--json", args->json, "Print a JSON summary");
       app.callback([args] { run(*args); });
     }};

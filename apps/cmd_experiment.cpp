@@ -38,7 +38,7 @@ gaitlab::cli::Register reg{
       gaitlab::cli::add_count(app, "--population", a->population,
                               "Population size (default: each optimiser's)", 1,
                               gaitlab::cli::kMaxPopulation);
-      app.add_option("--out", a->options.out, "Experiment folder")->required();
+      gaitlab::cli::add_out(app, a->options.out, "Experiment folder");
       gaitlab::cli::add_threads(
           app, a->options.threads,
           "Evaluator threads per run (0: all cores); results never depend on it");

@@ -60,7 +60,7 @@ gaitlab::cli::Register reg{
       app.add_option("--weights", a->weights, "nlopt: weighted sum of the objectives, w1,w2,...");
       app.add_flag("--around-start", a->job.optimiser_config.around_start,
                    "nsga2: initial population around the start point (default: uniform)");
-      app.add_option("--out", a->job.out, "Run folder")->required();
+      gaitlab::cli::add_out(app, a->job.out, "Run folder");
       app.add_flag("--resume", a->job.resume, "Continue the run in --out (generations may rise)");
       gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");
       app.callback([a] {
@@ -88,8 +88,7 @@ gaitlab::cli::Register reg{
           ignored("--objectives", "gait problems (not '" + job.problem + "')");
         if (job.problem_config.objectives && job.problem.rfind("dtlz", 0) != 0)
           ignored("--dtlz-objectives", "DTLZ problems (not '" + job.problem + "')");
-        if (nlopt && a->population)
-          ignored("--population", "ga, nsga2 and random");
+        if (nlopt && a->population) ignored("--population", "ga, nsga2 and random");
         if (!nlopt && !a->weights.empty()) ignored("--weights", "nlopt:* optimisers");
         if (job.optimiser != "nsga2" && job.optimiser_config.around_start)
           ignored("--around-start", "nsga2");

@@ -19,7 +19,7 @@ gaitlab::cli::Register reg{
       auto o = std::make_shared<gaitlab::TableOptions>();
       auto json = std::make_shared<bool>(false);
       auto no_plot = std::make_shared<bool>(false);
-      app.add_option("--out", o->out, "Output folder")->capture_default_str();
+      gaitlab::cli::add_out(app, o->out, "Output folder", false);
       gaitlab::cli::add_count(app, "--seeds", o->seeds, "Training seeds per gait", 1,
                               gaitlab::cli::kMaxSeeds)
           ->capture_default_str();

@@ -64,7 +64,7 @@ gaitlab::cli::Register reg{
                               "Number of points (DTLZ1-4: largest lattice <= N)", 1,
                               gaitlab::cli::kMaxFrontPoints)
           ->required();
-      app.add_option("--out", args->out, "CSV file to write")->required();
+      gaitlab::cli::add_out(app, args->out, "CSV file to write");
       gaitlab::cli::add_json(app, args->json, "Print a JSON summary");
       app.callback([args] { run(*args); });
     }};

@@ -118,6 +118,16 @@ CLI::Option* add_urdf(CLI::App& app, std::string& urdf) {
   return add_input_file(app, "--urdf", urdf, "Robot description (URDF)")->capture_default_str();
 }
 
+CLI::Option* add_out(CLI::App& app, std::string& out, const std::string& help, bool required) {
+  auto* o = app.add_option("--out", out, help)
+                ->check(CLI::Validator(
+                    [](std::string& s) {
+                      return s.empty() ? std::string("must not be empty") : std::string();
+                    },
+                    "PATH"));
+  return required ? o->required() : o->capture_default_str();
+}
+
 CLI::Option* add_input_file(CLI::App& app, const std::string& flag, std::string& path,
                             const std::string& help) {
   return app.add_option(flag, path, help)->check(regular_file());

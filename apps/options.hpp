@@ -44,6 +44,10 @@ CLI::Option* add_json(CLI::App& app, bool& json,
 CLI::Option* add_sim_seconds(CLI::App& app, double& seconds);
 // --urdf, a robot description file.
 CLI::Option* add_urdf(CLI::App& app, std::string& urdf);
+// --out: required, or (required = false) with the variable's value shown as its default. An empty
+// path is refused: it would mean the working folder.
+CLI::Option* add_out(CLI::App& app, std::string& out, const std::string& help,
+                     bool required = true);
 // A file the command reads (checked with regular_file()).
 CLI::Option* add_input_file(CLI::App& app, const std::string& flag, std::string& path,
                             const std::string& help);

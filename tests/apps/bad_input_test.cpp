@@ -36,6 +36,8 @@ const std::vector<Row> kRows = {
     {"fk --leg L1", "--angles is required"},
     {"--bogus", "--bogus"},
     {"optimise --population --out {out}", "--population"},
+    {"optimise --problem zdt1 --out ''", "--out"},
+    {"truefront --problem zdt1 --points 10 --out ''", "--out"},
     // Unsigned options: negatives, exponents and values past the stated limits.
     {"optimise --population -6 --out {out}", "--population"},
     {"optimise --population 100001 --out {out}", "--population"},
