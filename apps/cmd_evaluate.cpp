@@ -110,12 +110,15 @@ gaitlab::cli::Register reg{
     [](CLI::App& app) {
       auto args = std::make_shared<EvaluateArgs>();
       app.add_option("--problem", args->problem, "Benchmark problem, e.g. zdt1, dtlz2")->required();
-      app.add_option("--objectives", args->objectives, "Number of objectives (DTLZ; default 3)");
-      app.add_option("--in", args->in,
-                     "CSV of decision vectors: columns x0..x{n-1} (or x.x0.. as in front.csv), "
-                     "else n columns in order; a file of numbers only has no header")
+      gaitlab::cli::add_count(app, "--objectives", args->objectives,
+                              "Number of objectives (DTLZ; default 3)", 2,
+                              gaitlab::cli::kMaxObjectives);
+      gaitlab::cli::add_input_file(
+          app, "--in", args->in,
+          "CSV of decision vectors: columns x0..x{n-1} (or x.x0.. as in front.csv), "
+          "else n columns in order; a file of numbers only has no header")
           ->required();
-      app.add_option("--out", args->out, "CSV of objective values to write")->required();
+      gaitlab::cli::add_out(app, args->out, "CSV of objective values to write");
       app.add_flag("--json", args->json, "Print a JSON summary");
       app.callback([args] { run(*args); });
     }};

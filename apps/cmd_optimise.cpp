@@ -2,11 +2,11 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "apps/command.hpp"
 #include "core/error.hpp"
 #include "objectives/objectives.hpp"
+#include "optimisers/ga.hpp"
 #include "results/optimise_job.hpp"
 
 namespace {
@@ -35,21 +35,30 @@ gaitlab::cli::Register reg{
       app.add_option(
           "--problem", a->problem,
           "Any problem: gait-basic, gait-tripod, sum-of-values, zdt1..zdt6, dtlz1..dtlz7");
-      app.add_option("--space", a->job.problem_config.space, "Parameter space file (TOML)");
+      gaitlab::cli::add_input_file(app, "--space", a->job.problem_config.space,
+                                   "Parameter space file (TOML; gait problems only)");
       app.add_option("--objectives", a->objectives,
-                     "Gait objectives by name: speed, lateral, rotation, gyro, fitness (default: "
-                     "fitness for ga and nlopt, all four others for nsga2 and random)");
-      app.add_option("--dtlz-objectives", a->job.problem_config.objectives,
-                     "Number of objectives of a DTLZ problem");
-      app.add_option("--population", a->population, "Population size (default: the optimiser's)");
-      app.add_option("--generations", a->job.generations,
-                     "Generations after the initial one (default 10, none with --evaluations)");
-      app.add_option("--evaluations", a->job.evaluations,
-                     "Evaluation budget, never exceeded (the last generation is cut to fit)");
-      app.add_option("--seed", a->job.seed, "Random seed")->capture_default_str();
-      app.add_option("--threads", a->job.threads, "Worker threads (0: all cores)");
-      app.add_option("--start", a->job.start,
-                     "Start point: walk parameters (.toml) or a front file (.csv, first row)");
+                     "Gait objectives by name, each once: speed, lateral, rotation, gyro, fitness "
+                     "(default: fitness for ga and nlopt, all four others for nsga2 and random)");
+      gaitlab::cli::add_count(app, "--dtlz-objectives", a->job.problem_config.objectives,
+                              "Number of objectives of a DTLZ problem", 2,
+                              gaitlab::cli::kMaxObjectives);
+      gaitlab::cli::add_count(app, "--population", a->population,
+                              "Population size of ga, nsga2 and random (default: the optimiser's)",
+                              1, gaitlab::cli::kMaxPopulation);
+      gaitlab::cli::add_count(
+          app, "--generations", a->job.generations,
+          "Generations after the initial one (default 10, none with --evaluations)", 1,
+          gaitlab::cli::kMaxGenerations);
+      gaitlab::cli::add_count(
+          app, "--evaluations", a->job.evaluations,
+          "Evaluation budget, never exceeded (the last generation is cut to fit; 0: none)", 0,
+          gaitlab::cli::kMaxEvaluations);
+      gaitlab::cli::add_seed(app, a->job.seed);
+      gaitlab::cli::add_threads(app, a->job.threads);
+      gaitlab::cli::add_input_file(
+          app, "--start", a->job.start,
+          "Start point: walk parameters (.toml) or a front file (.csv, first row)");
       app.add_option("--constraint", a->constraints,
                      "NAME<=VALUE or NAME>=VALUE on an objective or metric (e.g. gyro<=40, "
                      "slip_ratio<=0.2), in its own unit; points that break one are infeasible "
@@ -59,9 +68,9 @@ gaitlab::cli::Register reg{
                      "negated), w1,w2,...; with --constraint, subject to the constraints");
       app.add_flag("--around-start", a->job.optimiser_config.around_start,
                    "nsga2: initial population around the start point (default: uniform)");
-      app.add_option("--out", a->job.out, "Run folder")->required();
+      gaitlab::cli::add_out(app, a->job.out, "Run folder");
       app.add_flag("--resume", a->job.resume, "Continue the run in --out (generations may rise)");
-      app.add_flag("--json", a->json, "Machine-readable summary on stdout");
+      gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");
       app.callback([a] {
         using namespace gaitlab;
         auto& job = a->job;
@@ -75,12 +84,34 @@ gaitlab::cli::Register reg{
           job.problem = a->problem;
         }
         const bool scalar = job.optimiser == "ga" || job.optimiser.rfind("nlopt:", 0) == 0;
+        const bool nlopt = job.optimiser.rfind("nlopt:", 0) == 0;
+        const bool gait = job.problem.rfind("gait-", 0) == 0;
+        // Options the chosen optimiser or problem would silently ignore are mistakes.
+        auto ignored = [](const std::string& flag, const std::string& applies) {
+          throw InputError(flag + " applies to " + applies + " only");
+        };
+        if (!gait && !job.problem_config.space.empty())
+          ignored("--space", "gait problems (not '" + job.problem + "')");
+        if (!gait && !a->objectives.empty())
+          ignored("--objectives", "gait problems (not '" + job.problem + "')");
+        if (job.problem_config.objectives && job.problem.rfind("dtlz", 0) != 0)
+          ignored("--dtlz-objectives", "DTLZ problems (not '" + job.problem + "')");
+        if (nlopt && a->population) ignored("--population", "ga, nsga2 and random");
+        if (!nlopt && !a->weights.empty())
+          ignored("--weights", "nlopt:* (not '" + job.optimiser + "')");
+        if (job.optimiser != "nsga2" && job.optimiser_config.around_start)
+          ignored("--around-start", "nsga2");
+        if (job.optimiser == "ga" && a->population && a->population <= GaOptions{}.elites)
+          throw InputError("--population " + std::to_string(a->population) +
+                           " is too small for ga: it carries its best " +
+                           std::to_string(GaOptions{}.elites) +
+                           " over unchanged, so it needs --population >= " +
+                           std::to_string(GaOptions{}.elites + 1));
         std::string objectives = !a->objectives.empty()
                                      ? a->objectives
                                      : (scalar ? "fitness" : "speed,lateral,rotation,gyro");
-        std::vector<std::string> names;
-        std::stringstream in(objectives);
-        for (std::string n; std::getline(in, n, ',');) names.push_back(n);
+        const std::vector<std::string> names =
+            gaitlab::cli::parse_names(objectives, "--objectives");
         for (auto& n : names) (void)rollout_objective(n);  // unknown names: exit 2 with the list
         job.problem_config.gait_objectives = names;
         job.optimiser_config.population = a->population;
@@ -88,7 +119,7 @@ gaitlab::cli::Register reg{
           // With --constraint: the weighted sum subject to the constraints.
           job.optimiser_config.scalarisation = Scalarisation::weighted_sum;
           // One per objective of the problem (run_job checks the count against it).
-          job.optimiser_config.weights = cli::parse_list(a->weights, "--weights");
+          job.optimiser_config.weights = gaitlab::cli::parse_list(a->weights, "--weights");
         }
         job.constraints = a->constraints;
         const auto out = run_job(job);

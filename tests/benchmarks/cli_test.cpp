@@ -105,7 +105,7 @@ TEST_F(Cli, IndicatorsRejectBadInput) {
   expect_input_error("indicators" + front + " --reference 0.5,1.1", "not strictly worse");
   expect_input_error("indicators" + front + " --reference 1.1,1.1,1.1", "expected 2");
   expect_input_error("indicators" + front + " --normalise", "--normalise needs --problem");
-  expect_input_error("indicators --front " + path("missing.csv"), "cannot read");
+  expect_input_error("indicators --front " + path("missing.csv"), "--front: no file");
   expect_input_error("indicators" + front + " --objectives 3", "--objectives 3 needs --problem");
   for (const char* cmd : {"indicators", "evaluate", "truefront"}) {
     const Outcome help = run(std::string(cmd) + " --help");
@@ -206,15 +206,19 @@ TEST_F(Cli, IndicatorsCountDistinctPoints) {
 // Every printed number is finite: an overflowing hypervolume is an input error naming its cause.
 TEST_F(Cli, IndicatorsRefuseNonFiniteResults) {
   write("f.csv", "f1,f2\n0,1\n1,0\n");
+  // A reference point beyond the stated range is refused as it is parsed; one inside the range
+  // whose box still overflows is refused by the finiteness check.
   expect_input_error("indicators --front " + path("f.csv") + " --reference 1e308,1e308",
-                     "--reference 1e308,1e308");
+                     "--reference: 1e308 is outside");
+  expect_input_error("indicators --front " + path("f.csv") + " --reference 1e300,1e300",
+                     "--reference 1e300,1e300");
   write("big.csv", "f1,f2\n-1e308,1e308\n1e308,-1e308\n");
   expect_input_error("indicators --front " + path("big.csv"), path("big.csv"));
   expect_input_error("indicators --front " + path("big.csv") + " --json", "not finite");
   // With a problem, a distance indicator that overflows is refused the same way.
-  write("far.csv", "f1,f2\n1e308,1e308\n");
+  write("far.csv", "f1,f2\n5e299,5e299\n");
   expect_input_error(
-      "indicators --front " + path("far.csv") + " --problem zdt1 --reference " + "1.7e308,1.7e308",
+      "indicators --front " + path("far.csv") + " --problem zdt1 --reference " + "1e300,1e300",
       "not finite");
 }
 

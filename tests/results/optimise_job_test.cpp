@@ -491,7 +491,7 @@ TEST_F(OptimiseCli, WeightsWithConstraintsAreAWeightedSumSubjectToThem) {
           path("x"),
       "nlopt:LN_BOBYQA does not support constraints; use nlopt:LN_COBYLA");
   expect_input_error("optimise --problem zdt1 --optimiser ga --weights 1,0 --out " + path("y"),
-                     "--weights applies to nlopt:* only, not 'ga'");
+                     "--weights applies to nlopt:* (not 'ga') only");
   expect_input_error(
       "optimise --problem zdt1 --optimiser nlopt:LN_COBYLA --weights 1 --out " + path("z"),
       "--weights: 1 weight(s) given; 'zdt1' has 2 objective(s)");
