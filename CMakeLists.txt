@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(GAITLAB_WERROR "Treat warnings as errors" OFF)
 option(GAITLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(GAITLAB_FUZZ "Build only the libFuzzer targets (tests/fuzz; clang, ASan, UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GAITLAB_WERROR)
@@ -33,6 +34,20 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 
+# The source root reaches one translation unit (core/paths.cpp) through a generated header, so
+# no other object depends on where the tree lives.
+configure_file(${CMAKE_SOURCE_DIR}/core/gaitlab_config.hpp.in ${CMAKE_BINARY_DIR}/generated/gaitlab_config.hpp
+               @ONLY)
+# A fuzz build is its own build directory (tools/fuzz.sh uses build-fuzz): instrumented parser
+# sources and the fuzz targets, nothing else.
+if(GAITLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GAITLAB_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 # One library holds the research code; each folder is one concept.
 set(GAITLAB_DIRS core robots/steve objectives optimisers benchmarks results)
 set(GAITLAB_SOURCES)
@@ -45,10 +60,6 @@ add_library(gaitlab_lib STATIC ${GAITLAB_SOURCES})
 target_include_directories(gaitlab_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 # System headers: third-party warnings must not fail our -Werror build.
 target_include_directories(gaitlab_lib SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS})
-# The source root reaches one translation unit (core/paths.cpp) through a generated header, so
-# no other object depends on where the tree lives.
-configure_file(${CMAKE_SOURCE_DIR}/core/gaitlab_config.hpp.in ${CMAKE_BINARY_DIR}/generated/gaitlab_config.hpp
-               @ONLY)
 target_compile_definitions(gaitlab_lib PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Ceres::ceres NLopt::nlopt nlohmann_json::nlohmann_json
                       PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TOMLPP Threads::Threads)

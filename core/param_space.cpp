@@ -4,20 +4,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/toml_guard.hpp"
 
 namespace gaitlab {
 
 ParamSpace ParamSpace::load(const std::string& path, const Defaults& defaults,
                             const std::vector<std::string>& known_names,
                             const std::vector<std::string>& per_leg_suffixes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("parameter space '" + path + "': cannot read (no such file?)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path, defaults, known_names, per_leg_suffixes);
+}
+
+ParamSpace ParamSpace::parse(const std::string& text, const std::string& path,
+                             const Defaults& defaults, const std::vector<std::string>& known_names,
+                             const std::vector<std::string>& per_leg_suffixes) {
+  if (const auto why = toml_unsafe_text(text); !why.empty())
+    throw InputError("parameter space '" + path + "': " + why);
   toml::table t;
   try {
-    t = toml::parse_file(path);
+    t = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
     m << "parameter space '" << path << "': " << e.description() << " (line "

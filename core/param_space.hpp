@@ -33,6 +33,10 @@ struct ParamSpace {
   static ParamSpace load(const std::string& path, const Defaults& defaults,
                          const std::vector<std::string>& known_names,
                          const std::vector<std::string>& per_leg_suffixes);
+  // The same rules on TOML text already in memory; `what` names it in errors and in `source`.
+  static ParamSpace parse(const std::string& text, const std::string& what,
+                          const Defaults& defaults, const std::vector<std::string>& known_names,
+                          const std::vector<std::string>& per_leg_suffixes);
 
   std::vector<const Gene*> free_genes() const;
   std::size_t dimension() const { return free_genes().size(); }

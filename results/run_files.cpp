@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/toml_guard.hpp"
 
 static_assert(TOML_EXCEPTIONS, "run_files expects toml++ built with exceptions");
 
@@ -155,7 +156,6 @@ void check_header(const CsvTable& t, const std::vector<std::string>& expected,
     throw InputError("'" + what + "' columns do not match problem '" + problem.name() +
                      "': expected " + join(expected) + "; found " + join(t.columns));
 }
-
 
 }  // namespace
 
@@ -424,6 +424,8 @@ std::string state_toml(const CheckpointState& s) {
 }
 
 CheckpointState parse_state_toml(const std::string& text, const std::string& what) {
+  if (const auto why = toml_unsafe_text(text); !why.empty())
+    throw InputError("'" + what + "' is not valid TOML: " + why);
   toml::table t;
   try {
     t = toml::parse(text, what);

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <sstream>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "core/toml_guard.hpp"
 
 namespace gaitlab::steve {
 
@@ -130,9 +132,20 @@ std::vector<std::string> gait_names() {
 }
 
 WalkParams load_walk_params(const std::string& path, const WalkParams* base) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("walk parameters '" + path + "': cannot read (no such file?)");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_walk_params(text.str(), path, base);
+}
+
+WalkParams parse_walk_params(const std::string& text, const std::string& path,
+                             const WalkParams* base) {
+  if (const auto why = toml_unsafe_text(text); !why.empty())
+    throw InputError("walk parameters '" + path + "': " + why);
   toml::table t;
   try {
-    t = toml::parse_file(path);
+    t = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     std::ostringstream m;
     m << "walk parameters '" << path << "': " << e.description() << " (line "

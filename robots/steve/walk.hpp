@@ -45,6 +45,9 @@ struct WalkParams {
 // leaves out, so a params file (e.g. an optimiser's best.toml) may hold any subset. Unknown keys,
 // bad types and out-of-range values are InputErrors naming the key.
 WalkParams load_walk_params(const std::string& path, const WalkParams* base = nullptr);
+// The same rules on TOML text already in memory; `what` names it in errors.
+WalkParams parse_walk_params(const std::string& text, const std::string& what,
+                             const WalkParams* base = nullptr);
 // Preset by name ("basic", "tripod"), read from robots/steve/gaits/.
 WalkParams gait_preset(const std::string& name, const SteveModel& model);
 std::vector<std::string> gait_names();
