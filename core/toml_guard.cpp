@@ -9,6 +9,11 @@ bool ascii_space(char c) {
 bool non_ascii(char c) {
   return static_cast<unsigned char>(c) >= 0x80;
 }
+// A quote opens a string only where a key or value begins. Inside a bare token (as in `0"`)
+// toml++ reads on through it as part of the token, testing each character for whitespace.
+bool token_start(char prev) {
+  return ascii_space(prev) || prev == '=' || prev == '[' || prev == '{' || prev == ',';
+}
 }  // namespace
 
 std::string toml_unsafe_text(std::string_view text) {
@@ -17,14 +22,17 @@ std::string toml_unsafe_text(std::string_view text) {
   auto starts = [&](std::size_t i, std::string_view s) { return text.substr(i, s.size()) == s; };
   std::size_t i = 0;
   const std::size_t n = text.size();
+  char prev = '\n';  // the character before text[i], outside strings and comments
   while (i < n) {
     const char c = text[i];
+    const bool opens = token_start(prev);
+    prev = c;
     if (c == '\n') {
       ++line;
       ++i;
     } else if (c == '#') {  // comment: anything up to the end of the line
       while (i < n && text[i] != '\n') ++i;
-    } else if (starts(i, "\"\"\"") || starts(i, "'''")) {  // multi-line string
+    } else if (opens && (starts(i, "\"\"\"") || starts(i, "'''"))) {  // multi-line string
       const char q = c;
       const std::string_view close = q == '"' ? "\"\"\"" : "'''";
       i += 3;
@@ -47,8 +55,8 @@ std::string toml_unsafe_text(std::string_view text) {
         ++i;
       }
       i += 3;
-      while (i < n && text[i] == q) ++i;  // up to two quotes may end the content
-    } else if (c == '"' || c == '\'') {   // single-line string
+      while (i < n && text[i] == q) ++i;            // up to two quotes may end the content
+    } else if (opens && (c == '"' || c == '\'')) {  // single-line string
       ++i;
       while (i < n && text[i] != c && text[i] != '\n')
         i += (c == '"' && text[i] == '\\' && i + 1 < n && text[i + 1] != '\n') ? 2 : 1;

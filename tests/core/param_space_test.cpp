@@ -24,6 +24,25 @@ ParamSpace load(const std::string& text) {
 }
 }  // namespace
 
+TEST(ParamSpace, ParsesTextWithTheFileRules) {
+  const auto s =
+      ParamSpace::parse("base = \"x\"\n[[parameter]]\nname = \"a\"\nlower = 0\nupper = 1\n", "text",
+                        [](const std::string&) { return 0.5; }, kKnown, {"A", "B"});
+  EXPECT_EQ(s.source, "text");
+  EXPECT_EQ(s.names(), std::vector<std::string>{"a"});
+  // Found by tests/fuzz/space_fuzz's seeds: toml++ 3.3 has undefined behaviour on a non-ASCII
+  // character outside a string; the guard names the line instead.
+  try {
+    ParamSpace::parse("[[parameter]]\nname = \"a\"\nlower = 0\nupper = 1 \xc3\xa9\n", "text",
+                      [](const std::string&) { return 0.5; }, kKnown, {"A", "B"});
+    ADD_FAILURE() << "accepted a non-ASCII character after a value";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(
+        e.what(),
+        "parameter space 'text': line 4: a non-ASCII character outside a string or comment");
+  }
+}
+
 TEST(ParamSpace, ExpandsPerLegGenesAndKeepsFixedOnesOut) {
   const auto s = load(R"(
 [[parameter]]

@@ -240,6 +240,25 @@ TEST(Walk, ThesisFitnessReproducesTheThesisColumn) {
         << t.rows[i][0];
 }
 
+TEST(Walk, ParamsTextParsesLikeTheFileAndRejectsWhatTomlppCannotParseSafely) {
+  const auto p = gait_preset("basic", robot().kinematics());
+  const auto q = parse_walk_params(to_toml(p), "text");
+  for (auto& n : WalkParams::names()) EXPECT_EQ(p.get(n), q.get(n)) << n;
+  EXPECT_EQ(parse_walk_params("description = \"caf\xc3\xa9\"\nspeed = 0.07\n", "t", &p).speed,
+            0.07);
+  // Found by tests/fuzz/params_fuzz: toml++ 3.3 reached __builtin_unreachable on these and, in
+  // the release build, accepted the first one as valid.
+  for (const char* text : {"description = \"\"\"\\\n\xc2\xa7\"\"\"\n", "speed = 0.05\xc3\xa9\n"}) {
+    try {
+      parse_walk_params(text, "fuzz.toml", &p);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("walk parameters 'fuzz.toml': line "), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(Walk, ParamsFileRoundTripsAndRejectsBadInput) {
   const auto p = gait_preset("basic", robot().kinematics());
   const auto path = temp_file("round.toml", to_toml(p));
