@@ -232,7 +232,8 @@ std::string to_toml(const WalkParams& p) {
   std::ostringstream o;
   o << "# gaitlab walk parameters: SI units, angles in degrees (keys ending _deg), phases and\n"
        "# durations in units of the 360-unit leg cycle.\n";
-  o << "name = \"" << p.gait << "\"\n";
+  // Escaped by toml++ (a name holding a quote or a newline must read back; found by params_fuzz).
+  o << toml::toml_formatter(toml::table{{"name", p.gait}}, toml::format_flags::none) << "\n";
   o << "speed = " << format_double(p.speed) << "  # m/s\n";
   o << "direction_deg = " << format_double(p.direction / kDeg) << "\n";
   o << "turn_rate_deg = " << format_double(p.turn_rate / kDeg) << "  # deg/s\n";

@@ -23,7 +23,8 @@ TEST(TomlGuard, RejectsNonAsciiWhereTomlppTestsForWhitespace) {
   EXPECT_EQ(toml_unsafe_text("s = \"\"\"a\\ \n\n  \xc3\xa9\"\"\"\n"),
             "line 3: a non-ASCII character after a backslash in a multi-line string");
   // A quote inside a bare token opens no string: toml++ reads on through it (found second).
-  EXPECT_EQ(toml_unsafe_text("speed =0\"\"\"6\xc3\xa9des\n"),
+  EXPECT_EQ(toml_unsafe_text("speed =0\"\"\"6\xc3\xa9"
+                             "des\n"),
             "line 1: a non-ASCII character outside a string or comment");
   EXPECT_FALSE(toml_unsafe_text("a = x'\xc3\xa9'\n").empty());
   // A string that ended: what follows is outside it again.

@@ -259,6 +259,15 @@ TEST(Walk, ParamsTextParsesLikeTheFileAndRejectsWhatTomlppCannotParseSafely) {
   }
 }
 
+TEST(Walk, ToTomlEscapesTheName) {
+  // Found by tests/fuzz/params_fuzz's read-back property: the name was written unescaped.
+  auto p = gait_preset("basic", robot().kinematics());
+  for (const std::string name : {"a\"b", "two\nlines", "back\\slash", "caf\xc3\xa9"}) {
+    p.gait = name;
+    EXPECT_EQ(parse_walk_params(to_toml(p), "to_toml").gait, name);
+  }
+}
+
 TEST(Walk, ParamsFileRoundTripsAndRejectsBadInput) {
   const auto p = gait_preset("basic", robot().kinematics());
   const auto path = temp_file("round.toml", to_toml(p));
