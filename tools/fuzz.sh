@@ -23,7 +23,8 @@ cmake --build build-fuzz -j"$(nproc)" --target fuzz_targets
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 failed=()
-for target in csv_fuzz space_fuzz params_fuzz checkpoint_fuzz; do
+targets=(csv_fuzz space_fuzz params_fuzz checkpoint_fuzz)
+for target in "${targets[@]}"; do
   work="build-fuzz/corpus/$target" artifacts="build-fuzz/artifacts/$target/"
   rm -rf "$work" "$artifacts" && mkdir -p "$work" "$artifacts"
   cp tests/fuzz/corpus/"$target"/* "$work"/
@@ -39,8 +40,6 @@ for target in csv_fuzz space_fuzz params_fuzz checkpoint_fuzz; do
     echo "fuzz: $target FAILED (log $log; input in $artifacts)"
   fi
 done
-if ((${#failed[@]})); then
-  echo "fuzz: ${#failed[@]} of 4 targets failed: ${failed[*]}"
-  exit 1
-fi
-echo "fuzz: 4 targets ran ${seconds}s each, no findings"
+echo "fuzz: each target ran ${seconds}s${failed:+; failed: ${failed[*]}}"
+echo "fuzz: $((${#targets[@]} - ${#failed[@]})) passed, ${#failed[@]} failed"
+((${#failed[@]} == 0))
