@@ -9,10 +9,10 @@ bool ascii_space(char c) {
 bool non_ascii(char c) {
   return static_cast<unsigned char>(c) >= 0x80;
 }
-// A quote opens a string only where a key or value begins. Inside a bare token (as in `0"`)
-// toml++ reads on through it as part of the token, testing each character for whitespace.
-bool token_start(char prev) {
-  return ascii_space(prev) || prev == '=' || prev == '[' || prev == '{' || prev == ',';
+// Ends a bare value token (a number, date, boolean): toml++ scans a value up to one of these,
+// testing each character on the way, quotes included (as in `0"` or `0*="`).
+bool value_terminator(char c) {
+  return ascii_space(c) || c == ',' || c == ']' || c == '}' || c == '#';
 }
 }  // namespace
 
@@ -22,11 +22,28 @@ std::string toml_unsafe_text(std::string_view text) {
   auto starts = [&](std::size_t i, std::string_view s) { return text.substr(i, s.size()) == s; };
   std::size_t i = 0;
   const std::size_t n = text.size();
-  char prev = '\n';  // the character before text[i], outside strings and comments
+  char prev = '\n';           // the character before text[i], outside strings and comments
+  bool expect_value = false;  // after '=' or inside a value's brackets
+  bool in_value = false;      // inside a bare value token
+  int depth = 0;              // brackets opened in a value
   while (i < n) {
     const char c = text[i];
-    const bool opens = token_start(prev);
+    if (in_value && value_terminator(c)) in_value = false;
+    const bool opens = !in_value && (ascii_space(prev) || prev == '=' || prev == '[' ||
+                                     prev == '{' || prev == ',');
     prev = c;
+    if (!in_value && (c == '"' || c == '\'')) {
+      // handled below when it opens a string; otherwise a quote starts or continues a token
+    } else if (!in_value && expect_value && !value_terminator(c) && c != '=' && c != '[' &&
+               c != '{') {
+      in_value = true;
+    }
+    if (!in_value) {
+      if (c == '=') expect_value = true;
+      if ((c == '[' || c == '{') && expect_value) ++depth;
+      if ((c == ']' || c == '}') && depth > 0) --depth;
+      if (c == '\n' && depth == 0) expect_value = false;
+    }
     if (c == '\n') {
       ++line;
       ++i;

@@ -27,6 +27,14 @@ TEST(TomlGuard, RejectsNonAsciiWhereTomlppTestsForWhitespace) {
                              "des\n"),
             "line 1: a non-ASCII character outside a string or comment");
   EXPECT_FALSE(toml_unsafe_text("a = x'\xc3\xa9'\n").empty());
+  // Nor a quote after '=' inside a value token (found third): `0*="` is one token to toml++.
+  EXPECT_EQ(toml_unsafe_text("k = 0*=\"\xc3\xa9\"\n"),
+            "line 1: a non-ASCII character outside a string or comment");
+  EXPECT_FALSE(toml_unsafe_text("a = [\n  0=\"\xc3\xa9\"]\n").empty());
+  // Keys and values without spaces, in arrays and inline tables, are still read as strings.
+  EXPECT_EQ(toml_unsafe_text(
+                "k=\"\xc3\xa9\"\na = [\n \"\xc3\xa9\", '\xc2\xa7']\nt = { b = \"\xc3\xa9\" }\n"),
+            "");
   // A string that ended: what follows is outside it again.
   EXPECT_FALSE(toml_unsafe_text("s = \"a\\\"b\" \xc3\xa9\n").empty());
   EXPECT_FALSE(toml_unsafe_text("s = '''a''''' \xc3\xa9\n").empty());
