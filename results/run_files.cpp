@@ -13,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "core/pareto.hpp"
+#include "core/toml_guard.hpp"
 
 static_assert(TOML_EXCEPTIONS, "run_files expects toml++ built with exceptions");
 
@@ -485,6 +486,8 @@ std::string state_toml(const CheckpointState& s) {
 }
 
 CheckpointState parse_state_toml(const std::string& text, const std::string& what) {
+  if (const auto why = toml_unsafe_text(text); !why.empty())
+    throw InputError("'" + what + "' is not valid TOML: " + why);
   toml::table t;
   try {
     t = toml::parse(text, what);
