@@ -100,6 +100,12 @@ gaitlab::cli::Register reg{
                                  {"unreachable_updates", r.unreachable_updates},
                                  {"support_ratio", r.support_ratio},
                                  {"slip_ratio", r.slip_ratio},
+                                 {"leg_contact_steps", r.leg_contact_steps},
+                                 {"contact_legs", r.contact_legs},
+                                 {"max_sector_deg", r.max_sector_deg},
+                                 {"left_sector", r.left_sector},
+                                 {"planned_overlaps", r.planned_overlaps},
+                                 {"overlap_legs", r.overlap_legs},
                                  {"feasible", r.feasible},
                                  {"reason", r.reason}};
         if (a->json) {
@@ -114,6 +120,11 @@ gaitlab::cli::Register reg{
                     r.yaw_change_deg, r.gyro_deg);
         std::printf("  fitness (eq. 19) %.2f  unreachable updates %d  support %.3f  slip %.3f\n",
                     fitness, r.unreachable_updates, r.support_ratio, r.slip_ratio);
+        std::printf("  leg contact %d steps%s%s  max |hip yaw - psi| %.2f deg%s\n",
+                    r.leg_contact_steps, r.contact_legs.empty() ? "" : " ", r.contact_legs.c_str(),
+                    r.max_sector_deg, r.left_sector ? "  LEFT SECTOR (> 22.5 deg)" : "");
+        if (r.planned_overlaps > 0)
+          std::printf("  planned leg footprints overlap: %s\n", r.overlap_legs.c_str());
       });
     }};
 }  // namespace

@@ -37,7 +37,6 @@ bool PhysicsOptions::valid(std::string* why) const {
 
 namespace {
 
-
 btVector3 bt(const Eigen::Vector3d& v) {
   return btVector3(v.x(), v.y(), v.z());
 }
@@ -502,6 +501,40 @@ bool World::blown_up() const {
 
 bool World::body_touches_ground() const {
   return impl_->body_contact;
+}
+
+std::vector<std::pair<int, int>> World::touching(const std::vector<int>& links,
+                                                 const std::vector<int>& group) const {
+  auto& s = *impl_;
+  if (group.size() != links.size()) throw InputError("World::touching: one group per link");
+  const int n = static_cast<int>(s.colliders.size());
+  std::vector<btCollisionObject*> obj(links.size(), nullptr);
+  std::vector<btVector3> lo(links.size()), hi(links.size());
+  for (std::size_t k = 0; k < links.size(); ++k) {
+    if (links[k] < 0 || links[k] >= n || !s.colliders[links[k]]) continue;
+    obj[k] = s.colliders[links[k]].get();
+    obj[k]->getCollisionShape()->getAabb(obj[k]->getWorldTransform(), lo[k], hi[k]);
+  }
+  // A contact point at distance <= 0: the shapes touch (Bullet keeps its margins inside the box
+  // and cylinder extents, so distance 0 is the URDF surfaces meeting).
+  struct Touch : btCollisionWorld::ContactResultCallback {
+    bool hit = false;
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                             const btCollisionObjectWrapper*, int, int) override {
+      if (cp.getDistance() <= 0) hit = true;
+      return 0;
+    }
+  };
+  std::vector<std::pair<int, int>> out;
+  for (std::size_t k = 0; k < links.size(); ++k)
+    for (std::size_t m = k + 1; m < links.size(); ++m) {
+      if (!obj[k] || !obj[m] || group[k] == group[m]) continue;
+      if (!TestAabbAgainstAabb2(lo[k], hi[k], lo[m], hi[m])) continue;
+      Touch touch;
+      s.world->contactPairTest(obj[k], obj[m], touch);
+      if (touch.hit) out.emplace_back(static_cast<int>(k), static_cast<int>(m));
+    }
+  return out;
 }
 
 bool World::touches_ground(int link) const {

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace urdf {
@@ -112,6 +113,13 @@ class World {
   bool body_touches_ground() const;
   // True when that link (any, contact link or not) touched the ground in the last control step.
   bool touches_ground(int link) const;
+  // Which of `links` touch a link of another group (`group[k]` is links[k]'s group): pairs
+  // (k, m), k < m, indices into `links`, whose collision shapes touch or interpenetrate at their
+  // current poses. Bullet's narrowphase (contactPairTest, GJK/EPA) after an AABB test. A query
+  // only: it adds no contact, so it measures self-contact with self_collision off without
+  // changing the physics.
+  std::vector<std::pair<int, int>> touching(const std::vector<int>& links,
+                                            const std::vector<int>& group) const;
   double time() const { return time_; }
   const MultiBodyModel& model() const { return model_; }
 

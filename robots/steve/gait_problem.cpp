@@ -37,8 +37,11 @@ std::vector<ObjectiveInfo> GaitProblem::objectives() const {
 }
 
 std::vector<std::string> GaitProblem::metric_names() const {
-  return {"forward_m",  "lateral_m",     "rotation_deg",        "gyro_deg", "speed_mps", "fitness",
-          "slip_ratio", "support_ratio", "unreachable_updates", "seconds_s"};
+  return {"forward_m", "lateral_m", "rotation_deg", "gyro_deg", "speed_mps", "fitness",
+          "slip_ratio", "support_ratio", "unreachable_updates", "seconds_s",
+          // Leg honesty (issue 12): steps with leg-leg contact, the measured hip-yaw excursion
+          // from the sector centre (deg), and planned leg pairs whose footprints overlap.
+          "leg_contact_steps", "max_sector_deg", "planned_overlaps"};
 }
 
 Vector GaitProblem::metrics(const RolloutResult& r) {
@@ -51,7 +54,10 @@ Vector GaitProblem::metrics(const RolloutResult& r) {
           r.slip_ratio,
           r.support_ratio,
           static_cast<double>(r.unreachable_updates),
-          r.seconds};
+          r.seconds,
+          static_cast<double>(r.leg_contact_steps),
+          r.max_sector_deg,
+          static_cast<double>(r.planned_overlaps)};
 }
 
 WalkParams GaitProblem::decode(const Vector& x) const {

@@ -61,8 +61,20 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   if (!options.valid(&why)) throw InputError("rollout options: " + why);
   const auto& kin = robot.kinematics();
   const double dt = options.physics.control_period;
-  WalkController controller(kin, params, dt);
+  WalkController controller(kin, params, dt, options.plans ? &*options.plans : nullptr);
   std::array<Eigen::Vector3d, kLegCount> leg_q = controller.initial_angles();
+  RolloutResult r;
+  auto pair_name = [](int a, int b) { return kLegNames[a] + "-" + kLegNames[b]; };
+  for (auto [a, b] : controller.overlaps()) {
+    ++r.planned_overlaps;
+    r.overlap_legs += (r.overlap_legs.empty() ? "" : " ") + pair_name(a, b);
+  }
+  if (r.planned_overlaps > 0 && options.reject_overlapping_plans) {
+    r.feasible = false;
+    r.reason = "planned leg footprints overlap: " + r.overlap_legs;
+    r.unreachable_updates = controller.unreachable_updates();
+    return r;
+  }
 
   World world(robot.body(), options.physics, robot.feet());
   std::vector<double> q(robot.body().joints.size(), 0.0);
@@ -81,7 +93,15 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   for (std::size_t i = 0; i < robot.body().links.size(); ++i)
     if (robot.body().links[i].name == "others_link") body_links.push_back(static_cast<int>(i));
 
-  RolloutResult r;
+  // Every link of every leg, grouped by leg, for the leg-leg contact measure.
+  std::vector<int> leg_links, leg_of_link;
+  for (int l = 0; l < kLegCount; ++l)
+    for (auto* part : {"_coxa", "_femur", "_tibia", "_foot"}) {
+      leg_links.push_back(robot.body().link_index(kLegNames[l] + part));
+      leg_of_link.push_back(l);
+    }
+  std::array<std::array<bool, kLegCount>, kLegCount> touched{};
+
   const long steps = std::lround(options.seconds / dt);
   Sensors s = world.sensors();
   const Eigen::Vector3d start = s.base_position;
@@ -91,6 +111,8 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   std::array<Eigen::Vector3d, kLegCount> foot_prev;
   std::array<bool, kLegCount> contact_prev{};
   for (int l = 0; l < kLegCount; ++l) foot_prev[l] = world.link_pose(foot_link[l]).translation();
+  double body_travel = 0;  // summed travel of the body points under the slip-counted feet
+  Eigen::Isometry3d base_prev = world.link_pose(0);
   r.min_body_height_m = s.base_position.z();
   std::array<Eigen::Vector3d, kLegCount> measured, target = leg_q;
   long k = 0;
@@ -107,6 +129,18 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
       break;
     }
     s = world.sensors();
+    const Eigen::Isometry3d base_now = world.link_pose(0);
+    // Where the body's rigid motion over this step carried a point fixed to the body.
+    const Eigen::Isometry3d body_motion = base_now * base_prev.inverse();
+    base_prev = base_now;
+    for (int l = 0; l < kLegCount; ++l)
+      r.max_sector_deg =
+          std::max(r.max_sector_deg, std::abs(s.q[robot.joint(l, kHipYaw)]) * kRadToDeg);
+    if (options.measure_leg_contact) {
+      const auto pairs = world.touching(leg_links, leg_of_link);
+      for (auto [a, b] : pairs) touched[leg_of_link[a]][leg_of_link[b]] = true;
+      r.leg_contact_steps += !pairs.empty();
+    }
     // Rotation and gyro logs, integrated at the control rate.
     const Eigen::Vector3d rpy = rpy_of(s.base_orientation);
     const double dyaw = std::remainder(rpy.z() - std::remainder(yaw, 2 * M_PI), 2 * M_PI);
@@ -124,7 +158,8 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
         any = true;
         support.push_back(f.head<2>());
         if (contact_prev[l] && controller.stance()[l]) {
-          slip_sum += (f - foot_prev[l]).head<2>().norm() / dt;
+          slip_sum += (f - foot_prev[l]).head<2>().norm();
+          body_travel += (body_motion * foot_prev[l] - foot_prev[l]).head<2>().norm();
           ++slip_count;
         }
       }
@@ -176,10 +211,14 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   r.speed_mps = r.seconds > 0 ? r.forward_m / r.seconds : 0;
   r.unreachable_updates = controller.unreachable_updates();
   r.support_ratio = k > 0 ? static_cast<double>(supported) / k : 0;
-  // Slip relative to the body's mean horizontal speed; a body that barely moves (< 1 mm/s) is
-  // compared with 1 mm/s so a standing robot reports its foot creep, not a division by ~0.
-  const double body_speed = r.seconds > 0 ? d.norm() / r.seconds : 0;
-  r.slip_ratio = slip_count ? (slip_sum / slip_count) / std::max(body_speed, 1e-3) : 0;
+  // Slip relative to the body points' travel (rollout.hpp); their mean speed is floored at
+  // 1 mm/s so a standing robot reports its foot creep, not a division by ~0.
+  r.slip_ratio = slip_count ? slip_sum / std::max(body_travel, 1e-3 * dt * slip_count) : 0;
+  r.left_sector = r.max_sector_deg > kSectorHalfWidth * kRadToDeg;
+  for (int a = 0; a < kLegCount; ++a)
+    for (int b = a + 1; b < kLegCount; ++b)
+      if (touched[a][b] || touched[b][a])
+        r.contact_legs += (r.contact_legs.empty() ? "" : " ") + pair_name(a, b);
   if (!std::isfinite(r.forward_m) || !std::isfinite(r.gyro_deg)) {
     r.feasible = false;
     r.reason = "physics went NaN";

@@ -2,6 +2,7 @@
 // One walk rollout in a fresh Bullet world: the controller runs once per control period (one
 // cycle unit, 5/720 s) on the sensors, and the record keeps what every objective needs.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,14 @@ struct RolloutOptions {
   PhysicsOptions physics;        // control period, sub-steps, friction, servos
   double airborne_limit = 0.25;  // s with no foot in contact before the rollout fails
   bool trace = false;            // keep one TraceRow per control step
+  // A plan whose legs' footprints overlap (overlapping_legs, walk.hpp) is rejected before the
+  // physics runs: infeasible at 0 s. false runs it anyway, to measure what it does.
+  bool reject_overlapping_plans = true;
+  // Leg-leg contact measure: Bullet narrowphase between links of different legs, every
+  // control step (World::links_touch; no effect on the physics).
+  bool measure_leg_contact = true;
+  // Stance plans to run instead of plan_leg's (what-if runs, tests); empty: plan_leg's.
+  std::optional<std::array<LegPlan, kLegCount>> plans;
   bool valid(std::string* why) const;
 };
 
@@ -30,18 +39,32 @@ struct TraceRow {
 
 struct RolloutResult {
   bool feasible = true;
-  std::string reason;            // why infeasible
-  double seconds = 0;            // simulated time actually run
-  double forward_m = 0;          // displacement along the commanded direction (thesis's Y)
-  double lateral_m = 0;          // across it, positive to the left (thesis's X)
-  double heading_deg = 0;        // direction of the displacement, CCW from body +x at t = 0
-  double yaw_change_deg = 0;     // final minus initial yaw
-  double rotation_deg = 0;       // rotation log: integral of |yaw rate| dt
-  double gyro_deg = 0;           // gyro log: integral of (|wx|+|wy|+|wz|) dt
-  double speed_mps = 0;          // forward_m / seconds
-  int unreachable_updates = 0;   // leg updates skipped because IK had no solution
-  double support_ratio = 0;      // share of steps with the COM over the support polygon
-  double slip_ratio = 0;         // mean stance-foot horizontal speed / body speed
+  std::string reason;           // why infeasible
+  double seconds = 0;           // simulated time actually run
+  double forward_m = 0;         // displacement along the commanded direction (thesis's Y)
+  double lateral_m = 0;         // across it, positive to the left (thesis's X)
+  double heading_deg = 0;       // direction of the displacement, CCW from body +x at t = 0
+  double yaw_change_deg = 0;    // final minus initial yaw
+  double rotation_deg = 0;      // rotation log: integral of |yaw rate| dt
+  double gyro_deg = 0;          // gyro log: integral of (|wx|+|wy|+|wz|) dt
+  double speed_mps = 0;         // forward_m / seconds
+  int unreachable_updates = 0;  // leg updates skipped because IK had no solution
+  double support_ratio = 0;     // share of steps with the COM over the support polygon
+  // Foot slip: over the control steps in which a stance foot stays in contact, the summed
+  // horizontal travel of the foot divided by the summed horizontal travel of the body point it
+  // stood under at the step's start (the body's rigid motion, translation and rotation, carried
+  // to that foot). So it means the same walking straight and turning on the spot: 0 = feet
+  // fixed to the ground, 1 = feet dragged along with the body. A body point travel below 1 mm/s
+  // on average counts as 1 mm/s, so a standing robot reports its foot creep.
+  double slip_ratio = 0;
+  int planned_overlaps = 0;   // leg pairs whose planned footprints overlap (overlapping_legs)
+  std::string overlap_legs;   // those pairs, e.g. "L1-L2 L3-L4"; empty if none
+  int leg_contact_steps = 0;  // control steps in which links of two different legs touch
+  std::string contact_legs;   // leg pairs seen touching, e.g. "L1-L2"; empty if none
+  // Largest |hip yaw - psi| seen, measured joint angles (the hip-yaw joint angle is relative to
+  // psi), degrees; and whether it left the kSectorHalfWidth sector (22.5 deg).
+  double max_sector_deg = 0;
+  bool left_sector = false;
   double max_torque_nm = 0;      // largest servo torque seen
   double min_body_height_m = 0;  // lowest base height seen
   std::vector<TraceRow> trace;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -390,12 +391,94 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit
   return plan;
 }
 
-WalkController::WalkController(const SteveModel& model, const WalkParams& params, double unit_time)
+namespace {
+
+// One leg's top-view footprint: a rectangle from `from` along unit `dir`, `length` long,
+// kLegHalfWidth either side of the axis.
+struct Footprint {
+  Eigen::Vector2d from, dir;
+  double length;
+};
+
+// Separating-axis test of two such rectangles: they intersect unless one of their four edge
+// normals separates their projections.
+bool intersect(const Footprint& a, const Footprint& b) {
+  auto corners = [](const Footprint& f) {
+    const Eigen::Vector2d n(-f.dir.y(), f.dir.x());
+    const Eigen::Vector2d e = f.from + f.length * f.dir;
+    return std::array<Eigen::Vector2d, 4>{f.from + kLegHalfWidth * n, f.from - kLegHalfWidth * n,
+                                          e + kLegHalfWidth * n, e - kLegHalfWidth * n};
+  };
+  const auto ca = corners(a), cb = corners(b);
+  for (const Eigen::Vector2d& axis : {a.dir, Eigen::Vector2d(-a.dir.y(), a.dir.x()), b.dir,
+                                      Eigen::Vector2d(-b.dir.y(), b.dir.x())}) {
+    double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+    for (auto& c : ca) amin = std::min(amin, c.dot(axis)), amax = std::max(amax, c.dot(axis));
+    for (auto& c : cb) bmin = std::min(bmin, c.dot(axis)), bmax = std::max(bmax, c.dot(axis));
+    if (amax < bmin || bmax < amin) return false;
+  }
+  return true;
+}
+
+// Footprints along a leg's planned stance path (as WalkController::step runs it: the stance
+// motion from the start point plus the linearly spread correction).
+std::vector<Footprint> swept_footprints(const LegGeometry& leg, const WalkParams& p,
+                                        const LegPlan& plan, double unit_time) {
+  const double seconds = plan.stance_units * unit_time;
+  const double travel = (stance_rate(p, plan.start).norm() * seconds) + plan.correction.norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(travel / 5e-3)));
+  std::vector<Footprint> out;
+  for (int k = 0; k <= n; ++k) {
+    const double f = static_cast<double>(k) / n;
+    const Eigen::Vector3d foot = advance(p, plan.start, f * seconds) + f * plan.correction;
+    const Eigen::Vector2d d = (foot - leg.mount).head<2>();
+    const double r = d.norm();
+    if (r < 1e-9) continue;
+    double reach = r + kFootRadiusM;
+    // The knee may stand out beyond the foot (tibia slanting inwards): L1 + L2 cos(hip pitch).
+    if (auto q = leg_ik(leg, body_to_leg(leg, foot)))
+      reach = std::max(reach, leg.coxa + leg.femur * std::cos((*q)[kHipPitch]));
+    out.push_back({leg.mount.head<2>(), d / r, reach});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> overlapping_legs(const SteveModel& model, const WalkParams& p,
+                                                  const std::array<LegPlan, kLegCount>& plans,
+                                                  double unit_time) {
+  std::array<std::vector<Footprint>, kLegCount> swept;
+  std::array<Eigen::AlignedBox2d, kLegCount> box;
+  for (int i = 0; i < kLegCount; ++i) {
+    swept[i] = swept_footprints(model.leg(i), p, plans[i], unit_time);
+    for (auto& f : swept[i]) {
+      box[i].extend(f.from);
+      box[i].extend(f.from + f.length * f.dir);
+    }
+    box[i] = Eigen::AlignedBox2d(box[i].min().array() - kLegHalfWidth,
+                                 box[i].max().array() + kLegHalfWidth);
+  }
+  std::vector<std::pair<int, int>> out;
+  for (int a = 0; a < kLegCount; ++a)
+    for (int b = a + 1; b < kLegCount; ++b) {
+      if (!box[a].intersects(box[b])) continue;
+      bool hit = false;
+      for (std::size_t i = 0; i < swept[a].size() && !hit; ++i)
+        for (std::size_t j = 0; j < swept[b].size() && !hit; ++j)
+          hit = intersect(swept[a][i], swept[b][j]);
+      if (hit) out.emplace_back(a, b);
+    }
+  return out;
+}
+
+WalkController::WalkController(const SteveModel& model, const WalkParams& params, double unit_time,
+                               const std::array<LegPlan, kLegCount>* plans)
     : model_(model), p_(params), unit_time_(unit_time) {
   std::string why;
   if (!params.valid(&why)) throw InputError("walk parameters: " + why);
   for (int i = 0; i < kLegCount; ++i) {
-    plans_[i] = plan_leg(model.leg(i), p_, i, unit_time);
+    plans_[i] = plans ? (*plans)[i] : plan_leg(model.leg(i), p_, i, unit_time);
     // The walk starts mid-cycle, as if it had always been walking: a leg in stance at unit 0
     // stands where its planned stance puts it at that phase, a leg in swing at its stop point
     // (it lifts off from there at the first step).
@@ -414,6 +497,9 @@ WalkController::WalkController(const SteveModel& model, const WalkParams& params
     }
     liftoff_[i] = foot_[i];
   }
+  // A planned path whose footprint overlaps a neighbour's is invalid (the eq. (12) check).
+  overlaps_ = overlapping_legs(model, p_, plans_, unit_time);
+  for (auto [a, b] : overlaps_) plans_[a].valid = plans_[b].valid = false;
 }
 
 bool WalkController::in_stance(int leg, double phase) const {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "robots/steve/steve_model.hpp"
@@ -80,9 +81,30 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int leg_index, dou
 inline constexpr double kSectorHalfWidth = 3.14159265358979323846 / 8.0;
 bool in_sector(const LegGeometry& leg, const Eigen::Vector3d& p_body);
 
+// Leg-overlap check of the planned stance paths (the "eq. (12)" check of issue 12; the repository
+// holds no statement of the thesis's eq. (12), so the geometry is stated here). Seen from above,
+// hip yaw turns the whole leg in one vertical plane, so a leg whose foot is at p covers a
+// rectangle on the ray from its mount towards p: from the mount (the coxa starts on the yaw
+// axis) to the farther of the knee and the foot sphere's rim, kLegHalfWidth either side. A leg's
+// swept region is the union of these rectangles along its planned stance path, sampled at most
+// 5 mm of foot travel apart (consecutive rectangles then overlap, as 5 mm < 2 x kLegHalfWidth).
+// Two legs overlap when any rectangle of one intersects any of the other's (time-independent,
+// as the sectors are: the legs' task spaces must not overlap). Returns the overlapping leg
+// pairs (a < b), in order. With every path inside its sector no same-side pair can overlap
+// (neighbouring mounts 0.075 m apart give >= 0.053 m between sector edges > 2 x 0.02 m), so this
+// is a second, independent guard for paths the sector search could not make valid.
+inline constexpr double kLegHalfWidth = 0.02;  // m: half the coxa's 0.04 m, the widest link
+inline constexpr double kFootRadiusM = 0.015;  // m: the foot sphere (steve.urdf)
+std::vector<std::pair<int, int>> overlapping_legs(const SteveModel& model, const WalkParams& p,
+                                                  const std::array<LegPlan, kLegCount>& plans,
+                                                  double unit_time);
+
 class WalkController {
  public:
-  WalkController(const SteveModel& model, const WalkParams& params, double unit_time);
+  // `plans`, when given, replace plan_leg's (what-if runs and tests of the overlap measures);
+  // the overlap check still runs on them.
+  WalkController(const SteveModel& model, const WalkParams& params, double unit_time,
+                 const std::array<LegPlan, kLegCount>* plans = nullptr);
   // Joint angles (per leg: hip yaw, hip pitch, knee) of the initial pose: every foot where its
   // planned cycle puts it at unit 0. InputError when that point is unreachable.
   std::array<Eigen::Vector3d, kLegCount> initial_angles() const;
@@ -94,6 +116,8 @@ class WalkController {
   int unreachable_updates() const { return unreachable_; }
   const std::array<bool, kLegCount>& stance() const { return stance_; }
   const std::array<LegPlan, kLegCount>& plans() const { return plans_; }
+  // overlapping_legs() of the plans; every leg named here has plans()[i].valid == false.
+  const std::vector<std::pair<int, int>>& overlaps() const { return overlaps_; }
   // Commanded foot point of each leg at the last step (body frame).
   const std::array<Eigen::Vector3d, kLegCount>& foot_targets() const { return foot_; }
 
@@ -106,6 +130,7 @@ class WalkController {
   long unit_ = 0;
   int unreachable_ = 0;
   std::array<LegPlan, kLegCount> plans_;
+  std::vector<std::pair<int, int>> overlaps_;
   std::array<bool, kLegCount> stance_{};
   std::array<Eigen::Vector3d, kLegCount> foot_;     // current commanded foot point
   std::array<Eigen::Vector3d, kLegCount> liftoff_;  // measured foot point at swing start

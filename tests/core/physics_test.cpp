@@ -117,3 +117,31 @@ TEST(Physics, SelfCollisionOptionStillStandsStill) {
   EXPECT_LT(s.drift_m, 1e-3);
   EXPECT_LT(std::abs(s.yaw_drift_deg), 0.1);
 }
+
+TEST(Physics, TouchingFindsCrossedLegsAndNothingWhenStanding) {
+  // Links of legs L1 and L2 (groups 0 and 1). Standing, each leg in its own sector: none touch.
+  // Hip yaws of 0.65 rad (37 deg) towards each other cross the legs: L1's femur meets L2's
+  // tibia. (At the 45 deg limits the femur has passed over the tibia: the shapes are 3-D.)
+  auto r = robot();
+  World world(r->body(), PhysicsOptions{}, r->feet());
+  std::vector<int> links, group;
+  for (int l : {0, 1})
+    for (auto* part : {"_coxa", "_femur", "_tibia", "_foot"}) {
+      links.push_back(r->body().link_index(kLegNames[l] + part));
+      group.push_back(l);
+    }
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = 0.5;  // in the air: only leg-leg pairs can matter
+  std::vector<double> q = r->standing_pose();
+  world.reset(base, q);
+  EXPECT_TRUE(world.touching(links, group).empty());
+  q[r->joint(0, kHipYaw)] = 0.65;
+  q[r->joint(1, kHipYaw)] = -0.65;
+  world.reset(base, q);
+  const auto pairs = world.touching(links, group);
+  ASSERT_FALSE(pairs.empty());
+  for (auto [a, b] : pairs) EXPECT_NE(group[a], group[b]);
+  // One group only: no pair may be reported, however the links overlap.
+  EXPECT_TRUE(world.touching(links, std::vector<int>(links.size(), 0)).empty());
+  EXPECT_THROW(world.touching(links, {0}), InputError);
+}

@@ -266,3 +266,98 @@ TEST(Walk, ParamsFileRoundTripsAndRejectsBadInput) {
     EXPECT_EQ(m.find('\n'), std::string::npos);  // one line
   }
 }
+
+namespace {
+// Basic walk standing in place (speed 0) with L1's and L2's feet planned across each other: L1
+// at +40 deg from its sector centre (towards L2), L2 at -40 deg (towards L1), both 0.15 m out.
+// The params cannot produce this (plan_leg moves points into their sectors), so the plans are
+// given.
+std::pair<WalkParams, std::array<LegPlan, kLegCount>> crossed_l1_l2() {
+  auto p = gait_preset("basic", robot().kinematics());
+  p.speed = 0;
+  std::array<LegPlan, kLegCount> plans;
+  for (int i = 0; i < kLegCount; ++i) plans[i] = plan_leg(robot().kinematics().leg(i), p, i, kUnit);
+  for (auto [leg, yaw] : {std::pair{0, 40.0}, std::pair{1, -40.0}}) {
+    const auto& g = robot().kinematics().leg(leg);
+    const double a = yaw * M_PI / 180;
+    plans[leg].start = plans[leg].stop =
+        leg_to_body(g, Eigen::Vector3d(0.15 * std::cos(a), 0.15 * std::sin(a), -p.walk_height));
+  }
+  return {p, plans};
+}
+}  // namespace
+
+TEST(Walk, PlannerFlagsOverlappingLegFootprints) {
+  const auto& m = robot().kinematics();
+  // The presets' own plans, straight and turning, keep clear of each other.
+  for (auto gait : {"basic", "tripod"})
+    for (double turn : {0.0, 10.0}) {
+      auto p = gait_preset(gait, m);
+      p.turn_rate = turn * M_PI / 180;
+      WalkController c(m, p, kUnit);
+      EXPECT_TRUE(c.overlaps().empty()) << gait << " " << turn;
+    }
+  // Crossed plans: L1-L2 and only that pair; both plans become invalid.
+  const auto [p, plans] = crossed_l1_l2();
+  const auto o = overlapping_legs(m, p, plans, kUnit);
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_EQ(o[0], std::make_pair(0, 1));
+  WalkController c(m, p, kUnit, &plans);
+  EXPECT_EQ(c.overlaps(), o);
+  EXPECT_FALSE(c.plans()[0].valid);
+  EXPECT_FALSE(c.plans()[1].valid);
+  EXPECT_TRUE(c.plans()[2].valid);
+  // Start coordinates put into the neighbour's sector are moved back by the sector search, so
+  // from params alone the planner produces no overlap (the check is a second guard).
+  auto bad = gait_preset("basic", m);
+  bad.start[0] = bad.start[1];
+  EXPECT_TRUE(WalkController(m, bad, kUnit).overlaps().empty());
+}
+
+TEST(Walk, RolloutMeasuresLegContactAndSectorExcursion) {
+  const auto [p, plans] = crossed_l1_l2();
+  RolloutOptions o;
+  o.plans = plans;
+  // Rejected before the physics runs, by default.
+  const auto rejected = run_walk(robot(), p, o);
+  EXPECT_FALSE(rejected.feasible);
+  EXPECT_EQ(rejected.seconds, 0.0);
+  EXPECT_EQ(rejected.planned_overlaps, 1);
+  EXPECT_EQ(rejected.overlap_legs, "L1-L2");
+  EXPECT_NE(rejected.reason.find("L1-L2"), std::string::npos);
+  // Run anyway: the links pass through each other (self-collision off) and the measure sees it.
+  o.reject_overlapping_plans = false;
+  const auto r = run_walk(robot(), p, o);
+  EXPECT_GT(r.leg_contact_steps, 100) << r.reason;
+  EXPECT_EQ(r.contact_legs, "L1-L2");
+  EXPECT_GT(r.max_sector_deg, 35.0);
+  EXPECT_TRUE(r.left_sector);
+  // The presets' walks: no leg contact, hip yaw within a degree of the sector edge.
+  for (auto gait : {"basic", "tripod"}) {
+    const auto w = run_walk(robot(), gait_preset(gait, robot().kinematics()));
+    EXPECT_EQ(w.leg_contact_steps, 0) << gait;
+    EXPECT_EQ(w.contact_legs, "") << gait;
+    EXPECT_LT(w.max_sector_deg, 23.5) << gait;
+    EXPECT_GT(w.max_sector_deg, 10.0) << gait;  // measured, not zero
+  }
+}
+
+TEST(Walk, SlipRatioOfAnOnTheSpotTurnIsSane) {
+  // The feet of a turn on the spot stay put while the body turns over them: slip well under 1
+  // (it read 1.3 when divided by the body centre's ~0 speed). Icy ground (friction 0.05) makes
+  // the same turn's feet slide: slip at least 5 times larger.
+  for (auto gait : {"basic", "tripod"}) {
+    auto p = gait_preset(gait, robot().kinematics());
+    p.speed = 0;
+    p.turn_rate = 10 * M_PI / 180;
+    const auto turn = run_walk(robot(), p);
+    ASSERT_TRUE(turn.feasible) << turn.reason;
+    EXPECT_LT(turn.slip_ratio, 0.2) << gait;
+    EXPECT_GT(turn.slip_ratio, 0.0) << gait;
+    RolloutOptions ice;
+    ice.physics.ground_friction = 0.05;
+    const auto slide = run_walk(robot(), p, ice);
+    EXPECT_GT(slide.slip_ratio, 0.3) << gait;
+    EXPECT_GT(slide.slip_ratio, 5 * turn.slip_ratio) << gait;
+  }
+}
