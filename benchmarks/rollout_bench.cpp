@@ -18,9 +18,10 @@ const gaitlab::steve::Robot& robot() {
   return *r;
 }
 
-void rollout(benchmark::State& state, const char* gait) {
+void rollout(benchmark::State& state, const char* gait, bool leg_contact = true) {
   const auto params = gaitlab::steve::gait_preset(gait, robot().kinematics());
-  const gaitlab::steve::RolloutOptions options;
+  gaitlab::steve::RolloutOptions options;
+  options.measure_leg_contact = leg_contact;
   bool feasible = true;
   for (auto _ : state) {
     auto r = gaitlab::steve::run_walk(robot(), params, options);
@@ -36,6 +37,13 @@ void BM_RolloutBasic(benchmark::State& state) {
 }
 void BM_RolloutTripod(benchmark::State& state) {
   rollout(state, "tripod");
+}
+// The same rollouts without the leg-leg contact measure: the difference is its cost.
+void BM_RolloutBasicNoLegContact(benchmark::State& state) {
+  rollout(state, "basic", false);
+}
+void BM_RolloutTripodNoLegContact(benchmark::State& state) {
+  rollout(state, "tripod", false);
 }
 
 std::unique_ptr<gaitlab::World> standing_world() {
@@ -86,10 +94,39 @@ void BM_WorldStepPhysics(benchmark::State& state) {
   world_step<true>(state);
 }
 
+// One leg-leg contact query as run_walk makes it every control step: the 32 leg links of the
+// standing robot, grouped by leg.
+void BM_LegContactQuery(benchmark::State& state) {
+  auto w = standing_world();
+  std::vector<int> links, group;
+  for (int l = 0; l < gaitlab::steve::kLegCount; ++l)
+    for (auto* part : {"_coxa", "_femur", "_tibia", "_foot"}) {
+      links.push_back(robot().body().link_index(gaitlab::steve::kLegNames[l] + part));
+      group.push_back(l);
+    }
+  for (auto _ : state) benchmark::DoNotOptimize(w->touching(links, group));
+}
+
+// The planner's leg-overlap check (overlapping_legs), run once per rollout, on the basic plans.
+void BM_PlanOverlapCheck(benchmark::State& state) {
+  const auto p = gaitlab::steve::gait_preset("basic", robot().kinematics());
+  const double unit = gaitlab::PhysicsOptions{}.control_period;
+  std::array<gaitlab::steve::LegPlan, gaitlab::steve::kLegCount> plans;
+  for (int i = 0; i < gaitlab::steve::kLegCount; ++i)
+    plans[i] = gaitlab::steve::plan_leg(robot().kinematics().leg(i), p, i, unit);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        gaitlab::steve::overlapping_legs(robot().kinematics(), p, plans, unit));
+}
+
 }  // namespace
 
 BENCHMARK(BM_RolloutBasic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RolloutTripod)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RolloutBasicNoLegContact)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RolloutTripodNoLegContact)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LegContactQuery)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanOverlapCheck)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WorldStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepPhysics)->Unit(benchmark::kMicrosecond);
