@@ -32,7 +32,6 @@ std::string one_line(std::string text) {
   return text;
 }
 
-
 const char* type_name(int type) {
   switch (type) {
     case urdf::Joint::PRISMATIC:

@@ -241,7 +241,9 @@ double NloptLocal::scalarise(const Problem& problem, const Evaluation& e) const 
   return std::isfinite(s) ? s : bad;
 }
 
-void NloptLocal::check(const Problem& problem) const { check_fit(options_, problem); }
+void NloptLocal::check(const Problem& problem) const {
+  check_fit(options_, problem);
+}
 
 Population NloptLocal::initialise(const Problem& problem, const Vector& start,
                                   const Evaluator& evaluator, Rng&) const {

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <tuple>
 #include <set>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "tests/temp_path.hpp"
