@@ -9,6 +9,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 
 namespace {
 
@@ -17,6 +18,7 @@ struct EvaluateArgs {
   std::size_t objectives = 0;  // 0: the problem's default
   std::string in;              // decision vectors, one per row
   std::string out;             // objective values
+  bool force = false;          // replace an existing --out file
   bool json = false;
 };
 
@@ -87,6 +89,7 @@ void run(const EvaluateArgs& args) {
     for (double f : e.objectives) row.push_back(gaitlab::format_double(f));
     out.rows.push_back(row);
   }
+  gaitlab::check_output_file(args.out, "--out", args.force);  // input errors are named first
   gaitlab::write_csv(args.out, out);
   if (args.json) {
     nlohmann::json j{{"problem", problem->name()},
@@ -119,6 +122,7 @@ gaitlab::cli::Register reg{
           "else n columns in order; a file of numbers only has no header")
           ->required();
       gaitlab::cli::add_out(app, args->out, "CSV of objective values to write");
+      app.add_flag("--force", args->force, "Replace an existing --out file");
       app.add_flag("--json", args->json, "Print a JSON summary");
       app.callback([args] { run(*args); });
     }};

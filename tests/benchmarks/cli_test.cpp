@@ -247,8 +247,8 @@ TEST_F(Cli, EvaluateMatchesTheLibrary) {
   write("named.csv", named);
   write("plain.csv", plain);
   for (const char* in : {"named.csv", "plain.csv"}) {
-    const Outcome r =
-        run("evaluate --problem zdt1 --in " + path(in) + " --out " + path("f.csv") + " --json");
+    const Outcome r = run("evaluate --problem zdt1 --in " + path(in) + " --out " + path("f.csv") +
+                          " --json --force");
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out)["rows"], 3);
     const CsvTable t = read_csv(path("f.csv"));

@@ -240,6 +240,16 @@ TEST_F(RunFolderCli, TruefrontNeverReplacesAFileUnasked) {
   EXPECT_EQ(read_csv(path("t.csv")).rows.size(), 10u);
 }
 
+TEST_F(RunFolderCli, EvaluateNeverReplacesAFileUnasked) {
+  write("in.csv", "0.5,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0\n");
+  write("out.csv", "mine\n");
+  const std::string ev = "evaluate --problem zdt1 --in " + path("in.csv") + " --out ";
+  expect_input_error(ev + path("out.csv"), "exists; nothing is overwritten unless --force");
+  EXPECT_EQ(read("out.csv"), "mine\n");
+  ASSERT_EQ(run(ev + path("out.csv") + " --force").code, 0);
+  EXPECT_EQ(read_csv(path("out.csv")).rows.size(), 1u);
+}
+
 TEST_F(RunFolderCli, WalkTraceNeverReplacesAFileUnasked) {
   write("trace.csv", "mine\n");
   expect_input_error("walk --seconds 0.1 --trace " + path("trace.csv"),
