@@ -1,4 +1,5 @@
 // gaitlab optimise: one optimiser on one problem, checkpointed into --out.
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -147,6 +148,8 @@ gaitlab::cli::Register reg{
                                  {"front_size", out.front_size},
                                  {"best", best},
                                  {"summary", out.best_text}};
+        if (!std::isnan(out.hypervolume))
+          j["hypervolume"] = {{"value", out.hypervolume}, {"reference", out.reference}};
         if (!out.start_source.empty()) j["start"] = out.start_source;
         if (a->json) {
           std::cout << j.dump() << "\n";

@@ -26,6 +26,7 @@ class BenchmarkProblem : public Problem {
   // Hypervolume reference point used when the user gives none: 1.1 in every objective; DTLZ7,
   // whose last objective reaches 2M on the front, uses 2M + 0.1 there.
   virtual Vector default_reference() const { return Vector(objectives().size(), 1.1); }
+  Vector reference_point() const override { return default_reference(); }  // all minimised
 };
 
 // `name` is case-insensitive ("zdt1", "DTLZ2"). objectives = 0 takes the default (2 for ZDT,

@@ -45,6 +45,7 @@ class ConstrainedProblem : public Problem {
   std::vector<ObjectiveInfo> objectives() const override { return inner_->objectives(); }
   std::vector<std::string> metric_names() const override { return inner_->metric_names(); }
   Vector default_point() const override { return inner_->default_point(); }
+  Vector reference_point() const override { return inner_->reference_point(); }
   std::vector<Constraint> constraints() const override { return constraints_; }
   std::vector<std::pair<std::string, std::string>> settings() const override {
     return inner_->settings();

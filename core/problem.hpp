@@ -62,6 +62,9 @@ class Problem {
   // Names (with units, e.g. "slip_ratio", "forward_m") of Evaluation::metrics; optimisers ignore
   // them, output files record them. A metric named "fitness" is the thesis's scalar fitness.
   virtual std::vector<std::string> metric_names() const { return {}; }
+  // The conventional hypervolume reference point in the minimised space (see minimised()), for
+  // problems that have one (ZDT/DTLZ: 1.1 per objective); empty when there is none.
+  virtual Vector reference_point() const { return {}; }
   // A point optimisers may start from (the default walk, say); empty when there is none.
   virtual Vector default_point() const { return {}; }
   // The constraints its evaluations are judged by (feasible only when all hold); none by default.

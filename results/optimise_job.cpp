@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "benchmarks/indicators.hpp"
 #include "core/constrained_problem.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
@@ -75,15 +76,48 @@ std::size_t best_index(const Criterion& c, const Problem& problem, const Populat
   return best;
 }
 
+// A multi-objective run's own figure: the hypervolume of its front in the minimised space, against
+// the problem's conventional reference point, else against the front's nadir + 10% of its range
+// (0.1 max(1, |nadir|) where the range is 0), the rule of `gaitlab indicators`. `source` says
+// which.
+double front_hypervolume(const Problem& problem, const Population& pop,
+                         const std::vector<std::size_t>& front, std::string& source) {
+  const auto info = problem.objectives();
+  std::vector<Vector> points;
+  for (std::size_t i : front) points.push_back(minimised(pop[i].eval, info));
+  Vector ref = problem.reference_point();
+  if (!ref.empty()) {
+    source = "reference";
+    for (std::size_t k = 0; k < ref.size(); ++k) source += (k ? "," : " ") + short_number(ref[k]);
+  } else {
+    ref = points[0];
+    Vector lo = points[0];
+    for (const Vector& p : points)
+      for (std::size_t k = 0; k < p.size(); ++k) {
+        ref[k] = std::max(ref[k], p[k]);
+        lo[k] = std::min(lo[k], p[k]);
+      }
+    for (std::size_t k = 0; k < ref.size(); ++k) {
+      const double range = ref[k] - lo[k];
+      ref[k] += 0.1 * (range > 0 ? range : std::max(1.0, std::abs(ref[k])));
+    }
+    source = "reference: the front's nadir + 10% of its range";
+  }
+  return hypervolume(points, ref);
+}
+
 // Words for the progress and closing lines: the run's own criterion, in its sense and unit.
 std::string best_words(const Criterion& c, const Problem& problem, const Population& pop,
                        std::size_t best) {
   const auto info = problem.objectives();
   if (c.kind == Criterion::Kind::front) {
-    const std::size_t n = nondominated_feasible(problem, pop).size();
-    if (n == 0) return "front empty (no point meets the constraints)";
-    return "front of " + std::to_string(n) + " feasible non-dominated points (best " +
-           info[0].name + " " + with_unit(pop[best].eval.objectives[0], info[0].unit) + ")";
+    const std::vector<std::size_t> front = nondominated_feasible(problem, pop);
+    if (front.empty()) return "front empty (no point meets the constraints)";
+    std::string source;
+    const double hv = front_hypervolume(problem, pop, front, source);
+    return "front of " + std::to_string(front.size()) + " feasible non-dominated points, " +
+           "hypervolume " + short_number(hv) + " (" + source + "; best " + info[0].name + " " +
+           with_unit(pop[best].eval.objectives[0], info[0].unit) + ")";
   }
   if (best == pop.size()) {
     double least = INFINITY;
@@ -281,6 +315,10 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
   const auto order = front_order(problem, pop);
   for (std::size_t i : order) out.front_size += pop[i].eval.feasible ? 1 : 0;
   out.best_text = best_words(criterion, problem, pop, best);
+  if (criterion.kind == Criterion::Kind::front) {
+    const std::vector<std::size_t> front = nondominated_feasible(problem, pop);
+    if (!front.empty()) out.hypervolume = front_hypervolume(problem, pop, front, out.reference);
+  }
 
   // Point files. A multi-objective run writes every front row, so any member can be walked.
   const std::string head = "gaitlab optimise: " + job.optimiser + " on " + job.problem + ", seed " +

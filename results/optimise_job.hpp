@@ -14,6 +14,7 @@
 // header says so.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -77,6 +78,10 @@ struct OptimiseOutcome {
   // "best speed 0.109 m/s", "front of 12 feasible non-dominated points (best speed 0.2 m/s)",
   // "no point meets the constraints (least violation 0.01)": the closing line's words.
   std::string best_text;
+  // A multi-objective run's hypervolume (NaN otherwise, or when the front is empty) and the
+  // words naming its reference point.
+  double hypervolume = std::numeric_limits<double>::quiet_NaN();
+  std::string reference;
   std::string start_source;  // where the start point came from ("row 1 of N ..."); empty: none
 };
 

@@ -368,6 +368,34 @@ TEST(OptimiseJob, BestIsReportedInTheObjectivesOwnSense) {
   const auto m = run_job(mo);
   EXPECT_EQ(m.best_text.rfind("front of ", 0), 0u) << m.best_text;
   EXPECT_EQ(m.criterion.kind, Criterion::Kind::front);
+  // ... and its hypervolume against ZDT1's reference (1.1, 1.1), which equals the 2-D staircase
+  // area of front.csv's objective columns computed here by hand.
+  EXPECT_NE(m.best_text.find("hypervolume "), std::string::npos) << m.best_text;
+  EXPECT_NE(m.best_text.find("reference 1.1,1.1"), std::string::npos) << m.best_text;
+  const CsvTable front = read_csv(mo.out + "/front.csv");
+  std::vector<std::pair<double, double>> pts;
+  for (std::size_t r = 0; r < front.rows.size(); ++r)
+    pts.push_back({front.number(r, front.column("f1")), front.number(r, front.column("f2"))});
+  std::sort(pts.begin(), pts.end());
+  double area = 0, prev_f2 = 1.1;
+  for (auto [f1, f2] : pts)
+    if (f1 < 1.1 && f2 < prev_f2) {
+      area += (1.1 - f1) * (prev_f2 - f2);
+      prev_f2 = f2;
+    }
+  EXPECT_NEAR(m.hypervolume, area, 1e-12);
+  // A gait front has no conventional reference: the words say which one was used.
+  OptimiseJob gait;
+  gait.optimiser = "nsga2";
+  gait.problem = "gait-basic";
+  gait.optimiser_config.population = 4;
+  gait.generations = 1;
+  gait.out = fresh_dir("sense-gait");
+  gait.quiet = true;
+  const auto g = run_job(gait);
+  EXPECT_GT(g.hypervolume, 0.0);
+  EXPECT_NE(g.best_text.find("reference: the front's nadir + 10% of its range"), std::string::npos)
+      << g.best_text;
 }
 
 // Every result-changing option is part of the stored configuration: a resume that changes any
