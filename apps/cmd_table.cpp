@@ -19,6 +19,7 @@ gaitlab::cli::Register reg{
       auto o = std::make_shared<gaitlab::TableOptions>();
       auto json = std::make_shared<bool>(false);
       auto no_plot = std::make_shared<bool>(false);
+      auto no_honest = std::make_shared<bool>(false);
       gaitlab::cli::add_out(app, o->out, "Output folder", false);
       gaitlab::cli::add_count(app, "--seeds", o->seeds, "Training seeds per gait", 1,
                               gaitlab::cli::kMaxSeeds)
@@ -31,13 +32,24 @@ gaitlab::cli::Register reg{
       gaitlab::cli::add_count(app, "--generations", o->generations,
                               "GA generations (population 10)", 1, gaitlab::cli::kMaxGenerations)
           ->capture_default_str();
+      gaitlab::cli::add_count(app, "--honest-population", o->honest_population,
+                              "Honest rows: NSGA-II population", 4, gaitlab::cli::kMaxPopulation)
+          ->capture_default_str();
+      gaitlab::cli::add_count(app, "--honest-generations", o->honest_generations,
+                              "Honest rows: NSGA-II generations after the initial one", 1,
+                              gaitlab::cli::kMaxGenerations)
+          ->capture_default_str();
+      app.add_flag("--no-honest", *no_honest,
+                   "Skip the honest rows (eq. 19 under slip, leg-contact, sector, support, "
+                   "rotation and gyro constraints)");
       gaitlab::cli::add_threads(app, o->threads);
       app.add_option("--work", o->work, "Keep the run folders here (default: a temporary folder)");
       app.add_flag("--no-plot", *no_plot, "Skip front.png (no matplotlib needed)");
       gaitlab::cli::add_json(app, *json, "Machine-readable rows on stdout");
-      app.callback([o, json, no_plot] {
+      app.callback([o, json, no_plot, no_honest] {
         using namespace gaitlab;
         o->plot = !*no_plot;
+        o->honest = !*no_honest;
         const auto r = run_table(*o);
         if (*json) {
           nlohmann::ordered_json rows = nlohmann::json::array();
@@ -51,7 +63,12 @@ gaitlab::cli::Register reg{
                             {"speed_mps", row.speed_mps},
                             {"slip_ratio", row.slip_ratio},
                             {"support_ratio", row.support_ratio},
-                            {"slides", row.slides}});
+                            {"leg_contact_steps", row.leg_contact_steps},
+                            {"max_sector_deg", row.max_sector_deg},
+                            {"slides", row.slides},
+                            {"left_sector", row.left_sector},
+                            {"evaluations", row.evaluations},
+                            {"feasible_seeds", row.feasible_seeds}});
           nlohmann::ordered_json pareto = nlohmann::json::array();
           for (auto& p : r.pareto)
             pareto.push_back({{"gait", p.gait},
@@ -61,9 +78,24 @@ gaitlab::cli::Register reg{
                               {"seeds", o->seeds},
                               {"dominating_seeds", p.dominating_seeds},
                               {"fitter_seeds", p.fitter_seeds}});
+          nlohmann::ordered_json honest = nlohmann::json::array();
+          for (auto& h : r.honest) {
+            nlohmann::ordered_json ladder = nlohmann::json::array();
+            for (auto& s : h.ladder)
+              ladder.push_back({{"commanded_mps", s.commanded_mps},
+                                {"achieved_mps", s.achieved_mps},
+                                {"broken", s.broken}});
+            honest.push_back({{"gait", h.gait},
+                              {"constraints", h.constraints},
+                              {"speed_mps", h.speed_mps},
+                              {"untrained_speed_mps", h.untrained_speed},
+                              {"target_speed_mps", h.target_factor * h.untrained_speed},
+                              {"ladder", ladder}});
+          }
           std::cout << nlohmann::ordered_json{{"out", o->out},
                                               {"rows", rows},
                                               {"pareto", pareto},
+                                              {"honest", honest},
                                               {"evaluations", r.evaluations},
                                               {"seconds", r.seconds}}
                            .dump()

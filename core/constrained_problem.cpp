@@ -46,12 +46,13 @@ Constraint parse_constraint(const Problem& problem, const std::string& text,
       c.on_metric = true;
       return c;
     }
+  // Each name once: the gait problem's fitness is both an objective and a metric.
+  std::vector<std::string> names;
+  for (const auto& o : objectives) names.push_back(o.name);
+  for (const auto& m : metrics)
+    if (std::find(names.begin(), names.end(), m) == names.end()) names.push_back(m);
   std::string valid;
-  for (const auto& o : objectives) {
-    if (!valid.empty()) valid += ", ";
-    valid += o.name;
-  }
-  for (const auto& m : metrics) valid += ", " + m;
+  for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
   throw InputError(where + "'" + c.name + "' is neither an objective nor a metric of '" +
                    problem.name() + "' (valid: " + valid + ")");
 }

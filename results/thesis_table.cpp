@@ -15,6 +15,7 @@
 
 #include "benchmarks/indicators.hpp"
 #include "benchmarks/stats.hpp"
+#include "core/constrained_problem.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/pareto.hpp"
@@ -40,13 +41,39 @@ bool TableOptions::valid(std::string* why) const {
     return fail("--first-seed must be >= 1 and leave room for --seeds");
   if (generations < 1) return fail("--generations must be >= 1");
   if (refine_evaluations < 2) return fail("refine evaluations must be >= 2");
+  if (honest && honest_population < 4) return fail("--honest-population must be >= 4");
+  if (honest && honest_generations < 1) return fail("--honest-generations must be >= 1");
   return true;
 }
 
 namespace {
 
-// Metric positions in GaitProblem::metric_names().
-enum Metric { kForward, kLateral, kRotation, kGyro, kSpeed, kFitness, kSlip, kSupport, kUnreach };
+// Metric positions in GaitProblem::metric_names() (checked by check_metric_order).
+enum Metric {
+  kForward,
+  kLateral,
+  kRotation,
+  kGyro,
+  kSpeed,
+  kFitness,
+  kSlip,
+  kSupport,
+  kUnreach,
+  kSeconds,
+  kLegContacts,
+  kSector
+};
+void check_metric_order(const Problem& p) {
+  const std::vector<std::string> expected{"forward_m",  "lateral_m",         "rotation_deg",
+                                          "gyro_deg",   "speed_mps",         "fitness",
+                                          "slip_ratio", "support_ratio",     "unreachable_updates",
+                                          "seconds_s",  "leg_contact_steps", "max_sector_deg"};
+  const auto names = p.metric_names();
+  if (names.size() < expected.size() ||
+      !std::equal(expected.begin(), expected.end(), names.begin()))
+    throw std::logic_error("gait metric order changed: update results/thesis_table.cpp");
+}
+constexpr double kSectorLimitDeg = 22.5;  // robots/steve kSectorHalfWidth, in degrees
 
 // The four objectives (speed, lateral, rotation, gyro) of an individual, from its metrics, so the
 // GA's single-objective runs and NSGA-II's runs are compared on the same numbers.
@@ -70,6 +97,9 @@ TableRow row_from(const std::string& outcome, const Vector& m) {
   r.slip_ratio = m[kSlip];
   r.support_ratio = m[kSupport];
   r.unreachable_updates = m[kUnreach];
+  r.leg_contact_steps = m[kLegContacts];
+  r.max_sector_deg = m[kSector];
+  r.left_sector = r.max_sector_deg > kSectorLimitDeg;
   r.fitness_q1 = r.fitness_q3 = r.fitness;
   r.speed_q1 = r.speed_q3 = r.speed_mps;
   r.slides = r.slip_ratio > 0.1;
@@ -100,7 +130,53 @@ std::vector<Reference> thesis_reference() {
   return out;
 }
 
+// The thesis's trained row of `gait`.
+Reference thesis_trained(const std::string& gait) {
+  for (auto& r : thesis_reference())
+    if (r.outcome == "trained_" + gait) return r;
+  throw std::runtime_error("results/reference/thesis_table.csv has no trained_" + gait + " row");
+}
+
+// The honest walk `x` re-run at higher commanded speeds: what it reached, what it broke.
+std::vector<HonestSummary::Step> speed_ladder(const Problem& inner,
+                                              const std::vector<Constraint>& constraints,
+                                              Vector x) {
+  const auto names = inner.variable_names();
+  const auto at = std::find(names.begin(), names.end(), "speed");
+  if (at == names.end()) return {};
+  const std::size_t k = static_cast<std::size_t>(at - names.begin());
+  const double base = x[k];
+  const auto metrics = inner.metric_names();
+  std::vector<HonestSummary::Step> ladder;
+  for (double factor : {1.0, 1.25, 1.5, 2.0}) {
+    x[k] = base * factor;
+    const Evaluation e = inner.evaluate(x);
+    HonestSummary::Step step;
+    step.commanded_mps = x[k];
+    step.achieved_mps = e.feasible ? e.metrics[kSpeed] : 0.0;
+    if (!e.feasible) step.broken.push_back("walk failed: " + e.reason);
+    for (const auto& c : constraints)
+      if (e.feasible && constraint_gap(c, e) > 0) {
+        const double v = c.on_metric ? e.metrics[c.index] : e.objectives[c.index];
+        step.broken.push_back(c.name + " " + fmt(v, 3) + (c.upper ? " > " : " < ") +
+                              format_double(c.bound));
+      }
+    ladder.push_back(std::move(step));
+  }
+  return ladder;
+}
+
 }  // namespace
+
+std::vector<std::string> honest_constraints(const std::string& gait) {
+  const Reference t = thesis_trained(gait);
+  return {"slip_ratio<=0.2",
+          "leg_contact_steps<=0",
+          "max_sector_deg<=" + format_double(kSectorLimitDeg),
+          "support_ratio>=0.95",
+          "rotation_deg<=" + format_double(t.rotation_deg),
+          "gyro_deg<=" + format_double(t.gyro_deg)};
+}
 
 TableResult run_table(const TableOptions& o) {
   std::string why;
@@ -141,12 +217,12 @@ TableResult run_table(const TableOptions& o) {
   const std::size_t nsga_generations = (ga_evals - 10 + 9) / 10;
   ProgressOptions po;
   po.label = "job";
-  po.total = gaits.size() * (2 * o.seeds) + 1;
+  po.total = gaits.size() * ((o.honest ? 3 : 2) * o.seeds) + 1;
   po.quiet = o.quiet;
   Progress progress(po);
   std::size_t job_count = 0;
 
-  std::vector<TableRow> rows;
+  std::vector<TableRow> rows, honest_rows;
   std::string median_ga_best;  // trained basic best.toml, for the refinement
   double median_ga_fitness = 0;
   for (const auto& gait : gaits) {
@@ -154,6 +230,7 @@ TableResult run_table(const TableOptions& o) {
     ProblemConfig fitness_only;
     fitness_only.gait_objectives = {"fitness"};
     auto problem = make_problem("gait-" + gait, fitness_only);
+    check_metric_order(*problem);
     const auto base = problem->evaluate(problem->default_point());
     if (!base.feasible)
       throw std::runtime_error("the default " + gait + " walk fails: " + base.reason);
@@ -315,13 +392,87 @@ TableResult run_table(const TableOptions& o) {
         if (f[2] <= ga_row[2] && f[3] <= ga_row[3] && (ps.fastest.empty() || f[0] > ps.fastest[0]))
           ps.fastest = f;
     }
+
+    // Honest rows: speed, maximised under the honesty constraints and the thesis's trained
+    // rotation and gyro as caps, which is the question of issue 12 (how fast can a walk go that
+    // does not slide, roll or leave its sectors?). By NSGA-II (Deb's constraint-domination): the
+    // thesis GA's uniform reset stalls within 5% of the preset's fitness under these bounds, and
+    // NSGA-II on eq. (19) stalled there too, and so did population 20 on speed (seed 1: 0.053
+    // m/s after 400 rollouts, where population 40 reaches 0.086 m/s in 1,240).
+    if (o.honest) {
+      const auto constraints = honest_constraints(gait);
+      std::vector<OptimiseOutcome> runs;
+      for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
+        OptimiseJob job;
+        job.optimiser = "nsga2";
+        job.problem = "gait-" + gait;
+        job.problem_config.gait_objectives = {"speed"};
+        job.optimiser_config.population = o.honest_population;
+        job.generations = o.honest_generations;
+        job.constraints = constraints;
+        job.seed = s;
+        job.threads = o.threads;
+        job.out = work + "/honest-" + gait + "/seed" + std::to_string(s);
+        job.quiet = true;
+        runs.push_back(run_job(job));
+        result.evaluations += runs.back().run.evaluations;
+        progress.report(
+            ++job_count, result.evaluations,
+            "honest " + gait + " seed " + std::to_string(s) +
+                (runs.back().has_best ? " best speed " + fmt(runs.back().best_value, 4) + " m/s"
+                                      : std::string(" no walk meets the constraints")));
+      }
+      // The median speed over the seeds that found an honest walk (how many did is shown).
+      std::vector<std::size_t> ok;
+      for (std::size_t i = 0; i < runs.size(); ++i)
+        if (runs[i].has_best) ok.push_back(i);
+      HonestSummary hs;
+      hs.gait = gait;
+      hs.constraints = constraints;
+      hs.untrained_speed = untrained.speed_mps;
+      hs.target_factor = gait == "basic" ? 2.0 : 3.0;
+      TableRow honest;
+      honest.outcome = "honest_" + gait;
+      if (!ok.empty()) {
+        std::sort(ok.begin(), ok.end(),
+                  [&](auto a, auto b) { return runs[a].best_value < runs[b].best_value; });
+        const std::size_t hm = ok[(ok.size() - 1) / 2];
+        const Individual& hb = runs[hm].run.population[runs[hm].best];
+        honest = row_from("honest_" + gait, hb.eval.metrics);
+        honest.seed = o.first_seed + hm;
+        std::vector<double> hf, hsp;
+        for (auto i : ok) {
+          const auto& m = runs[i].run.population[runs[i].best].eval.metrics;
+          hf.push_back(m[kFitness]);
+          hsp.push_back(m[kSpeed]);
+        }
+        const auto qf = quartiles(hf), qs = quartiles(hsp);
+        honest.fitness_q1 = qf.q1;
+        honest.fitness_q3 = qf.q3;
+        honest.speed_q1 = qs.q1;
+        honest.speed_q3 = qs.q3;
+        write_file_atomic(o.out + "/params/honest_" + gait + ".toml",
+                          read_file_bytes(work + "/honest-" + gait + "/seed" +
+                                          std::to_string(honest.seed) + "/best.toml"));
+        hs.speed_mps = honest.speed_mps;
+        std::vector<Constraint> parsed;
+        for (auto& c : constraints) parsed.push_back(parse_constraint(*problem, c));
+        hs.ladder = speed_ladder(*problem, parsed, hb.x);
+        result.evaluations += hs.ladder.size();
+      }
+      honest.evaluations = runs.front().run.evaluations;
+      honest.feasible_seeds = ok.size();
+      honest_rows.push_back(honest);
+      result.honest.push_back(hs);
+    }
     write_csv(o.out + "/nsga2_" + gait + "_front.csv", front_csv);
     result.pareto.push_back(ps);
     rows.push_back(untrained);
     rows.push_back(trained);
   }
-  // Thesis row order: basic, trained_basic, tripod, trained_tripod.
+  // Thesis row order: basic, trained_basic, tripod, trained_tripod; then the honest rows.
   result.rows = rows;
+  result.rows.insert(result.rows.end(), honest_rows.begin(), honest_rows.end());
 
   // BOBYQA refinement of the trained basic GA best.
   {
@@ -346,7 +497,7 @@ TableResult run_table(const TableOptions& o) {
 
   // Outcomes marked on the Pareto plot.
   CsvTable marks;
-  marks.comments = {"gaitlab table: the four thesis-protocol outcomes",
+  marks.comments = {"gaitlab table: the table's outcomes (thesis protocol, then honest rows)",
                     "units: speed m/s; lateral m (|drift|); rotation deg; gyro deg"};
   marks.columns = {"name", "speed", "lateral", "rotation", "gyro"};
   for (auto& r : result.rows)
@@ -361,21 +512,39 @@ TableResult run_table(const TableOptions& o) {
       "gaitlab table: the thesis's results table reproduced (5 s rollouts, fitness eq. 19)",
       "units: forward_m lateral_m m; rotation_deg gyro_deg deg; speed_mps m/s; "
       "ratios dimensionless; evaluations = rollouts per run",
-      "trained rows: the GA run with the median best fitness over the seeds; *_q1/_q3 "
-      "are quartiles over seeds"};
-  csv.columns = {"outcome",  "fitness",    "forward_m",     "lateral_m",           "rotation_deg",
-                 "gyro_deg", "speed_mps",  "fitness_q1",    "fitness_q3",          "speed_q1",
-                 "speed_q3", "slip_ratio", "support_ratio", "unreachable_updates", "evaluations",
-                 "seeds",    "seed",       "slides"};
+      "trained rows: the GA run with the median best fitness over the seeds; honest rows: the "
+      "same over the seeds whose NSGA-II run met every honesty constraint (feasible_seeds); "
+      "*_q1/_q3 are quartiles over those seeds",
+      "units: leg_contact_steps control steps; max_sector_deg deg (largest |hip yaw - psi|)"};
+  csv.columns = {
+      "outcome",     "fitness",       "forward_m",     "lateral_m",           "rotation_deg",
+      "gyro_deg",    "speed_mps",     "fitness_q1",    "fitness_q3",          "speed_q1",
+      "speed_q3",    "slip_ratio",    "support_ratio", "unreachable_updates", "evaluations",
+      "seeds",       "seed",          "slides",        "leg_contact_steps",   "max_sector_deg",
+      "left_sector", "feasible_seeds"};
   for (auto& r : result.rows)
-    csv.rows.push_back(
-        {r.outcome, format_double(r.fitness), format_double(r.forward_m),
-         format_double(r.lateral_m), format_double(r.rotation_deg), format_double(r.gyro_deg),
-         format_double(r.speed_mps), format_double(r.fitness_q1), format_double(r.fitness_q3),
-         format_double(r.speed_q1), format_double(r.speed_q3), format_double(r.slip_ratio),
-         format_double(r.support_ratio), format_double(r.unreachable_updates),
-         std::to_string(r.evaluations), std::to_string(r.seed ? o.seeds : 0),
-         std::to_string(r.seed), r.slides ? "1" : "0"});
+    csv.rows.push_back({r.outcome,
+                        format_double(r.fitness),
+                        format_double(r.forward_m),
+                        format_double(r.lateral_m),
+                        format_double(r.rotation_deg),
+                        format_double(r.gyro_deg),
+                        format_double(r.speed_mps),
+                        format_double(r.fitness_q1),
+                        format_double(r.fitness_q3),
+                        format_double(r.speed_q1),
+                        format_double(r.speed_q3),
+                        format_double(r.slip_ratio),
+                        format_double(r.support_ratio),
+                        format_double(r.unreachable_updates),
+                        std::to_string(r.evaluations),
+                        std::to_string(r.seed ? o.seeds : 0),
+                        std::to_string(r.seed),
+                        r.slides ? "1" : "0",
+                        format_double(r.leg_contact_steps),
+                        format_double(r.max_sector_deg),
+                        r.left_sector ? "1" : "0",
+                        std::to_string(r.feasible_seeds)});
   write_csv(o.out + "/table.csv", csv);
 
   // table.md
@@ -397,9 +566,11 @@ TableResult run_table(const TableOptions& o) {
   const double basic_speed = result.rows[0].speed_mps;
   md << "## Ours\n\n| Outcome | Fitness | Forward Distance (m) | Lateral Distance (m) | Rotation "
         "(degrees) | Orientation (degrees) | Speed (m/s) | × Basic | Fitness IQR | Speed IQR (m/s) "
-        "| Slip | Support | Rollouts |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "| Slip | Support | Leg contacts | Sector (degrees) | Rollouts "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (auto& r : result.rows) {
-    md << "| " << r.outcome << (r.slides ? " ⚠ slides" : "") << " | " << fmt(r.fitness, 2) << " | "
+    md << "| " << r.outcome << (r.slides ? " ⚠ slides" : "")
+       << (r.left_sector ? " ⚠ leaves sector" : "") << " | " << fmt(r.fitness, 2) << " | "
        << fmt(r.forward_m, 4) << " | " << fmt(r.lateral_m, 5) << " | " << fmt(r.rotation_deg, 4)
        << " | " << fmt(r.gyro_deg, 4) << " | " << fmt(r.speed_mps, 5) << " | "
        << fmt(r.speed_mps / basic_speed, 2) << "× | ";
@@ -409,7 +580,8 @@ TableResult run_table(const TableOptions& o) {
     else
       md << "– | –";
     md << " | " << fmt(r.slip_ratio, 3) << " | " << fmt(r.support_ratio, 3) << " | "
-       << r.evaluations << " |\n";
+       << fmt(r.leg_contact_steps, 0) << " | " << fmt(r.max_sector_deg, 2) << " | " << r.evaluations
+       << " |\n";
   }
   if (!ref.empty()) {
     md << "\n## The thesis (Webots), for comparison\n\n| Outcome | Fitness | Forward Distance (m) "
@@ -421,10 +593,56 @@ TableResult run_table(const TableOptions& o) {
          << " | " << fmt(r.speed_mps, 5) << " | " << fmt(r.speed_mps / ref[0].speed_mps, 2)
          << "× |\n";
   }
-  md << "\nSlip is the mean horizontal speed of feet in stance contact over the body speed; a "
-        "row over 0.1 is flagged ⚠: it gains distance partly by sliding its feet, as the thesis's "
+  md << "\nBoth presets command 0.05 m/s: the thesis gives no commanded speed for its tripod (its "
+        "tripod row is the speed it measured), so what the tripod gait itself adds is measured "
+        "here, not put in. Slip is the feet's summed horizontal travel in stance contact over "
+        "the travel of the body points they stood under (0: planted, 1: dragged along); a row "
+        "over 0.1 is flagged ⚠: it gains distance partly by sliding its feet, as the thesis's "
         "trained walk once slid on its back legs. Support is the share of control steps with the "
-        "centre of mass over the support polygon.\n";
+        "centre of mass over the support polygon. Leg contacts: control steps in which links of "
+        "two legs touch. Sector: the largest measured |hip yaw − ψ|; over 22.5° a leg left its "
+        "own 45° sector (the thesis's self-collision avoidance) and the row is flagged.\n";
+  if (!result.honest.empty()) {
+    md << "\n## Honest rows: as fast as a walk can go without sliding, rolling or leaving its "
+          "sectors\n\nSpeed, maximised by NSGA-II (constraint-domination: feasible first, then "
+          "by violation), population "
+       << o.honest_population << ", " << o.honest_generations << " generations ("
+       << o.honest_population * (1 + o.honest_generations)
+       << " rollouts per seed), the same seeds, under: slip ≤ 0.2, no leg–leg contact, every hip "
+          "yaw inside its sector, support ≥ 0.95, and rotation and gyro no worse than the "
+          "thesis's trained row of the gait. The row is the seed with the median best speed "
+          "among the seeds that found such a walk; its fitness is eq. (19) of that walk. Target "
+          "(issue 12): the honest basic at ≥ 2× "
+          "the untrained basic's speed, the honest tripod at ≥ 3× the untrained tripod's.\n\n"
+          "| Gait | Constraints | Speed (m/s) | Target (m/s) | Reached | Seeds with an honest "
+          "walk |\n|---|---|---|---|---|---|\n";
+    for (std::size_t g = 0; g < result.honest.size(); ++g) {
+      const auto& h = result.honest[g];
+      const auto& r = honest_rows[g];
+      std::string cs;
+      for (auto& c : h.constraints) cs += (cs.empty() ? "" : ", ") + c;
+      const double target = h.target_factor * h.untrained_speed;
+      md << "| " << h.gait << " | " << cs << " | " << fmt(h.speed_mps, 4) << " ("
+         << fmt(h.speed_mps / h.untrained_speed, 2) << "× untrained) | " << fmt(target, 4) << " ("
+         << fmt(h.target_factor, 0) << "×) | "
+         << (r.feasible_seeds == 0   ? "no honest walk"
+             : h.speed_mps >= target ? "yes"
+                                     : "no, " + fmt(100.0 * h.speed_mps / target, 0) + "%")
+         << " | " << r.feasible_seeds << "/" << o.seeds << " |\n";
+    }
+    md << "\nWhat binds: the honest row's walk re-run with only its commanded speed raised "
+          "(everything else as trained). The first constraint to break is the one that stops the "
+          "optimiser.\n\n| Gait | Commanded (m/s) | Reached (m/s) | × untrained | Constraints "
+          "broken |\n|---|---|---|---|---|\n";
+    for (const auto& h : result.honest)
+      for (const auto& step : h.ladder) {
+        std::string broken;
+        for (auto& b : step.broken) broken += (broken.empty() ? "" : "; ") + b;
+        md << "| " << h.gait << " | " << fmt(step.commanded_mps, 4) << " | "
+           << fmt(step.achieved_mps, 4) << " | " << fmt(step.achieved_mps / h.untrained_speed, 2)
+           << "× | " << (broken.empty() ? "none" : broken) << " |\n";
+      }
+  }
   md << "\n## Past the thesis: NSGA-II on (speed, lateral, rotation, gyro), same budget\n\n"
         "Population 10, "
      << nsga_generations

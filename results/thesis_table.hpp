@@ -2,7 +2,9 @@
 // `gaitlab table`: the thesis's results table reproduced (four outcomes: the basic and tripod
 // walks with their defaults and trained by the thesis's GA) and taken further on the same rollout
 // budget: NSGA-II on (speed, lateral, rotation, gyro), a BOBYQA refinement of the GA best, and
-// the physical-honesty figures (slip, support) for every row.
+// the physical-honesty figures (slip, support, leg contacts, sector) for every row, and honestly
+// trained rows: speed under constraints that forbid winning by sliding, rolling or legs
+// leaving their sectors (issue 12), with the speed ladder that shows which constraint binds.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,20 +19,44 @@ struct TableOptions {
   std::size_t generations = 20;  // GA generations (population 10, 40% elites)
   unsigned threads = 0;          // 0: all cores; the figures never depend on it
   std::size_t refine_evaluations = 40;  // BOBYQA budget for refining the trained GA best
-  bool plot = true;                     // run tools/plot_front.py for front.png
+  // Honest rows: NSGA-II maximising speed under honest_constraints(), population x (1 +
+  // generations) rollouts per seed, the same seeds.
+  bool honest = true;
+  std::size_t honest_population = 40;
+  std::size_t honest_generations = 30;
+  bool plot = true;  // run tools/plot_front.py for front.png
   bool quiet = false;
   bool valid(std::string* why) const;
 };
 
 struct TableRow {
-  std::string outcome;  // basic, trained_basic, tripod, trained_tripod
+  std::string outcome;  // basic, trained_basic, tripod, trained_tripod, honest_basic, honest_tripod
   double fitness = 0, forward_m = 0, lateral_m = 0, rotation_deg = 0, gyro_deg = 0, speed_mps = 0,
          slip_ratio = 0, support_ratio = 0;
   double unreachable_updates = 0;
+  double leg_contact_steps = 0, max_sector_deg = 0;  // leg honesty (robots/steve/README.md)
   double fitness_q1 = 0, fitness_q3 = 0, speed_q1 = 0, speed_q3 = 0;  // over seeds
-  std::size_t evaluations = 0;  // rollouts behind the row (per seed for trained rows)
-  std::size_t seed = 0;         // the run shown (median fitness); 0 for untrained rows
-  bool slides = false;          // slip_ratio > 0.1: the walk wins by sliding, flagged
+  std::size_t evaluations = 0;     // rollouts behind the row (per seed for trained rows)
+  std::size_t seed = 0;            // the run shown (median fitness); 0 for untrained rows
+  bool slides = false;             // slip_ratio > 0.1: the walk wins by sliding, flagged
+  bool left_sector = false;        // max_sector_deg > 22.5: a hip yaw left its sector, flagged
+  std::size_t feasible_seeds = 0;  // honest rows: seeds that found a walk meeting every constraint
+};
+
+// What one honest row aims at and what stops it.
+struct HonestSummary {
+  std::string gait;
+  std::vector<std::string> constraints;  // the run's, as "NAME<=VALUE"
+  double untrained_speed = 0;            // the preset walk's speed, m/s
+  double target_factor = 0;              // issue 12: 2x basic, 3x tripod
+  double speed_mps = 0;                  // the honest row's speed
+  // The honest walk re-run with its commanded speed raised: the speed it reached and the
+  // constraints it then broke (with their values), which is the constraint that binds.
+  struct Step {
+    double commanded_mps = 0, achieved_mps = 0;
+    std::vector<std::string> broken;  // "max_sector_deg 24.1 > 22.5"
+  };
+  std::vector<Step> ladder;
 };
 
 struct ParetoSummary {
@@ -51,6 +77,7 @@ struct ParetoSummary {
 struct TableResult {
   std::vector<TableRow> rows;
   std::vector<ParetoSummary> pareto;
+  std::vector<HonestSummary> honest;
   double refine_gain = 0;  // BOBYQA fitness gain over the trained basic GA best
   double refine_start = 0;
   std::size_t refine_evaluations = 0;
@@ -58,6 +85,11 @@ struct TableResult {
   double seconds = 0;           // wall time
   unsigned threads = 0;
 };
+
+// The honest rows' constraints for `gait`: slip_ratio <= 0.2, no leg-leg contact, every hip yaw
+// inside its sector (max_sector_deg <= 22.5), support_ratio >= 0.95, and rotation and gyro no
+// worse than the thesis's trained row of the gait (results/reference/thesis_table.csv).
+std::vector<std::string> honest_constraints(const std::string& gait);
 
 TableResult run_table(const TableOptions& options);
 

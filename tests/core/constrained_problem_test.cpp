@@ -50,6 +50,18 @@ TEST(ConstrainedProblem, ParsesObjectivesThenMetricsAndNamesBadInput) {
                  "--constraint 'speed<=1': 'speed' is neither an objective nor a metric of "
                  "'plane' (valid: a, b, m)");
   }
+  // A name that is an objective and a metric too (the gait problem's fitness) is listed once.
+  class Both : public Plane {
+    std::vector<std::string> metric_names() const override { return {"m", "a"}; }
+  };
+  try {
+    parse_constraint(Both{}, "speed<=1");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--constraint 'speed<=1': 'speed' is neither an objective nor a metric of "
+                 "'plane' (valid: a, b, m)");
+  }
   EXPECT_THROW(parse_constraint(p, "a<1"), InputError);
   EXPECT_THROW(parse_constraint(p, "a<=1x"), InputError);
   EXPECT_THROW(parse_constraint(p, "a<=inf"), InputError);

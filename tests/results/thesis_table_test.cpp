@@ -29,6 +29,8 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   o.seeds = 1;
   o.generations = 1;  // the smallest table: NSGA-II still gets a (cut) generation of its own
   o.refine_evaluations = 4;
+  o.honest_population = 4;
+  o.honest_generations = 1;
   o.quiet = true;
   const auto r = run_table(o);
   for (auto f : {"table.md", "table.csv", "front.png", "outcomes.csv", "nsga2_basic_front.csv",
@@ -40,13 +42,39 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   for (auto& c : ref.columns) EXPECT_TRUE(t.has_column(c)) << c;
   for (auto c : {"slip_ratio", "support_ratio", "evaluations", "fitness_q1", "speed_q3"})
     EXPECT_TRUE(t.has_column(c)) << c;
-  ASSERT_EQ(t.rows.size(), ref.rows.size());
-  for (std::size_t i = 0; i < t.rows.size(); ++i)
+  for (auto c : {"leg_contact_steps", "max_sector_deg", "left_sector", "feasible_seeds"})
+    EXPECT_TRUE(t.has_column(c)) << c;
+  // The thesis's rows in its order, then the honest rows.
+  ASSERT_EQ(t.rows.size(), ref.rows.size() + 2);
+  for (std::size_t i = 0; i < ref.rows.size(); ++i)
     EXPECT_EQ(t.rows[i][t.column("outcome")], ref.rows[i][ref.column("outcome")]);
-  // The trained rows' parameter files replay to the rows' own figures.
+  EXPECT_EQ(t.rows[4][t.column("outcome")], "honest_basic");
+  EXPECT_EQ(t.rows[5][t.column("outcome")], "honest_tripod");
+  // The tripod preset meets every honesty constraint and NSGA-II starts from it: an honest walk
+  // exists on any budget, and it keeps to the constraints it was trained under.
+  ASSERT_EQ(t.number(5, t.column("feasible_seeds")), 1.0);
+  EXPECT_LE(t.number(5, t.column("slip_ratio")), 0.2);
+  EXPECT_EQ(t.number(5, t.column("leg_contact_steps")), 0.0);
+  EXPECT_LE(t.number(5, t.column("max_sector_deg")), 22.5);
+  EXPECT_GE(t.number(5, t.column("support_ratio")), 0.95);
+  EXPECT_LE(t.number(5, t.column("rotation_deg")), 4.8228);
+  EXPECT_LE(t.number(5, t.column("gyro_deg")), 88.1472);
+  ASSERT_EQ(r.honest.size(), 2u);
+  const auto& tripod = r.honest[1];
+  EXPECT_EQ(tripod.constraints, honest_constraints("tripod"));
+  // The ladder's first step is the honest walk itself (rollouts are deterministic), so it
+  // breaks nothing; each later step commands more speed.
+  ASSERT_EQ(tripod.ladder.size(), 4u);
+  EXPECT_EQ(tripod.ladder[0].achieved_mps, t.number(5, t.column("speed_mps")));
+  EXPECT_TRUE(tripod.ladder[0].broken.empty());
+  for (std::size_t i = 1; i < tripod.ladder.size(); ++i)
+    EXPECT_GT(tripod.ladder[i].commanded_mps, tripod.ladder[i - 1].commanded_mps);
+  // The parameter files replay to the rows' own figures.
   const auto robot = steve::Robot::load();
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const std::string name = t.rows[i][t.column("outcome")];
+    if (name.rfind("honest_", 0) == 0 && t.number(i, t.column("feasible_seeds")) == 0)
+      continue;  // no honest walk found on this tiny budget: no params file
     const auto p = steve::load_walk_params(out + "/params/" + name + ".toml");
     const auto walk = steve::run_walk(*robot, p);
     EXPECT_EQ(walk.forward_m, t.number(i, t.column("forward_m"))) << name;
@@ -55,7 +83,7 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   std::ifstream notes(out + "/notes.txt");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(notes), {}), "keep");
   // Evaluations add up: per gait 1 default + 1 GA run + 1 NSGA-II run, then the refinement.
-  EXPECT_EQ(r.rows.size(), 4u);
+  EXPECT_EQ(r.rows.size(), 6u);
   EXPECT_GT(r.evaluations, 4u * 10);
   EXPECT_EQ(r.pareto.size(), 2u);
   // Eq. (19) is monotone in each objective: a front that dominates the GA row is also as fit.
@@ -98,4 +126,12 @@ TEST(ThesisTable, RejectsBadOptions) {
   o = TableOptions{};
   o.first_seed = 0;
   EXPECT_THROW(run_table(o), InputError);
+  o = TableOptions{};
+  o.honest_population = 3;
+  EXPECT_THROW(run_table(o), InputError);
+  o = TableOptions{};
+  o.honest_generations = 0;
+  EXPECT_THROW(run_table(o), InputError);
+  o.honest = false;  // no honest rows: their budget is not checked
+  EXPECT_TRUE(o.valid(nullptr));
 }
