@@ -138,13 +138,7 @@ void run(const IndicatorArgs& args) {
     ref = norm ? gaitlab::Vector(m, 1.1) : problem->default_reference();
     source = norm ? "1.1 in every normalised objective" : "problem default";
   } else {
-    // Nadir of the front + 10% of its range; a zero range gets 10% of max(1, |nadir|).
-    gaitlab::Normalisation box = gaitlab::normalisation_of(front.points);
-    ref = box.nadir;
-    for (std::size_t i = 0; i < m; ++i) {
-      const double range = box.nadir[i] - box.ideal[i];
-      ref[i] += 0.1 * (range > 0 ? range : std::max(1.0, std::abs(box.nadir[i])));
-    }
+    ref = gaitlab::nadir_reference(front.points);
     source = "nadir of the front + 10% of its range";
   }
   std::vector<gaitlab::Vector> points = front.points;

@@ -317,4 +317,14 @@ Normalisation normalisation_of(const std::vector<Vector>& front) {
   return n;
 }
 
+Vector nadir_reference(const std::vector<Vector>& points) {
+  const Normalisation box = normalisation_of(points);
+  Vector ref = box.nadir;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    const double range = box.nadir[i] - box.ideal[i];
+    ref[i] += 0.1 * (range > 0 ? range : std::max(1.0, std::abs(box.nadir[i])));
+  }
+  return ref;
+}
+
 }  // namespace gaitlab

@@ -61,5 +61,9 @@ struct Normalisation {
   std::vector<Vector> apply(const std::vector<Vector>& points) const;
 };
 Normalisation normalisation_of(const std::vector<Vector>& front);
+// The hypervolume reference point of a set with no conventional one: its nadir + 10% of its range
+// in each objective, 10% of max(1, |nadir|) where the range is 0. The one rule of `gaitlab
+// indicators`, a run's closing line and the experiment runner's derived references.
+Vector nadir_reference(const std::vector<Vector>& points);
 
 }  // namespace gaitlab

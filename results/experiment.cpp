@@ -511,16 +511,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
       if (cells[i].problem == name)
         all.insert(all.end(), logs[i].back().points.begin(), logs[i].back().points.end());
     if (all.empty()) continue;  // nothing feasible anywhere: hypervolume NA
-    const std::size_t d = all[0].size();
-    Vector lo(d, INFINITY), hi(d, -INFINITY);
-    for (auto& p : all)
-      for (std::size_t j = 0; j < d; ++j)
-        lo[j] = std::min(lo[j], p[j]), hi[j] = std::max(hi[j], p[j]);
-    pi.reference.resize(d);
-    for (std::size_t j = 0; j < d; ++j) {
-      const double range = hi[j] - lo[j];
-      pi.reference[j] = hi[j] + (range > 0 ? 0.1 * range : 0.1 * std::max(1.0, std::abs(hi[j])));
-    }
+    pi.reference = nadir_reference(all);
   }
   for (auto& [name, pi] : info)
     if (!pi.reference.empty()) result.references[name] = pi.reference;

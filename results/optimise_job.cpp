@@ -87,20 +87,12 @@ double front_hypervolume(const Problem& problem, const Population& pop,
   for (std::size_t i : front) points.push_back(minimised(pop[i].eval, info));
   Vector ref = problem.reference_point();
   if (!ref.empty()) {
-    source = "reference";
-    for (std::size_t k = 0; k < ref.size(); ++k) source += (k ? "," : " ") + short_number(ref[k]);
+    std::ostringstream words;
+    words << "reference";
+    for (std::size_t k = 0; k < ref.size(); ++k) words << (k ? "," : " ") << short_number(ref[k]);
+    source = words.str();
   } else {
-    ref = points[0];
-    Vector lo = points[0];
-    for (const Vector& p : points)
-      for (std::size_t k = 0; k < p.size(); ++k) {
-        ref[k] = std::max(ref[k], p[k]);
-        lo[k] = std::min(lo[k], p[k]);
-      }
-    for (std::size_t k = 0; k < ref.size(); ++k) {
-      const double range = ref[k] - lo[k];
-      ref[k] += 0.1 * (range > 0 ? range : std::max(1.0, std::abs(ref[k])));
-    }
+    ref = nadir_reference(points);
     source = "reference: the front's nadir + 10% of its range";
   }
   return hypervolume(points, ref);

@@ -344,12 +344,7 @@ TableResult run_table(const TableOptions& o) {
       for (auto& f : ga_pop) gmin.push_back(minimised4(f));
       std::vector<Vector> all_min = fmin;
       all_min.insert(all_min.end(), gmin.begin(), gmin.end());
-      Vector ref(4), lo(4, INFINITY);
-      for (std::size_t k = 0; k < 4; ++k) {
-        ref[k] = -INFINITY;
-        for (auto& v : all_min) ref[k] = std::max(ref[k], v[k]), lo[k] = std::min(lo[k], v[k]);
-        ref[k] += 0.1 * std::max(ref[k] - lo[k], 1e-9);
-      }
+      const Vector ref = all_min.empty() ? Vector(4, 0.0) : nadir_reference(all_min);
       hv_n.push_back(fmin.empty() ? 0.0 : hypervolume(fmin, ref));
       hv_g.push_back(gmin.empty() ? 0.0 : hypervolume(gmin, ref));
       refs.push_back(ref);

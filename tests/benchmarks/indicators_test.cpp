@@ -254,5 +254,16 @@ TEST(Normalisation, IdealAndNadirOfTheFront) {
   EXPECT_EQ(flat.apply(Vector{2, 6}), (Vector{1, 1}));
 }
 
+// The default reference: nadir + 10% of the range; a zero range gets 10% of max(1, |nadir|).
+TEST(Indicators, NadirReferenceAddsATenthOfTheRange) {
+  const Vector r = nadir_reference({{1, 10, -5}, {3, 4, -5}, {2, 6, -5}});
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_DOUBLE_EQ(r[0], 3 + 0.1 * 2);
+  EXPECT_DOUBLE_EQ(r[1], 10 + 0.1 * 6);
+  EXPECT_DOUBLE_EQ(r[2], -5 + 0.1 * 5);                       // zero range, |nadir| 5
+  EXPECT_DOUBLE_EQ(nadir_reference({{0.2}, {0.2}})[0], 0.3);  // zero range, |nadir| < 1
+  EXPECT_THROW(nadir_reference({}), InputError);
+}
+
 }  // namespace
 }  // namespace gaitlab
