@@ -1,4 +1,5 @@
 // gaitlab walk: one rollout of the thesis's walk controller.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -17,6 +18,7 @@ struct Args {
   double direction = NAN, speed = NAN, turn = NAN;
   double seconds = 5.0;
   std::string trace;
+  std::string rotation_path = "circle";
   bool force = false;
   std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
@@ -52,7 +54,11 @@ void write_trace(const std::string& path, const gaitlab::steve::RolloutResult& r
 gaitlab::cli::Register reg{
     "walk",
     "One rollout of the walk controller. Frames: body x forward, y left, z up; --direction in "
-    "degrees CCW from forward (90 = left); --turn in deg/s CCW",
+    "degrees CCW from forward (90 = left); --turn in deg/s CCW. A turning walk is reported by "
+    "yaw achieved (yaw_change_deg) against yaw commanded (yaw_commanded_deg) and by "
+    "path_radius_error_m (final distance from the commanded circle's centre minus its radius, "
+    "speed / |turn|); its forward and lateral distances, along and across the initial heading, "
+    "mean little",
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
       auto* gait_option =
@@ -67,6 +73,10 @@ gaitlab::cli::Register reg{
           ->check(gaitlab::cli::real_in(0, gaitlab::cli::kMaxWalkSpeed, "m/s"));
       app.add_option("--turn", a->turn, "Turn rate, deg/s CCW")
           ->check(gaitlab::cli::real_in(-360, 360, "deg/s"));
+      app.add_option("--rotation-path", a->rotation_path,
+                     "Stance planning of a turning walk: circle (the thesis's eqs. (15)-(18)) or "
+                     "twist (gaitlab's earlier planner, for comparison); no effect when straight")
+          ->capture_default_str();
       gaitlab::cli::add_sim_seconds(app, a->seconds);
       app.add_option("--trace", a->trace, "Write one CSV row per control step to this file");
       app.add_flag("--force", a->force, "Replace an existing --trace file");
@@ -74,6 +84,9 @@ gaitlab::cli::Register reg{
       gaitlab::cli::add_json(app, a->json, "Machine-readable output");
       app.callback([a, gait_option] {
         using namespace gaitlab;
+        if (a->rotation_path != "circle" && a->rotation_path != "twist")
+          throw InputError("--rotation-path must be circle or twist, got '" + a->rotation_path +
+                           "'");
         if (!a->trace.empty()) check_output_file(a->trace, "--trace", a->force);
         steve::RobotOptions ro;
         ro.urdf = a->urdf;
@@ -99,6 +112,8 @@ gaitlab::cli::Register reg{
         steve::RolloutOptions opt;
         opt.seconds = a->seconds;
         opt.trace = !a->trace.empty();
+        opt.rotation_path =
+            a->rotation_path == "twist" ? steve::RotationPath::twist : steve::RotationPath::circle;
         const auto r = steve::run_walk(*robot, p, opt);
         if (opt.trace) write_trace(a->trace, r);
         const double fitness =
@@ -107,6 +122,8 @@ gaitlab::cli::Register reg{
                                  {"lateral_m", r.lateral_m},
                                  {"heading_deg", r.heading_deg},
                                  {"yaw_change_deg", r.yaw_change_deg},
+                                 {"yaw_commanded_deg", r.yaw_commanded_deg},
+                                 {"path_radius_error_m", r.path_radius_error_m},
                                  {"rotation_deg", r.rotation_deg},
                                  {"gyro_deg", r.gyro_deg},
                                  {"speed_mps", r.speed_mps},
@@ -132,6 +149,12 @@ gaitlab::cli::Register reg{
                     r.forward_m, r.lateral_m, r.heading_deg, r.speed_mps);
         std::printf("  rotation %.3f deg  yaw change %.3f deg  gyro %.3f deg\n", r.rotation_deg,
                     r.yaw_change_deg, r.gyro_deg);
+        if (p.turn_rate != 0)
+          std::printf(
+              "  turning: yaw %.3f of %.3f deg commanded  path radius error %.4f m (commanded "
+              "radius %.4f m)\n",
+              r.yaw_change_deg, r.yaw_commanded_deg, r.path_radius_error_m,
+              p.speed / std::abs(p.turn_rate));
         std::printf("  fitness (eq. 19) %.2f  unreachable updates %d  support %.3f  slip %.3f\n",
                     fitness, r.unreachable_updates, r.support_ratio, r.slip_ratio);
         std::printf("  leg contact %d steps%s%s  max |hip yaw - psi| %.2f deg%s\n",

@@ -1,7 +1,9 @@
 #include "robots/steve/rollout.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 
@@ -61,7 +63,8 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   if (!options.valid(&why)) throw InputError("rollout options: " + why);
   const auto& kin = robot.kinematics();
   const double dt = options.physics.control_period;
-  WalkController controller(kin, params, dt, options.plans ? &*options.plans : nullptr);
+  WalkController controller(kin, params, dt, options.plans ? &*options.plans : nullptr,
+                            options.rotation_path);
   std::array<Eigen::Vector3d, kLegCount> leg_q = controller.initial_angles();
   RolloutResult r;
   auto pair_name = [](int a, int b) { return kLegNames[a] + "-" + kLegNames[b]; };
@@ -208,6 +211,13 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   r.lateral_m = u.x() * d.y() - u.y() * d.x();
   r.heading_deg = std::atan2(d.y(), d.x()) * kRadToDeg;
   r.yaw_change_deg = (yaw - yaw0) * kRadToDeg;
+  r.yaw_commanded_deg = params.turn_rate * r.seconds * kRadToDeg;
+  if (const auto centre = turning_centre(params)) {
+    const Eigen::Vector2d c = start.head<2>() + Eigen::Rotation2Dd(yaw0) * *centre;
+    r.path_radius_error_m = (s.base_position.head<2>() - c).norm() - centre->norm();
+  } else {
+    r.path_radius_error_m = std::numeric_limits<double>::quiet_NaN();
+  }
   r.speed_mps = r.seconds > 0 ? r.forward_m / r.seconds : 0;
   r.unreachable_updates = controller.unreachable_updates();
   r.support_ratio = k > 0 ? static_cast<double>(supported) / k : 0;

@@ -23,6 +23,9 @@ struct RolloutOptions {
   // Leg-leg contact measure: Bullet narrowphase between links of different legs, every
   // control step (World::links_touch; no effect on the physics).
   bool measure_leg_contact = true;
+  // How a turning walk's stance is planned (walk.hpp): eqs. (15)-(18), or the earlier twist
+  // planner, for comparison. No effect on straight walks.
+  RotationPath rotation_path = RotationPath::circle;
   // Stance plans to run instead of plan_leg's (what-if runs, tests); empty: plan_leg's.
   std::optional<std::array<LegPlan, kLegCount>> plans;
   bool valid(std::string* why) const;
@@ -39,12 +42,22 @@ struct TraceRow {
 
 struct RolloutResult {
   bool feasible = true;
-  std::string reason;           // why infeasible
-  double seconds = 0;           // simulated time actually run
-  double forward_m = 0;         // displacement along the commanded direction (thesis's Y)
-  double lateral_m = 0;         // across it, positive to the left (thesis's X)
-  double heading_deg = 0;       // direction of the displacement, CCW from body +x at t = 0
-  double yaw_change_deg = 0;    // final minus initial yaw
+  std::string reason;  // why infeasible
+  double seconds = 0;  // simulated time actually run
+  // Straight walks are judged by forward_m, lateral_m and heading_deg; for a turning walk these
+  // (along and across the initial heading) mean little: judge it by yaw_change_deg against
+  // yaw_commanded_deg and by path_radius_error_m.
+  double forward_m = 0;          // displacement along the commanded direction (thesis's Y)
+  double lateral_m = 0;          // across it, positive to the left (thesis's X)
+  double heading_deg = 0;        // direction of the displacement, CCW from body +x at t = 0
+  double yaw_change_deg = 0;     // final minus initial yaw: the yaw achieved
+  double yaw_commanded_deg = 0;  // turn_rate x seconds run
+  // Turning walks: the commanded body path is the circle of radius speed / |turn_rate| about
+  // the turning centre at t = 0 (turning_centre, walk.hpp, placed in the world at the start
+  // pose); this is the body centre's final distance from that centre minus that radius
+  // (> 0 outside, < 0 inside; |error| = the drift from the commanded path). Turning on the spot
+  // (radius 0) it is the distance moved. NaN for a straight walk (lateral_m is its drift).
+  double path_radius_error_m = 0;
   double rotation_deg = 0;      // rotation log: integral of |yaw rate| dt
   double gyro_deg = 0;          // gyro log: integral of (|wx|+|wy|+|wz|) dt
   double speed_mps = 0;         // forward_m / seconds

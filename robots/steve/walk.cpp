@@ -294,22 +294,32 @@ bool move_to_valid(const LegGeometry& leg, Eigen::Vector3d& p, int& moves) {
   return false;
 }
 
-// Body-frame velocity of a ground-fixed point: the inverse of the body's planar motion,
-// eqs. (14)-(18): p' = -v - omega z x p.
+// Below this |turn_rate| (rad/s) a walk is straight: no turning centre.
+constexpr double kStraight = 1e-12;
+
+// Eq. (14), body-frame velocity of a ground-fixed point: the inverse of the body's planar
+// motion, p' = -v - omega z x p.
 Eigen::Vector3d stance_rate(const WalkParams& w, const Eigen::Vector3d& p) {
   const Eigen::Vector3d v(w.speed * std::cos(w.direction), w.speed * std::sin(w.direction), 0);
   return -v - w.turn_rate * Eigen::Vector3d(-p.y(), p.x(), 0);
 }
 
-// Integrates the stance motion from `from` over `units` cycle units (exact rotation, then the
-// translation rotated along: the closed form of a constant planar twist).
-Eigen::Vector3d advance(const WalkParams& w, const Eigen::Vector3d& from, double seconds) {
+// Where the stance motion takes a foot from `from` in `seconds`. Straight: -v t. Turning, circle:
+// eqs. (15)-(16), the arc about the turning centre. Turning, twist: gaitlab's earlier closed form
+// of a constant planar twist (exact rotation, then the translation rotated along): the same
+// circle, computed differently, kept so that RotationPath::twist reproduces the earlier walks.
+Eigen::Vector3d advance(const WalkParams& w, RotationPath path, const Eigen::Vector3d& from,
+                        double seconds) {
+  if (path == RotationPath::circle) {
+    if (const auto centre = turning_centre(w))
+      return arc_point(*centre, from, -arc_angle(w.turn_rate, seconds));
+  }
   const double a = -w.turn_rate * seconds;
   const Eigen::Vector2d v(w.speed * std::cos(w.direction), w.speed * std::sin(w.direction));
   Eigen::Vector2d p = Eigen::Rotation2Dd(a) * from.head<2>();
   // Translation part: -\int_0^T R(-w (T - s)) v ds.
   Eigen::Vector2d shift;
-  if (std::abs(w.turn_rate) < 1e-12) {
+  if (std::abs(w.turn_rate) < kStraight) {
     shift = -v * seconds;
   } else {
     const double wt = w.turn_rate;
@@ -323,10 +333,10 @@ Eigen::Vector3d advance(const WalkParams& w, const Eigen::Vector3d& from, double
 }
 
 // Start, middle and stop of the stance path are inside the sector and reachable.
-bool stance_path_valid(const LegGeometry& leg, const WalkParams& w, const Eigen::Vector3d& start,
-                       double seconds) {
-  return point_valid(leg, start) && point_valid(leg, advance(w, start, 0.5 * seconds)) &&
-         point_valid(leg, advance(w, start, seconds));
+bool stance_path_valid(const LegGeometry& leg, const WalkParams& w, RotationPath path,
+                       const Eigen::Vector3d& start, double seconds) {
+  return point_valid(leg, start) && point_valid(leg, advance(w, path, start, 0.5 * seconds)) &&
+         point_valid(leg, advance(w, path, start, seconds));
 }
 
 // Translations tried for a stance path, nearest first: a 2 mm grid within kMaxShift.
@@ -353,30 +363,99 @@ const std::vector<Eigen::Vector2d>& shift_offsets() {
 
 }  // namespace
 
-LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit_time) {
+double arc_angle(double turn_rate, double seconds) {
+  return turn_rate * seconds;
+}
+
+std::optional<Eigen::Vector2d> turning_centre(const WalkParams& p) {
+  if (std::abs(p.turn_rate) < kStraight) return std::nullopt;
+  const Eigen::Vector2d v(p.speed * std::cos(p.direction), p.speed * std::sin(p.direction));
+  return Eigen::Vector2d(-v.y(), v.x()) / p.turn_rate;
+}
+
+Eigen::Vector3d arc_point(const Eigen::Vector2d& centre, const Eigen::Vector3d& from,
+                          double theta) {
+  const Eigen::Vector2d q = centre + Eigen::Rotation2Dd(theta) * (from.head<2>() - centre);
+  return {q.x(), q.y(), from.z()};
+}
+
+std::vector<double> line_circle(const Eigen::Vector2d& a, const Eigen::Vector2d& d,
+                                const Eigen::Vector2d& c, double r) {
+  const Eigen::Vector2d f = a - c;
+  const double b = d.dot(f);
+  const double disc = b * b - (f.squaredNorm() - r * r);
+  // The tolerance keeps the intersection at a point that lies on the circle by construction
+  // (the planner's first radius passes through the start coordinate) against rounding.
+  if (disc < -1e-12) return {};
+  if (disc <= 1e-12) return {-b};
+  const double root = std::sqrt(disc);
+  return {-b - root, -b + root};
+}
+
+std::optional<double> grow_radius(double r0, double step, int steps,
+                                  const std::function<bool(double)>& valid) {
+  for (int k = 0; k <= steps; ++k)
+    if (const double r = r0 + k * step; valid(r)) return r;
+  return std::nullopt;
+}
+
+LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit_time,
+                 RotationPath path) {
   LegPlan plan;
   const double stance_s = (kCycleUnits - p.swing_duration[i]) * unit_time;
   const Eigen::Vector3d c(p.start[i].x(), p.start[i].y(), -p.walk_height);
-  // The leg looks for its start point half a stride ahead of its start coordinate (against the
-  // stance motion), so the stance straddles the start coordinate whatever the speed, plus the
-  // looking distance, which shifts the whole stance forward (> 0) or back (< 0).
-  const Eigen::Vector3d rate = -stance_rate(p, c);
-  const Eigen::Vector3d ahead = rate.norm() > 1e-12 ? Eigen::Vector3d(rate.normalized()) : rate;
-  plan.start = c + (0.5 * rate.norm() * stance_s + p.looking_distance) * ahead;
-  plan.stop = advance(p, plan.start, stance_s);
+  const auto centre = turning_centre(p);
+  bool fits = false;
+  if (centre && path == RotationPath::circle) {
+    // Eqs. (15)-(18) (walk.hpp): the arc of angle theta about C, centred where the leg's search
+    // line (through the start coordinate along psi) meets the circle of radius r, grown from
+    // the start coordinate's own radius until start, middle and stop are valid.
+    const Eigen::Vector2d C = *centre;
+    const double theta = arc_angle(p.turn_rate, stance_s);
+    const Eigen::Vector2d line(std::cos(leg.psi), std::sin(leg.psi));
+    const double r0 = (c.head<2>() - C).norm();
+    auto arc_start = [&](double r) -> std::optional<Eigen::Vector3d> {
+      const auto s = line_circle(c.head<2>(), line, C, r);
+      if (s.empty()) return std::nullopt;
+      // The intersection nearest the start coordinate: the one that moves on as r grows.
+      const double at = std::abs(s.front()) <= std::abs(s.back()) ? s.front() : s.back();
+      const Eigen::Vector3d mid(c.x() + at * line.x(), c.y() + at * line.y(), c.z());
+      // Half the arc ahead of the middle (against the stance motion), plus the looking distance
+      // as arc length; a foot on the centre itself stays put.
+      const double ahead = r > 1e-9 ? std::copysign(p.looking_distance / r, p.turn_rate) : 0.0;
+      return arc_point(C, mid, 0.5 * theta + ahead);
+    };
+    const int steps = static_cast<int>(std::lround(kRadiusReach / kRadiusStep));
+    const auto r = grow_radius(r0, kRadiusStep, steps, [&](double radius) {
+      const auto s = arc_start(radius);
+      return s && stance_path_valid(leg, p, path, *s, stance_s);
+    });
+    fits = r.has_value();
+    // r0's circle passes through the start coordinate, so arc_start(r0) exists.
+    plan.start = *arc_start(fits ? *r : r0);
+    plan.radius_steps = fits ? static_cast<int>(std::lround((*r - r0) / kRadiusStep)) : -1;
+  } else {
+    // The leg looks for its start point half a stride ahead of its start coordinate (against
+    // the stance motion), so the stance straddles the start coordinate whatever the speed, plus
+    // the looking distance, which shifts the whole stance forward (> 0) or back (< 0).
+    const Eigen::Vector3d rate = -stance_rate(p, c);
+    const Eigen::Vector3d ahead = rate.norm() > 1e-12 ? Eigen::Vector3d(rate.normalized()) : rate;
+    plan.start = c + (0.5 * rate.norm() * stance_s + p.looking_distance) * ahead;
+    fits = stance_path_valid(leg, p, path, plan.start, stance_s);
+  }
+  plan.stop = advance(p, path, plan.start, stance_s);
   // Past the thesis: before moving single points (which shortens this leg's stride, so its foot
   // moves slower than the others' and the feet slide), try translating the whole stance path by
   // the smallest offset that makes it valid. Every stance foot then keeps the commanded rate.
-  bool fits = stance_path_valid(leg, p, plan.start, stance_s);
   if (!fits) {
     // Offsets mirror for right-side legs, so a symmetric gait stays symmetric.
     const double side = leg.mount.y() < 0 ? -1.0 : 1.0;
     for (const Eigen::Vector2d& o : shift_offsets()) {
       const Eigen::Vector3d s = plan.start + Eigen::Vector3d(o.x(), side * o.y(), 0);
-      if (stance_path_valid(leg, p, s, stance_s)) {
+      if (stance_path_valid(leg, p, path, s, stance_s)) {
         plan.shift = s - plan.start;
         plan.start = s;
-        plan.stop = advance(p, s, stance_s);
+        plan.stop = advance(p, path, s, stance_s);
         fits = true;
         break;
       }
@@ -390,18 +469,21 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit
     // valid and the leg lifts off early (a longer swing), instead of the thesis's moved stop
     // point, which makes this foot slower than the others, so the feet slide.
     int units = static_cast<int>(std::floor(plan.stance_units));
-    while (ok_start && units >= 1 && !stance_path_valid(leg, p, plan.start, units * unit_time))
+    while (ok_start && units >= 1 &&
+           !stance_path_valid(leg, p, path, plan.start, units * unit_time))
       --units;
     if (ok_start && units >= 1) {
       plan.stance_units = units;
-      plan.stop = advance(p, plan.start, units * unit_time);
+      plan.stop = advance(p, path, plan.start, units * unit_time);
     } else {
-      plan.stop = advance(p, plan.start, stance_s);
+      plan.stop = advance(p, path, plan.start, stance_s);
       const bool ok_stop = move_to_valid(leg, plan.stop, plan.moves);
       plan.valid = ok_start && ok_stop;
-      plan.correction = plan.stop - advance(p, plan.start, stance_s);
+      plan.correction = plan.stop - advance(p, path, plan.start, stance_s);
     }
   }
+  if (centre && path == RotationPath::circle)
+    plan.path_radius = (plan.start.head<2>() - *centre).norm();
   return plan;
 }
 
@@ -437,14 +519,14 @@ bool intersect(const Footprint& a, const Footprint& b) {
 // Footprints along a leg's planned stance path (as WalkController::step runs it: the stance
 // motion from the start point plus the linearly spread correction).
 std::vector<Footprint> swept_footprints(const LegGeometry& leg, const WalkParams& p,
-                                        const LegPlan& plan, double unit_time) {
+                                        RotationPath path, const LegPlan& plan, double unit_time) {
   const double seconds = plan.stance_units * unit_time;
   const double travel = (stance_rate(p, plan.start).norm() * seconds) + plan.correction.norm();
   const int n = std::max(1, static_cast<int>(std::ceil(travel / 5e-3)));
   std::vector<Footprint> out;
   for (int k = 0; k <= n; ++k) {
     const double f = static_cast<double>(k) / n;
-    const Eigen::Vector3d foot = advance(p, plan.start, f * seconds) + f * plan.correction;
+    const Eigen::Vector3d foot = advance(p, path, plan.start, f * seconds) + f * plan.correction;
     const Eigen::Vector2d d = (foot - leg.mount).head<2>();
     const double r = d.norm();
     if (r < 1e-9) continue;
@@ -461,11 +543,11 @@ std::vector<Footprint> swept_footprints(const LegGeometry& leg, const WalkParams
 
 std::vector<std::pair<int, int>> overlapping_legs(const SteveModel& model, const WalkParams& p,
                                                   const std::array<LegPlan, kLegCount>& plans,
-                                                  double unit_time) {
+                                                  double unit_time, RotationPath path) {
   std::array<std::vector<Footprint>, kLegCount> swept;
   std::array<Eigen::AlignedBox2d, kLegCount> box;
   for (int i = 0; i < kLegCount; ++i) {
-    swept[i] = swept_footprints(model.leg(i), p, plans[i], unit_time);
+    swept[i] = swept_footprints(model.leg(i), p, path, plans[i], unit_time);
     for (auto& f : swept[i]) {
       box[i].extend(f.from);
       box[i].extend(f.from + f.length * f.dir);
@@ -487,12 +569,12 @@ std::vector<std::pair<int, int>> overlapping_legs(const SteveModel& model, const
 }
 
 WalkController::WalkController(const SteveModel& model, const WalkParams& params, double unit_time,
-                               const std::array<LegPlan, kLegCount>* plans)
-    : model_(model), p_(params), unit_time_(unit_time) {
+                               const std::array<LegPlan, kLegCount>* plans, RotationPath path)
+    : model_(model), p_(params), unit_time_(unit_time), path_(path) {
   std::string why;
   if (!params.valid(&why)) throw InputError("walk parameters: " + why);
   for (int i = 0; i < kLegCount; ++i) {
-    plans_[i] = plans ? (*plans)[i] : plan_leg(model.leg(i), p_, i, unit_time);
+    plans_[i] = plans ? (*plans)[i] : plan_leg(model.leg(i), p_, i, unit_time, path_);
     // The walk starts mid-cycle, as if it had always been walking: a leg in stance at unit 0
     // stands where its planned stance puts it at that phase, a leg in swing at its stop point
     // (it lifts off from there at the first step).
@@ -506,13 +588,13 @@ WalkController::WalkController(const SteveModel& model, const WalkParams& params
       stance_elapsed_[i] = stance_units;
     } else {
       stance_elapsed_[i] = phase - p_.swing_duration[i];
-      raw_[i] = advance(p_, plans_[i].start, stance_elapsed_[i] * unit_time);
+      raw_[i] = advance(p_, path_, plans_[i].start, stance_elapsed_[i] * unit_time);
       foot_[i] = raw_[i] + plans_[i].correction * (stance_elapsed_[i] / stance_units);
     }
     liftoff_[i] = foot_[i];
   }
   // A planned path whose footprint overlaps a neighbour's is invalid (the eq. (12) check).
-  overlaps_ = overlapping_legs(model, p_, plans_, unit_time);
+  overlaps_ = overlapping_legs(model, p_, plans_, unit_time, path_);
   for (auto [a, b] : overlaps_) plans_[a].valid = plans_[b].valid = false;
 }
 
@@ -588,7 +670,7 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
       // whose stop point was moved gets the difference spread linearly over the stance.
       const double stance_units = plan.stance_units;
       stance_elapsed_[i] += 1.0;
-      raw_[i] = advance(p_, raw_[i], unit_time_);
+      raw_[i] = advance(p_, path_, raw_[i], unit_time_);
       if (planned_[i] && plan.moves > 0 && stance_elapsed_[i] <= stance_units) {
         foot_[i] = raw_[i] + plan.correction * (stance_elapsed_[i] / stance_units);
       } else {

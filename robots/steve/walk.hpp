@@ -2,10 +2,14 @@
 // The thesis's walk ("The Basic Walk"): every leg runs a 360-unit cycle, swing then stance.
 // Stance moves the foot, relative to the body, against the commanded motion so the body moves
 // along it; swing returns the foot from where it is (FK of the joint sensors) to its start point
-// on a semi-ellipse (eq. 13). Rotation about the body centre, eqs. (14)-(18), combines with the
-// translation. One WalkParams struct drives it: these are the hyperparameters optimisers tune.
+// on a semi-ellipse (eq. 13). Rotation combines with the translation: eq. (14) is the planar
+// motion, eqs. (15)-(18) the rotation along a circular path about the turning centre (below, and
+// README "Rotation path, eqs. (15)-(18)"). One WalkParams struct drives it: these are the
+// hyperparameters optimisers tune.
 #include <Eigen/Core>
 #include <array>
+#include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,6 +60,43 @@ std::string gait_directory();
 // TOML text of every value (angles stored in degrees with _deg keys, as the files are).
 std::string to_toml(const WalkParams& p);
 
+// Rotation along a circular path, eqs. (15)-(18). The thesis's text is not in the repository;
+// this is gaitlab's reading of the issue's summary ("the arc's angle from rotation speed and
+// time, the line-circle intersection, the radius-growing search"). Body frame, planar (x, y).
+//
+// Eq. (15), arc angle: a stance foot turns theta = omega t about the turning centre in t seconds.
+double arc_angle(double turn_rate, double seconds);
+// Eq. (16), the circle the foot travels on: the turning centre C = (-v_y, v_x) / omega is the body
+// point the commanded motion (v, omega) leaves at rest, and a ground-fixed foot at p0 is, after a
+// body turn theta, at C + R(-theta) (p0 - C). arc_point rotates `from` by `theta` (CCW > 0) about
+// `centre`, keeping z. Straight walks (omega = 0) have no centre: turning_centre is empty.
+std::optional<Eigen::Vector2d> turning_centre(const WalkParams& p);
+Eigen::Vector3d arc_point(const Eigen::Vector2d& centre, const Eigen::Vector3d& from, double theta);
+// Eq. (17), line-circle intersection: the points a + s d (d a unit vector) with |a + s d - c| = r,
+// i.e. s^2 + 2 s d.(a - c) + |a - c|^2 - r^2 = 0. Returns the s values in ascending order: two,
+// one (tangent, within 1e-12 m^2), or none.
+std::vector<double> line_circle(const Eigen::Vector2d& a, const Eigen::Vector2d& d,
+                                const Eigen::Vector2d& c, double r);
+// Eq. (18), radius-growing search: tries r0, r0 + step, ..., r0 + steps x step and returns the
+// first radius for which `valid` holds (none: empty). Radii are computed as r0 + k step, not
+// summed, so the k-th try is exact.
+std::optional<double> grow_radius(double r0, double step, int steps,
+                                  const std::function<bool(double)>& valid);
+// The planner's use of them (plan_leg): a leg's search line runs through its start coordinate
+// along its sector centre psi; the stance arc is centred where that line meets the foot's circle
+// about C (eq. 17), starting at r0 = |start coordinate - C|; it spans theta = omega x stance time
+// (eq. 15) and starts half of it ahead (plus the looking distance as arc length). While start,
+// middle or stop of the arc is invalid, the radius grows by kRadiusStep up to kRadiusReach
+// (eq. 18); failing that, the straight-walk fallbacks below (shift, early lift-off) apply.
+inline constexpr double kRadiusStep = 0.002;  // m
+inline constexpr double kRadiusReach = 0.04;  // m, as far as the whole-path shift reaches
+
+// How plan_leg places a turning leg's stance. circle: eqs. (15)-(18) as above. twist: gaitlab's
+// earlier planner, kept for comparison (README): the start point half a stride ahead along the
+// tangent at the start coordinate, no radius search. Both move the stance foot on the same
+// circle (a constant body twist is a rotation about C); straight walks are identical in both.
+enum class RotationPath { circle, twist };
+
 struct LegPlan {
   Eigen::Vector3d start;  // start point (body frame), where stance begins
   Eigen::Vector3d stop;   // stop point, where stance ends
@@ -70,6 +111,11 @@ struct LegPlan {
   double stance_units = 0;
   bool valid = true;  // both points reachable and inside the hip-yaw sector
   int moves = 0;      // how often the search moved a point along the sector boundary
+  // Turning walks, RotationPath::circle: the stance circle's radius about the turning centre
+  // (m; 0 when straight or twist) and how many kRadiusStep steps eq. (18) grew it (-1: no
+  // radius up to kRadiusReach gave a valid arc, the fallbacks were used).
+  double path_radius = 0;
+  int radius_steps = 0;
 };
 
 // Thesis Figure 9: start/stop point search. Checks both points with IK and with the hip-yaw
@@ -79,7 +125,8 @@ struct LegPlan {
 // that, the start point moves onto the sector boundary and along it (radially) as in the thesis,
 // and the stance ends where the path leaves the valid region: the leg lifts off early. Only when
 // no stance unit is valid does the thesis's moved stop point (with `correction`) remain.
-LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int leg_index, double unit_time);
+LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int leg_index, double unit_time,
+                 RotationPath path = RotationPath::circle);
 // Hip-yaw sector half-width: 8 legs share 360 degrees.
 inline constexpr double kSectorHalfWidth = 3.14159265358979323846 / 8.0;
 bool in_sector(const LegGeometry& leg, const Eigen::Vector3d& p_body);
@@ -100,14 +147,16 @@ inline constexpr double kLegHalfWidth = 0.02;  // m: half the coxa's 0.04 m, the
 inline constexpr double kFootRadiusM = 0.015;  // m: the foot sphere (steve.urdf)
 std::vector<std::pair<int, int>> overlapping_legs(const SteveModel& model, const WalkParams& p,
                                                   const std::array<LegPlan, kLegCount>& plans,
-                                                  double unit_time);
+                                                  double unit_time,
+                                                  RotationPath path = RotationPath::circle);
 
 class WalkController {
  public:
   // `plans`, when given, replace plan_leg's (what-if runs and tests of the overlap measures);
   // the overlap check still runs on them.
   WalkController(const SteveModel& model, const WalkParams& params, double unit_time,
-                 const std::array<LegPlan, kLegCount>* plans = nullptr);
+                 const std::array<LegPlan, kLegCount>* plans = nullptr,
+                 RotationPath path = RotationPath::circle);
   // Joint angles (per leg: hip yaw, hip pitch, knee) of the initial pose: every foot where its
   // planned cycle puts it at unit 0. InputError when that point is unreachable.
   std::array<Eigen::Vector3d, kLegCount> initial_angles() const;
@@ -130,6 +179,7 @@ class WalkController {
   const SteveModel& model_;
   WalkParams p_;
   double unit_time_;
+  RotationPath path_;
   long unit_ = 0;
   int unreachable_ = 0;
   std::array<LegPlan, kLegCount> plans_;
