@@ -389,3 +389,287 @@ TEST(Walk, SlipRatioOfAnOnTheSpotTurnIsSane) {
     EXPECT_GT(slide.slip_ratio, 5 * turn.slip_ratio) << gait;
   }
 }
+
+// ---- Rotation along a circular path, eqs. (15)-(18) (walk.hpp, README "Rotation path") ----
+
+TEST(RotationPath, Eq15ArcAngleIsTurnRateTimesTime) {
+  // theta = omega t. The basic gait's stance, 320 units x 5/720 s = 2.2222 s, at 20 deg/s turns
+  // 20 x 2.2222 = 44.444 deg; -10 deg/s for 1.5 s turns -15 deg; no turn, no arc.
+  EXPECT_NEAR(arc_angle(20 * M_PI / 180, 320 * kUnit), 44.4444444444 * M_PI / 180, 1e-10);
+  EXPECT_NEAR(arc_angle(-10 * M_PI / 180, 1.5), -15 * M_PI / 180, 1e-15);
+  EXPECT_EQ(arc_angle(0.0, 2.0), 0.0);
+}
+
+TEST(RotationPath, Eq16TurningCentreAndTheFootsCircle) {
+  WalkParams p;
+  // 0.05 m/s forward turning at 0.5 rad/s CCW: the body point left of the centre at
+  // v / omega = 0.1 m stands still: C = (-v_y, v_x) / omega = (0, 0.1).
+  p.speed = 0.05;
+  p.turn_rate = 0.5;
+  auto c = turning_centre(p);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NEAR(c->x(), 0.0, 1e-15);
+  EXPECT_NEAR(c->y(), 0.1, 1e-15);
+  // Walking left (90 deg), v = (0, 0.05): C = (-0.05, 0) / 0.5 = (-0.1, 0), behind the centre.
+  p.direction = M_PI / 2;
+  c = turning_centre(p);
+  EXPECT_NEAR(c->x(), -0.1, 1e-15);
+  EXPECT_NEAR(c->y(), 0.0, 1e-15);
+  // Clockwise (omega < 0) puts it on the other side: (0.1, 0).
+  p.turn_rate = -0.5;
+  EXPECT_NEAR(turning_centre(p)->x(), 0.1, 1e-15);
+  // On the spot the centre is the body centre; straight walks have none.
+  p.speed = 0;
+  EXPECT_NEAR(turning_centre(p)->norm(), 0.0, 1e-15);
+  p.turn_rate = 0;
+  p.speed = 0.05;
+  EXPECT_FALSE(turning_centre(p).has_value());
+  // A foot 0.2 m ahead of C = (0, 0.1), turned 90 deg CCW about it: 0.2 m left of C, at
+  // (0, 0.3); z is kept. Turned -90 deg: (0, -0.1).
+  const Eigen::Vector3d q = arc_point({0, 0.1}, {0.2, 0.1, -0.1}, M_PI / 2);
+  EXPECT_NEAR((q - Eigen::Vector3d(0, 0.3, -0.1)).norm(), 0.0, 1e-15);
+  const Eigen::Vector3d r = arc_point({0, 0.1}, {0.2, 0.1, -0.1}, -M_PI / 2);
+  EXPECT_NEAR((r - Eigen::Vector3d(0, -0.1, -0.1)).norm(), 0.0, 1e-15);
+}
+
+TEST(RotationPath, Eq17LineCircleIntersection) {
+  const Eigen::Vector2d origin(0, 0), x_axis(1, 0);
+  // The x axis and the circle about (3, 4) of radius 5: s^2 - 6 s + (9 + 16 - 25) = 0, so
+  // s = 0 (the origin lies on the circle) and s = 6, the point (6, 0): (6-3)^2 + 4^2 = 25.
+  auto s = line_circle(origin, x_axis, {3, 4}, 5);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_NEAR(s[0], 0.0, 1e-12);
+  EXPECT_NEAR(s[1], 6.0, 1e-12);
+  // About (2, 1), radius 1: s^2 - 4 s + (5 - 1) = (s - 2)^2, tangent at (2, 0).
+  s = line_circle(origin, x_axis, {2, 1}, 1);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_NEAR(s[0], 2.0, 1e-12);
+  // Radius 0.5: discriminant 4 - 4.75 < 0, no intersection.
+  EXPECT_TRUE(line_circle(origin, x_axis, {2, 1}, 0.5).empty());
+  // A slanted line: from (1, 0) along (0.6, 0.8) and the unit circle about (1, 0): s = -1, +1,
+  // the points (0.4, -0.8) and (1.6, 0.8).
+  s = line_circle({1, 0}, {0.6, 0.8}, {1, 0}, 1);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_NEAR(s[0], -1.0, 1e-12);
+  EXPECT_NEAR(s[1], 1.0, 1e-12);
+}
+
+TEST(RotationPath, Eq18RadiusSearchStopsAtTheFirstValidRadius) {
+  // Valid from 0.1055 m on, from 0.100 m in 2 mm steps: 0.100, 0.102, 0.104 fail, 0.106 is the
+  // first valid radius (k = 3), and the search stops there: four tries.
+  std::vector<double> tried;
+  auto from_01055 = [&](double r) {
+    tried.push_back(r);
+    return r >= 0.1055;
+  };
+  const auto r = grow_radius(0.100, 0.002, 20, from_01055);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_NEAR(*r, 0.106, 1e-15);
+  EXPECT_EQ(tried.size(), 4u);
+  // Valid at once: r0 itself, one try. Never valid: r0 .. r0 + 20 steps, 21 tries, none.
+  EXPECT_EQ(*grow_radius(0.3, 0.002, 20, [](double) { return true; }), 0.3);
+  tried.clear();
+  EXPECT_FALSE(grow_radius(0.100, 0.002, 20, [&](double x) {
+                 tried.push_back(x);
+                 return false;
+               }).has_value());
+  ASSERT_EQ(tried.size(), 21u);
+  EXPECT_NEAR(tried.back(), 0.140, 1e-15);
+}
+
+// The planner on a hand-worked case: tripod on the spot at 10 deg/s, leg L1. The stance, 180
+// units x 5/720 s = 1.25 s, turns theta = 12.5 deg (eq. 15) about C = (0, 0) (eq. 16). L1's start
+// coordinate is mount + 0.15 m along psi = 22.5 deg: (0.1125 + 0.138582, 0.1 + 0.057403) =
+// (0.251082, 0.157403), radius r0 = 0.296341 m; the search line through it along psi meets that
+// circle at the start coordinate itself (eq. 17). The arc straddles it: start = R(+6.25 deg) c =
+// (0.232454, 0.183802), stop = R(-6.25 deg) c = (0.266726, 0.129132), both 12.4 and -11.8 deg
+// from psi seen from the mount, inside the +-22.5 deg sector and reachable: no radius growth
+// (eq. 18, k = 0).
+TEST(RotationPath, PlannerCentresTheArcOnTheStartCoordinate) {
+  auto p = gait_preset("tripod", robot().kinematics());
+  p.speed = 0;
+  p.turn_rate = 10 * M_PI / 180;
+  const auto plan = plan_leg(robot().kinematics().leg(0), p, 0, kUnit);
+  EXPECT_TRUE(plan.valid);
+  EXPECT_EQ(plan.radius_steps, 0);
+  EXPECT_EQ(plan.stance_units, 180);
+  EXPECT_NEAR(plan.path_radius, 0.296341, 1e-6);
+  EXPECT_NEAR(plan.start.x(), 0.232454, 1e-6);
+  EXPECT_NEAR(plan.start.y(), 0.183802, 1e-6);
+  EXPECT_NEAR(plan.stop.x(), 0.266726, 1e-6);
+  EXPECT_NEAR(plan.stop.y(), 0.129132, 1e-6);
+  EXPECT_EQ(plan.start.z(), -p.walk_height);
+  // The earlier twist planner started on the tangent instead, half the arc length ahead:
+  // c + 0.5 x omega r0 t x tangent, off the circle (radius sqrt(r0^2 + (0.0323)^2) = 0.298 m).
+  const auto twist = plan_leg(robot().kinematics().leg(0), p, 0, kUnit, RotationPath::twist);
+  EXPECT_NEAR(twist.start.head<2>().norm(),
+              std::hypot(0.296341, 0.5 * 12.5 * M_PI / 180 * 0.296341), 1e-6);
+  EXPECT_EQ(twist.path_radius, 0.0);
+}
+
+// Eq. (18) in the planner: where the arc at the start coordinate's radius leaves the sector or
+// the reach, the radius grows in kRadiusStep steps, and the plan takes the first radius whose
+// start, middle and stop are all valid (checked here with the public in_sector and leg_ik).
+TEST(RotationPath, PlannerGrowsTheRadiusToTheFirstValidArc) {
+  auto p = gait_preset("tripod", robot().kinematics());
+  p.speed = 0;
+  p.turn_rate = 20 * M_PI / 180;
+  const double theta = arc_angle(p.turn_rate, 180 * kUnit);
+  int grown = 0;
+  for (int i = 0; i < kLegCount; ++i) {
+    const auto& leg = robot().kinematics().leg(i);
+    const auto plan = plan_leg(leg, p, i, kUnit);
+    ASSERT_GE(plan.radius_steps, 0) << kLegNames[i];
+    grown += plan.radius_steps > 0;
+    const Eigen::Vector3d c(p.start[i].x(), p.start[i].y(), -p.walk_height);
+    const Eigen::Vector2d line(std::cos(leg.psi), std::sin(leg.psi));
+    auto valid = [&](const Eigen::Vector3d& q) {
+      return in_sector(leg, q) && leg_ik(leg, body_to_leg(leg, q)).has_value();
+    };
+    for (int k = 0; k <= plan.radius_steps; ++k) {
+      const double r = c.head<2>().norm() + k * kRadiusStep;
+      const auto s = line_circle(c.head<2>(), line, {0, 0}, r);
+      ASSERT_FALSE(s.empty());
+      const double at = std::abs(s.front()) <= std::abs(s.back()) ? s.front() : s.back();
+      const Eigen::Vector3d mid = c + at * Eigen::Vector3d(line.x(), line.y(), 0);
+      const Eigen::Vector3d start = arc_point({0, 0}, mid, 0.5 * theta);
+      const bool ok = valid(start) && valid(arc_point({0, 0}, start, -0.5 * theta)) &&
+                      valid(arc_point({0, 0}, start, -theta));
+      EXPECT_EQ(ok, k == plan.radius_steps) << kLegNames[i] << " k " << k;
+      if (k == plan.radius_steps) {
+        EXPECT_NEAR((plan.start - start).norm(), 0.0, 1e-12) << kLegNames[i];
+        EXPECT_NEAR(plan.path_radius, r, 1e-12) << kLegNames[i];
+        EXPECT_NEAR((plan.stop - arc_point({0, 0}, start, -theta)).norm(), 0.0, 1e-12);
+      }
+    }
+  }
+  EXPECT_GT(grown, 0) << "no leg needed eq. (18) here; pick a case that does";
+}
+
+TEST(RotationPath, StraightWalksDoNotDependOnTheRotationPath) {
+  for (auto gait : {"basic", "tripod"}) {
+    const auto p = gait_preset(gait, robot().kinematics());
+    for (int i = 0; i < kLegCount; ++i) {
+      const auto& leg = robot().kinematics().leg(i);
+      const auto a = plan_leg(leg, p, i, kUnit, RotationPath::circle);
+      const auto b = plan_leg(leg, p, i, kUnit, RotationPath::twist);
+      EXPECT_EQ(a.start, b.start);
+      EXPECT_EQ(a.stop, b.stop);
+      EXPECT_EQ(a.path_radius, 0.0);
+      EXPECT_EQ(a.radius_steps, 0);
+    }
+  }
+}
+
+namespace {
+// The mirror image (y -> -y) of a command: direction and turn negate, and each leg's phase goes
+// to its mirror leg (L_k <-> R_k). The tripod's sets {L1, R2, L3, R4} and {R1, L2, R3, L4} are
+// each other's mirror images, so the mirrored tripod is the tripod with its sets swapped.
+WalkParams mirrored(WalkParams p) {
+  p.direction = -p.direction;
+  p.turn_rate = -p.turn_rate;
+  for (int k = 0; k < 4; ++k) {
+    std::swap(p.swing_start[k], p.swing_start[k + 4]);
+    std::swap(p.swing_duration[k], p.swing_duration[k + 4]);
+    std::swap(p.start[k], p.start[k + 4]);
+    p.start[k].y() = -p.start[k].y();
+    p.start[k + 4].y() = -p.start[k + 4].y();
+  }
+  return p;
+}
+Eigen::Vector3d flip(const Eigen::Vector3d& v) {
+  return {v.x(), -v.y(), v.z()};
+}
+}  // namespace
+
+// Planner, controller and IK are mirror-symmetric to rounding: a dry run (targets fed back as
+// measurements) of a command and of its mirror image commands mirrored foot points at every
+// step, on both rotation paths.
+TEST(RotationPath, MirroredCommandPlansAndStepsMirrored) {
+  auto p = gait_preset("tripod", robot().kinematics());
+  p.direction = 30 * M_PI / 180;
+  p.turn_rate = 20 * M_PI / 180;
+  const WalkParams m = mirrored(p);
+  for (auto path : {RotationPath::circle, RotationPath::twist}) {
+    WalkController a(robot().kinematics(), p, kUnit, nullptr, path);
+    WalkController b(robot().kinematics(), m, kUnit, nullptr, path);
+    for (int k = 0; k < 4; ++k)
+      for (auto [i, j] : {std::pair{k, k + 4}, std::pair{k + 4, k}}) {
+        EXPECT_NEAR((a.plans()[i].start - flip(b.plans()[j].start)).norm(), 0, 1e-12);
+        EXPECT_NEAR((a.plans()[i].stop - flip(b.plans()[j].stop)).norm(), 0, 1e-12);
+        EXPECT_EQ(a.plans()[i].stance_units, b.plans()[j].stance_units);
+        EXPECT_EQ(a.plans()[i].radius_steps, b.plans()[j].radius_steps);
+      }
+    auto qa = a.initial_angles(), qb = b.initial_angles();
+    double worst = 0;
+    for (int step = 0; step < 720; ++step) {
+      a.step(qa, qa);
+      b.step(qb, qb);
+      for (int k = 0; k < 4; ++k)
+        worst = std::max({worst, (a.foot_targets()[k] - flip(b.foot_targets()[k + 4])).norm(),
+                          (a.foot_targets()[k + 4] - flip(b.foot_targets()[k])).norm()});
+    }
+    EXPECT_LT(worst, 1e-9);
+  }
+}
+
+// The physics is mirror-symmetric only up to Bullet's solver order (links and contacts are
+// solved L1..R4, not mirrored), so a mirrored tripod walk is mirrored within a tolerance, not
+// exactly. Measured residuals (yaw sum, lateral sum, heading sum, forward difference) over
+// turns of +-10/20/40 deg/s at 0 and 0.069 m/s, directions +-30/90 deg with and without a turn,
+// both rotation paths: at most 0.013 deg of yaw, 0.12 mm lateral and forward, 0.033 deg of
+// heading. The tolerances are about 4x those. The preset's own -omega walk (its sets not
+// swapped) is the mirror walk half a cycle later, which differs by up to 1.7 deg of yaw,
+// 12.6 deg of heading and 12 mm (README): that is the gait's phase, not the physics.
+TEST(RotationPath, MirroredTripodWalkIsMirroredWithinTolerance) {
+  constexpr double kYawTolDeg = 0.05, kLateralTolM = 5e-4, kHeadingTolDeg = 0.1;
+  struct Case {
+    double direction_deg, turn_deg;
+  };
+  for (const Case c : {Case{0, 20}, Case{30, 0}, Case{30, 20}}) {
+    auto p = gait_preset("tripod", robot().kinematics());
+    p.direction = c.direction_deg * M_PI / 180;
+    p.turn_rate = c.turn_deg * M_PI / 180;
+    const auto a = run_walk(robot(), p);
+    const auto b = run_walk(robot(), mirrored(p));
+    ASSERT_TRUE(a.feasible && b.feasible) << a.reason << b.reason;
+    const std::string what =
+        "direction " + std::to_string(c.direction_deg) + " turn " + std::to_string(c.turn_deg);
+    EXPECT_GT(a.forward_m, 0.1) << what;  // a real walk, so the heading means something
+    EXPECT_NEAR(a.yaw_change_deg, -b.yaw_change_deg, kYawTolDeg) << what;
+    EXPECT_NEAR(a.lateral_m, -b.lateral_m, kLateralTolM) << what;
+    EXPECT_NEAR(a.forward_m, b.forward_m, kLateralTolM) << what;
+    EXPECT_NEAR(a.heading_deg, -b.heading_deg, kHeadingTolDeg) << what;
+    if (c.turn_deg != 0) {
+      EXPECT_NEAR(a.path_radius_error_m, b.path_radius_error_m, kLateralTolM) << what;
+    }
+  }
+}
+
+// Turning walks are reported by yaw commanded against achieved and by the path-radius error.
+TEST(RotationPath, RolloutReportsYawCommandedAndPathRadiusError) {
+  auto p = gait_preset("tripod", robot().kinematics());
+  const auto straight = run_walk(robot(), p);
+  EXPECT_EQ(straight.yaw_commanded_deg, 0.0);
+  EXPECT_TRUE(std::isnan(straight.path_radius_error_m));
+  // On the spot the commanded path is the start point: the error is the distance moved.
+  p.speed = 0;
+  p.turn_rate = 10 * M_PI / 180;
+  const auto spin = run_walk(robot(), p);
+  ASSERT_TRUE(spin.feasible) << spin.reason;
+  EXPECT_NEAR(spin.yaw_commanded_deg, 50.0, 1e-9);  // 10 deg/s x 5 s
+  EXPECT_NEAR(spin.path_radius_error_m, std::hypot(spin.forward_m, spin.lateral_m), 1e-12);
+  // Forward at 0.069 m/s turning 20 deg/s: the commanded circle has radius
+  // 0.069 / 0.349066 = 0.197670 m about (0, 0.197670) (the body starts at yaw 0, heading +x,
+  // and the displacement is (forward, lateral) in that frame).
+  p.speed = 0.069;
+  p.turn_rate = 20 * M_PI / 180;
+  const auto arc = run_walk(robot(), p);
+  ASSERT_TRUE(arc.feasible) << arc.reason;
+  EXPECT_NEAR(arc.yaw_commanded_deg, 100.0, 1e-9);
+  const double radius = 0.069 / (20 * M_PI / 180);
+  EXPECT_NEAR(radius, 0.197670, 1e-6);
+  EXPECT_NEAR(arc.path_radius_error_m, std::hypot(arc.forward_m, arc.lateral_m - radius) - radius,
+              1e-9);
+  EXPECT_LT(std::abs(arc.path_radius_error_m), 0.02);  // measured -0.006 m
+}
