@@ -617,10 +617,10 @@ TEST(RotationPath, MirroredCommandPlansAndStepsMirrored) {
 // solved L1..R4, not mirrored), so a mirrored tripod walk is mirrored within a tolerance, not
 // exactly. Measured residuals (yaw sum, lateral sum, heading sum, forward difference) over
 // turns of +-10/20/40 deg/s at 0 and 0.069 m/s, directions +-30/90 deg with and without a turn,
-// both rotation paths: at most 0.013 deg of yaw, 0.12 mm lateral and forward, 0.033 deg of
-// heading. The tolerances are about 4x those. The preset's own -omega walk (its sets not
-// swapped) is the mirror walk half a cycle later, which differs by up to 1.7 deg of yaw,
-// 12.6 deg of heading and 12 mm (README): that is the gait's phase, not the physics.
+// both rotation paths: at most 0.013 deg of yaw, 0.13 mm lateral and forward, 0.033 deg of
+// heading (walks that move). The tolerances are about 4x those. The preset's own -omega walk (its
+// sets not swapped) is the mirror walk half a cycle later, which differs by up to 1.7 deg of yaw,
+// 12.6 deg of heading and 13 mm (README): that is the gait's phase, not the physics.
 TEST(RotationPath, MirroredTripodWalkIsMirroredWithinTolerance) {
   constexpr double kYawTolDeg = 0.05, kLateralTolM = 5e-4, kHeadingTolDeg = 0.1;
   struct Case {
