@@ -67,7 +67,11 @@ gaitlab::cli::Register reg{
       app.callback([a] {
         using namespace gaitlab;
         steve::ServoResponseOptions o;
-        o.leg = steve::SteveModel::leg_index(a->leg);  // InputError naming the valid legs
+        try {
+          o.leg = steve::SteveModel::leg_index(a->leg);
+        } catch (const InputError& e) {
+          throw InputError(std::string("--leg: ") + e.what());
+        }
         steve::RobotOptions ro;
         ro.urdf = a->urdf;
         const auto robot = steve::Robot::load(ro);

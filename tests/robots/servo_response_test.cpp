@@ -1,0 +1,149 @@
+// The servo model's step response, stall torque and standing errors (robots/steve/README.md,
+// "Servo response beside the MG996R"), and `gaitlab servo`.
+#include "robots/steve/servo_response.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "tests/cli_fixture.hpp"
+
+using namespace gaitlab;
+using namespace gaitlab::steve;
+
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+const Robot& robot() {
+  static auto r = Robot::load();
+  return *r;
+}
+const ServoResponse& response() {
+  static const ServoResponse r = measure_servo_response(robot());
+  return r;
+}
+}  // namespace
+
+// The set point slews at the velocity limit and the joint lags it, so no 60 deg step reaches
+// within 2 deg sooner than (60 - 2) deg / 6 rad/s. The PD's tracking lag, (kd / kp) x 6 rad/s =
+// 3.4 deg, closes at its time constant kd / kp = 10 ms, so 50 ms past the slew (5 time
+// constants) is a generous bound on settling. The peak torque stays under the clamp: in the air
+// the slew limit, not the torque limit, sets the speed.
+TEST(ServoResponse, SixtyDegreeStepIsSlewLimitedAndSettles) {
+  const auto& r = response();
+  const ServoResponseOptions o;
+  EXPECT_DOUBLE_EQ(r.velocity_radps, 6.0);
+  EXPECT_DOUBLE_EQ(r.effort_nm, 1.0);
+  for (const ServoStep* s : {&r.up, &r.down}) {
+    SCOPED_TRACE(s == &r.up ? "up" : "down");
+    EXPECT_TRUE(s->foot_in_air);
+    EXPECT_LT(s->hold_torque_span_nm, 0.01);  // the folded leg holds still before the command
+    EXPECT_NEAR(std::abs(s->to_rad - s->from_rad), o.step, 1e-12);
+    EXPECT_NEAR(s->slew_s, o.step / r.velocity_radps, 1e-12);
+    ASSERT_TRUE(std::isfinite(s->reach_s));
+    ASSERT_TRUE(std::isfinite(s->settle_s));
+    EXPECT_GE(s->reach_s, (o.step - o.band) / r.velocity_radps);
+    EXPECT_GE(s->settle_s, s->reach_s);
+    EXPECT_LE(s->settle_s, s->slew_s + 0.05);
+    EXPECT_LT(s->overshoot_deg, o.band / kDeg);
+    EXPECT_LT(std::abs(s->final_error_deg), 1.0);  // gravity on the folded leg over kp
+    EXPECT_GT(s->peak_torque_nm, 0.0);
+    EXPECT_LT(s->peak_torque_nm, r.effort_nm);
+    EXPECT_EQ(s->samples.size(), static_cast<std::size_t>(std::lround(o.window_s / r.sample_s)));
+  }
+}
+
+// The README's warning: a leg held straight in the air makes the explicit PD chatter at the
+// default two sub-steps (knee and hip pitch bang between the torque limits).
+TEST(ServoResponse, StraightLegInTheAirChatters) {
+  ServoResponseOptions o;
+  o.knee = 0;
+  const auto r = measure_servo_response(robot(), o);
+  EXPECT_TRUE(r.up.foot_in_air);
+  EXPECT_GT(r.up.hold_torque_span_nm, 1.0);
+}
+
+// A foot pressed into the ground blocks the hip pitch: the servo applies exactly its clamp, the
+// error stays past effort / kp (7.2 deg) and the joint does not move.
+TEST(ServoResponse, StallTorqueIsTheClamp) {
+  const auto& r = response();
+  EXPECT_TRUE(r.stall.foot_on_ground);
+  EXPECT_DOUBLE_EQ(std::abs(r.stall.torque_nm), r.effort_nm);
+  EXPECT_LT(r.stall.torque_nm, 0.0);  // pushing the foot down, against the ground
+  EXPECT_GT(r.stall.error_deg, r.effort_nm / r.kp / kDeg);
+  EXPECT_LT(std::abs(r.stall.speed_degps), 1.0);
+}
+
+// Standing on eight feet, at rest: each servo's torque is kp times its error (the damping term
+// vanishes with the joint speed), no servo is at its clamp (|error| < effort / kp = 7.2 deg), and
+// every error stays inside the 2 deg band the step response uses (measured: 1.3 deg at the hip
+// pitch, the largest). The body sags, so each femur pitches up relative to the body and each
+// hip pitch error is positive; mirrored legs (L_i, R_i) hold the same errors, hip yaw mirrored.
+TEST(ServoResponse, StandingErrorsAreTheLoadOverKp) {
+  const auto& r = response();
+  ASSERT_EQ(r.standing.size(), 24u);
+  for (const auto& h : r.standing) {
+    SCOPED_TRACE(h.joint);
+    EXPECT_NEAR(h.torque_nm, -r.kp * h.error_deg * kDeg, 2e-3);
+    EXPECT_LT(std::abs(h.error_deg), r.effort_nm / r.kp / kDeg);
+    EXPECT_LT(std::abs(h.error_deg), 2.0);
+  }
+  for (int leg = 0; leg < 4; ++leg) {
+    const auto joint = [&](int l, int j) { return r.standing[robot().joint(l, j)]; };
+    SCOPED_TRACE(kLegNames[leg]);
+    EXPECT_GT(joint(leg, kHipPitch).error_deg, 0.5);
+    EXPECT_NEAR(joint(leg, kHipPitch).error_deg, joint(leg + 4, kHipPitch).error_deg, 0.02);
+    EXPECT_NEAR(joint(leg, kKnee).error_deg, joint(leg + 4, kKnee).error_deg, 0.02);
+    EXPECT_NEAR(joint(leg, kHipYaw).error_deg, -joint(leg + 4, kHipYaw).error_deg, 0.02);
+  }
+}
+
+TEST(ServoResponse, IsDeterministic) {
+  const auto a = measure_servo_response(robot());
+  const auto& b = response();
+  EXPECT_EQ(a.up.reach_s, b.up.reach_s);
+  EXPECT_EQ(a.up.final_error_deg, b.up.final_error_deg);
+  EXPECT_EQ(a.down.overshoot_deg, b.down.overshoot_deg);
+  EXPECT_EQ(a.stall.error_deg, b.stall.error_deg);
+  for (std::size_t k = 0; k < a.standing.size(); ++k)
+    EXPECT_EQ(a.standing[k].error_deg, b.standing[k].error_deg);
+}
+
+TEST(ServoResponse, RefusesBadOptions) {
+  ServoResponseOptions o;
+  o.leg = 8;
+  EXPECT_THROW(measure_servo_response(robot(), o), InputError);
+  o = {};
+  o.step = 0;
+  EXPECT_THROW(measure_servo_response(robot(), o), InputError);
+  o.step = 100 * kDeg;  // past the hip pitch's +90 deg from 0
+  EXPECT_THROW(measure_servo_response(robot(), o), InputError);
+  o = {};
+  o.knee = -3.0;  // past the knee's -2.6 rad limit
+  EXPECT_THROW(measure_servo_response(robot(), o), InputError);
+  o = {};
+  o.physics.substeps = 0;
+  EXPECT_THROW(measure_servo_response(robot(), o), InputError);
+}
+
+namespace {
+class ServoCli : public gaitlab::testing::CliTest {};
+}  // namespace
+
+TEST_F(ServoCli, JsonCarriesTheFiguresAndTheDatasheet) {
+  const auto j = run_json("servo");
+  ASSERT_TRUE(j.contains("step_up"));
+  EXPECT_GE(j["step_up"]["reach_s"].get<double>(), (60.0 - 2.0) * kDeg / 6.0);
+  EXPECT_DOUBLE_EQ(std::abs(j["stall"]["torque_nm"].get<double>()), 1.0);
+  EXPECT_EQ(j["standing"].size(), 24u);
+  EXPECT_EQ(j["datasheet"]["source"], "TowerPro MG996R datasheet");
+}
+
+TEST_F(ServoCli, BadInputIsOneLineExitTwo) {
+  expect_input_error("servo --leg X1", "--leg");
+  expect_input_error("servo --knee-deg nan", "--knee-deg");
+  expect_input_error("servo --knee-deg -170", "--knee-deg");
+  expect_input_error("servo --urdf /dev/zero", "--urdf");
+  expect_input_error("servo --bogus", "--bogus");
+}
