@@ -104,25 +104,27 @@ ServoResponse measure_servo_response(const Robot& robot, const ServoResponseOpti
   out.velocity_radps = link.velocity;
   out.sample_s = period / o.physics.substeps;
 
-  {  // Step: the other seven legs stand; the tested one is straightened, then lifted level.
+  const auto& knee_link = robot.body().links[robot.body().joints[knee]];
+  out.knee_rad = std::isnan(o.knee) ? knee_link.lower : o.knee;
+  if (out.knee_rad < knee_link.lower || out.knee_rad > knee_link.upper)
+    throw InputError("servo response: knee " + std::to_string(out.knee_rad * kRadToDeg) +
+                     " deg is outside the joint's limits [" +
+                     std::to_string(knee_link.lower * kRadToDeg) + ", " +
+                     std::to_string(knee_link.upper * kRadToDeg) + "] deg");
+
+  {  // Step: the other seven legs stand; the tested leg folds its knee, then levels its hip.
     std::vector<double> target;
     auto world = standing_world(robot, o.physics, target);
     hold(*world, o.settle_s, period);
     // Knee first, at the standing hip pitch (folding or opening it there lifts the foot), then
     // the hip pitch to 0.
-    const auto& knee_link = robot.body().links[robot.body().joints[knee]];
-    out.knee_rad = std::isnan(o.knee) ? knee_link.lower : o.knee;
-    if (out.knee_rad < knee_link.lower || out.knee_rad > knee_link.upper)
-      throw InputError("servo response: knee " + std::to_string(out.knee_rad * kRadToDeg) +
-                       " deg is outside the joint's limits [" +
-                       std::to_string(knee_link.lower * kRadToDeg) + ", " +
-                       std::to_string(knee_link.upper * kRadToDeg) + "] deg");
     target[knee] = out.knee_rad;
     world->set_targets(target);
     hold(*world, o.settle_s, period);
     target[pitch] = 0;
     world->set_targets(target);
     hold(*world, o.settle_s, period);
+    const bool in_air_before = !world->touches_ground(foot);  // hold() refreshed the contacts
     // The servos' torque over the last 0.25 s of the hold: still, or chattering.
     double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
     const long span_steps = std::lround(0.25 / out.sample_s);
@@ -139,12 +141,12 @@ ServoResponse measure_servo_response(const Robot& robot, const ServoResponseOpti
     out.up = record_step(*world, target, pitch, o.step, o, link.velocity);
     out.up.hold_torque_span_nm = span;
     hold(*world, period, period);  // one control step refreshes the contact flags
-    out.up.foot_in_air = !world->touches_ground(foot);
+    out.up.foot_in_air = in_air_before && !world->touches_ground(foot);
     out.down = record_step(*world, target, pitch, 0.0, o, link.velocity);
     out.down.foot_in_air = out.up.foot_in_air;
     out.down.hold_torque_span_nm = span;
   }
-  {  // Stall: the foot pressed into the ground; standing errors from a second, untouched world.
+  {  // Stall: the foot pressed into the ground.
     std::vector<double> target;
     auto world = standing_world(robot, o.physics, target);
     hold(*world, o.settle_s, period);
@@ -158,7 +160,7 @@ ServoResponse measure_servo_response(const Robot& robot, const ServoResponseOpti
     out.stall.speed_degps = s.qd[pitch] * kRadToDeg;
     out.stall.foot_on_ground = world->touches_ground(foot);
   }
-  {
+  {  // Standing: a fresh world, every servo holding the standing pose.
     std::vector<double> target;
     auto world = standing_world(robot, o.physics, target);
     hold(*world, 2 * o.settle_s, period);

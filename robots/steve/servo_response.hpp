@@ -52,7 +52,7 @@ struct ServoStep {
   double overshoot_deg = 0;    // largest excursion past the target, >= 0
   double final_error_deg = 0;  // q - target at the window's end
   double peak_torque_nm = 0;   // largest |tau| during the window
-  bool foot_in_air = false;    // the tested foot touched nothing before the command
+  bool foot_in_air = false;    // the tested foot touched nothing before and after the up step
   // Largest span (max - min) of the tested leg's hip-pitch or knee torque over the last 0.25 s
   // before the command, N m: ~0 when the servos hold still, ~2 x effort when they chatter.
   double hold_torque_span_nm = 0;
