@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "apps/command.hpp"
 #include "core/csv.hpp"
@@ -15,6 +16,9 @@ namespace {
 struct Args {
   std::string leg = "L1";
   double knee_deg = NAN;
+  std::size_t substeps = gaitlab::PhysicsOptions{}.substeps;
+  std::string walk;    // gait preset whose walk is checked for chatter ("" = none)
+  std::string params;  // walk parameters over the preset
   std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
 };
@@ -47,7 +51,9 @@ constexpr const char* kMethod =
     "feet, the hip pitch commanded 30 deg below its standing angle, pressing the foot into the "
     "ground; error and torque after 1 s. Standing: every joint's error (q - target) and torque "
     "after 2 s on eight feet. Datasheet: TowerPro MG996R, 0.17 s/60 deg at 4.8 V, 0.14 s/60 deg "
-    "at 6 V (no load); stall 0.92 N m at 4.8 V, 1.08 N m at 6 V";
+    "at 6 V (no load); stall 0.92 N m at 4.8 V, 1.08 N m at 6 V. --walk: a 5 s walk run as "
+    "run_walk runs it, every servo's torque read at every physics step; a reversal is a torque "
+    "going from beyond +0.5 N m to beyond -0.5 N m, or back, in one physics step (chatter)";
 
 gaitlab::cli::Register reg{
     "servo",
@@ -62,11 +68,22 @@ gaitlab::cli::Register reg{
                      "Knee of the stepped leg, deg, within the joint's limits; default: its lower "
                      "limit (fully folded). Past about -60 deg the servos chatter in the air")
           ->check(gaitlab::cli::real_in(-180, 180, "deg"));
+      gaitlab::cli::add_count(app, "--substeps", a->substeps,
+                              "Physics steps per 5/720 s control step, for every figure", 1, 16)
+          ->capture_default_str();
+      auto* walk_option =
+          app.add_option("--walk", a->walk,
+                         "Also count servo torque reversals in a 5 s walk of this gait preset "
+                         "(basic or tripod; default with --params: the file's gait)");
+      gaitlab::cli::add_input_file(app, "--params", a->params,
+                                   "Walk parameters file (TOML) over the preset, for the "
+                                   "reversal count");
       gaitlab::cli::add_urdf(app, a->urdf);
       gaitlab::cli::add_json(app, a->json, "Machine-readable output");
-      app.callback([a] {
+      app.callback([a, walk_option] {
         using namespace gaitlab;
         steve::ServoResponseOptions o;
+        o.physics.substeps = static_cast<int>(a->substeps);
         try {
           o.leg = steve::SteveModel::leg_index(a->leg);
         } catch (const InputError& e) {
@@ -85,12 +102,32 @@ gaitlab::cli::Register reg{
                              format_double(k.lower * 180 / M_PI) + ", " +
                              format_double(k.upper * 180 / M_PI) + "] deg");
         }
+        // The walk whose chatter is counted: --walk's preset, --params over its own gait's.
+        std::optional<steve::WalkParams> walk;
+        if (!a->walk.empty() || !a->params.empty()) {
+          const std::string gait = a->walk.empty() ? "basic" : a->walk;
+          try {
+            walk = steve::gait_preset(gait, robot->kinematics());
+          } catch (const InputError& e) {
+            throw InputError(std::string("--walk: ") + e.what());
+          }
+          if (!a->params.empty()) {
+            walk = steve::load_walk_params(a->params, &*walk);
+            if (walk->gait != gait && (walk->gait == "basic" || walk->gait == "tripod")) {
+              if (walk_option->count() > 0)
+                throw InputError("--params '" + a->params + "' is a " + walk->gait +
+                                 " walk but --walk is " + gait);
+              const auto base = steve::gait_preset(walk->gait, robot->kinematics());
+              walk = steve::load_walk_params(a->params, &base);
+            }
+          }
+        }
         const auto r = steve::measure_servo_response(*robot, o);
         nlohmann::ordered_json standing = nlohmann::ordered_json::array();
         for (auto& h : r.standing)
           standing.push_back(
               {{"joint", h.joint}, {"error_deg", h.error_deg}, {"torque_nm", h.torque_nm}});
-        const nlohmann::ordered_json j{
+        nlohmann::ordered_json j{
             {"leg", a->leg},
             {"kp_nm_per_rad", r.kp},
             {"kd_nms_per_rad", r.kd},
@@ -114,6 +151,20 @@ gaitlab::cli::Register reg{
               {"stall_torque_nm_4v8", 0.92},
               {"stall_torque_nm_6v", 1.08},
               {"dead_band_us", 5}}}};
+        steve::WalkChatter chatter;
+        if (walk) {
+          chatter = steve::count_torque_reversals(*robot, *walk, o.physics);
+          j["walk"] = {{"gait", walk->gait},
+                       {"speed_mps", walk->speed},
+                       {"substeps", o.physics.substeps},
+                       {"torque_reversals", chatter.reversals},
+                       {"swing_reversals", chatter.swing_reversals},
+                       {"hip_yaw_reversals", chatter.by_joint[0]},
+                       {"hip_pitch_reversals", chatter.by_joint[1]},
+                       {"knee_reversals", chatter.by_joint[2]},
+                       {"joint_steps", chatter.joint_steps},
+                       {"forward_m", chatter.forward_m}};
+        }
         if (a->json) {
           std::cout << j.dump() << "\n";
           return;
@@ -143,6 +194,14 @@ gaitlab::cli::Register reg{
         for (auto& h : r.standing)
           std::printf("    %-14s %+8.3f deg %+8.4f N m\n", h.joint.c_str(), h.error_deg,
                       h.torque_nm);
+        if (walk)
+          std::printf(
+              "  %s walk at %.3f m/s, 5 s, %d sub-steps: %ld torque reversals past +-0.5 "
+              "N m between physics steps (%ld in swing; hip yaw %ld, hip pitch %ld, knee "
+              "%ld) of %ld joint-steps; forward %.4f m\n",
+              walk->gait.c_str(), walk->speed, o.physics.substeps, chatter.reversals,
+              chatter.swing_reversals, chatter.by_joint[0], chatter.by_joint[1],
+              chatter.by_joint[2], chatter.joint_steps, chatter.forward_m);
         std::printf(
             "TowerPro MG996R datasheet: 0.17 s/60 deg at 4.8 V, 0.14 s/60 deg at 6 V (no "
             "load); stall 0.92 N m at 4.8 V, 1.08 N m at 6 V; dead band 5 us\n");

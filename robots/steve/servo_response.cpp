@@ -172,4 +172,65 @@ ServoResponse measure_servo_response(const Robot& robot, const ServoResponseOpti
   return out;
 }
 
+WalkChatter count_torque_reversals(const Robot& robot, const WalkParams& params,
+                                   const PhysicsOptions& physics, double seconds,
+                                   double threshold) {
+  std::string why;
+  if (!physics.valid(&why)) throw InputError("physics options: " + why);
+  if (!positive(seconds)) throw InputError("seconds must be > 0, got " + std::to_string(seconds));
+  if (!positive(threshold))
+    throw InputError("threshold must be > 0 N m, got " + std::to_string(threshold));
+  // As run_walk sets up and steps its rollout (rollout.cpp).
+  const double dt = physics.control_period;
+  WalkController controller(robot.kinematics(), params, dt);
+  std::array<Eigen::Vector3d, kLegCount> target = controller.initial_angles();
+  World world(robot.body(), physics, robot.feet());
+  std::vector<double> q(robot.body().joints.size(), 0.0);
+  auto to_physics = [&](const std::array<Eigen::Vector3d, kLegCount>& per_leg) {
+    for (int l = 0; l < kLegCount; ++l)
+      for (int j = 0; j < 3; ++j) q[robot.joint(l, j)] = per_leg[l][j];
+  };
+  to_physics(target);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = params.walk_height + robot.foot_radius() + 1e-3;
+  world.reset(base, q);
+  Sensors s = world.sensors();
+  const Eigen::Vector3d start = s.base_position;
+  // Joint index -> (leg, joint kind), for the per-kind and swing counts.
+  std::vector<std::pair<int, int>> owner(q.size());
+  for (int l = 0; l < kLegCount; ++l)
+    for (int j = 0; j < 3; ++j) owner[robot.joint(l, j)] = {l, j};
+  WalkChatter out;
+  std::vector<double> prev(q.size(), 0.0);
+  std::array<Eigen::Vector3d, kLegCount> measured;
+  const long steps = std::lround(seconds / dt);
+  for (long k = 0; k < steps; ++k) {
+    for (int l = 0; l < kLegCount; ++l)
+      for (int j = 0; j < 3; ++j) measured[l][j] = s.q[robot.joint(l, j)];
+    controller.step(measured, target);
+    to_physics(target);
+    world.set_targets(q);
+    for (int sub = 0; sub < physics.substeps; ++sub) {
+      world.step_physics();
+      if (world.blown_up()) throw std::runtime_error("servo chatter: the physics blew up");
+      const Sensors x = world.sensors();
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const double tau = x.tau[i];
+        if ((tau > threshold && prev[i] < -threshold) ||
+            (tau < -threshold && prev[i] > threshold)) {
+          ++out.reversals;
+          ++out.by_joint[owner[i].second];
+          if (!controller.stance()[owner[i].first]) ++out.swing_reversals;
+        }
+        prev[i] = tau;
+      }
+      out.joint_steps += static_cast<long>(q.size());
+      if (sub + 1 == physics.substeps) s = x;
+    }
+  }
+  const Eigen::Vector2d d = (s.base_position - start).head<2>();
+  out.forward_m = d.dot(Eigen::Vector2d(std::cos(params.direction), std::sin(params.direction)));
+  return out;
+}
+
 }  // namespace gaitlab::steve

@@ -15,12 +15,14 @@
 // - stall: the robot stands on eight feet and the tested leg's hip pitch is commanded
 //   stall_command below its standing angle, pressing the foot into the ground, which blocks it.
 // - standing: the robot stands on eight feet, every servo holding the standing pose.
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "core/physics.hpp"
 #include "robots/steve/robot.hpp"
+#include "robots/steve/walk.hpp"
 
 namespace gaitlab::steve {
 
@@ -87,5 +89,21 @@ struct ServoResponse {
 // Runs the three set-ups. InputError for invalid options; std::runtime_error if the physics
 // blows up.
 ServoResponse measure_servo_response(const Robot& robot, const ServoResponseOptions& options = {});
+
+// Servo chatter in a walk: run_walk's loop (same start, controller, targets and physics; no
+// metrics, and it runs the whole time even where run_walk would stop a failed walk), reading
+// every servo's torque at every physics step, which World::step does not show. A reversal is
+// one joint's torque going from beyond +threshold to beyond -threshold, or back, between two
+// consecutive physics steps: the explicit PD banging between its limits.
+struct WalkChatter {
+  long reversals = 0;              // over every joint and physics step
+  long swing_reversals = 0;        // of those, on legs the controller had in swing
+  std::array<long, 3> by_joint{};  // hip yaw, hip pitch, knee (summed over legs)
+  long joint_steps = 0;            // joints x physics steps observed
+  double forward_m = 0;            // displacement along the commanded direction
+};
+WalkChatter count_torque_reversals(const Robot& robot, const WalkParams& params,
+                                   const PhysicsOptions& physics = {}, double seconds = 5.0,
+                                   double threshold = 0.5);
 
 }  // namespace gaitlab::steve

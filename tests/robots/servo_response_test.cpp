@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "robots/steve/rollout.hpp"
 #include "tests/cli_fixture.hpp"
 
 using namespace gaitlab;
@@ -127,6 +128,46 @@ TEST(ServoResponse, RefusesBadOptions) {
   EXPECT_THROW(measure_servo_response(robot(), o), InputError);
 }
 
+// The chatter count steps the walk exactly as run_walk does: the same final displacement, bit
+// for bit, on a calm walk and on a chattering one.
+TEST(WalkChatter, StepsTheWalkAsRunWalkDoes) {
+  auto fast = gait_preset("tripod", robot().kinematics());
+  fast.speed = 0.15;
+  for (const auto& p : {gait_preset("basic", robot().kinematics()), fast}) {
+    SCOPED_TRACE(p.gait + " at " + std::to_string(p.speed));
+    const auto c = count_torque_reversals(robot(), p);
+    EXPECT_EQ(c.forward_m, run_walk(robot(), p).forward_m);
+    EXPECT_EQ(c.joint_steps, 24L * 720 * PhysicsOptions{}.substeps);
+  }
+}
+
+// The README's table: the presets' servos never bang between their limits; the tripod pushed to
+// 0.15 m/s swings with its knees opened and chatters at the default 2 sub-steps, far less at 4.
+TEST(WalkChatter, PresetsHoldStillAndAFastTripodChatters) {
+  for (const char* gait : {"basic", "tripod"})
+    EXPECT_EQ(count_torque_reversals(robot(), gait_preset(gait, robot().kinematics())).reversals, 0)
+        << gait;
+  auto fast = gait_preset("tripod", robot().kinematics());
+  fast.speed = 0.15;
+  const auto two = count_torque_reversals(robot(), fast);
+  EXPECT_GT(two.reversals, 100);
+  EXPECT_EQ(two.reversals, two.by_joint[0] + two.by_joint[1] + two.by_joint[2]);
+  EXPECT_LE(two.swing_reversals, two.reversals);
+  EXPECT_GT(two.swing_reversals, two.reversals / 2);  // legs in the air
+  PhysicsOptions four;
+  four.substeps = 4;
+  EXPECT_LT(count_torque_reversals(robot(), fast, four).reversals, two.reversals / 10);
+}
+
+TEST(WalkChatter, RefusesBadOptions) {
+  const auto p = gait_preset("basic", robot().kinematics());
+  EXPECT_THROW(count_torque_reversals(robot(), p, {}, 0.0), InputError);
+  EXPECT_THROW(count_torque_reversals(robot(), p, {}, 5.0, 0.0), InputError);
+  PhysicsOptions bad;
+  bad.substeps = 0;
+  EXPECT_THROW(count_torque_reversals(robot(), p, bad), InputError);
+}
+
 namespace {
 class ServoCli : public gaitlab::testing::CliTest {};
 }  // namespace
@@ -146,4 +187,20 @@ TEST_F(ServoCli, BadInputIsOneLineExitTwo) {
   expect_input_error("servo --knee-deg -170", "--knee-deg");
   expect_input_error("servo --urdf /dev/zero", "--urdf");
   expect_input_error("servo --bogus", "--bogus");
+  expect_input_error("servo --substeps 0", "--substeps");
+  expect_input_error("servo --substeps 17", "--substeps");
+  expect_input_error("servo --walk hexapod", "--walk");
+  expect_input_error("servo --params /dev/zero", "--params");
+  write("basic.toml", "name = \"basic\"\nspeed = 0.06\n");
+  expect_input_error("servo --walk tripod --params " + path("basic.toml"), "--walk");
+}
+
+TEST_F(ServoCli, WalkCountsReversalsOverTheFilesGait) {
+  write("fast.toml", "name = \"tripod\"\nspeed = 0.15\n");
+  const auto j = run_json("servo --params " + path("fast.toml"));
+  ASSERT_TRUE(j.contains("walk"));
+  EXPECT_EQ(j["walk"]["gait"], "tripod");
+  EXPECT_DOUBLE_EQ(j["walk"]["speed_mps"].get<double>(), 0.15);
+  EXPECT_GT(j["walk"]["torque_reversals"].get<long>(), 100);
+  EXPECT_EQ(j["walk"]["joint_steps"].get<long>(), 24L * 720 * 2);
 }
