@@ -68,7 +68,12 @@ gaitlab::cli::Register reg{
                             {"slides", row.slides},
                             {"left_sector", row.left_sector},
                             {"evaluations", row.evaluations},
-                            {"feasible_seeds", row.feasible_seeds}});
+                            {"feasible_seeds", row.feasible_seeds},
+                            {"torque_reversals", row.torque_reversals},
+                            {"chatters", row.chatters},
+                            {"speed_mps_4", row.speed_4},
+                            {"rotation_deg_4", row.rotation_4},
+                            {"gyro_deg_4", row.gyro_4}});
           nlohmann::ordered_json pareto = nlohmann::json::array();
           for (auto& p : r.pareto)
             pareto.push_back({{"gait", p.gait},
@@ -88,6 +93,7 @@ gaitlab::cli::Register reg{
             honest.push_back({{"gait", h.gait},
                               {"constraints", h.constraints},
                               {"speed_mps", h.speed_mps},
+                              {"seed_speeds_mps", h.seed_speeds},
                               {"untrained_speed_mps", h.untrained_speed},
                               {"target_speed_mps", h.target_factor * h.untrained_speed},
                               {"ladder", ladder}});

@@ -41,6 +41,14 @@ struct TableRow {
   bool slides = false;             // slip_ratio > 0.1: the walk wins by sliding, flagged
   bool left_sector = false;        // max_sector_deg > 22.5: a hip yaw left its sector, flagged
   std::size_t feasible_seeds = 0;  // honest rows: seeds that found a walk meeting every constraint
+  // The physics cross-check of the row's walk (robots/steve/README.md, "Servo response"): servo
+  // torque reversals (the explicit PD banging between its limits, counted at every physics step
+  // by count_torque_reversals), and the walk's speed, rotation and gyro re-run at 4 physics
+  // sub-steps instead of 2, where that chatter is gone. A row with more than 100 reversals is
+  // flagged: part of its gyro (and rotation) is numerical, not body motion.
+  long torque_reversals = 0;
+  double speed_4 = 0, rotation_4 = 0, gyro_4 = 0;
+  bool chatters = false;
 };
 
 // What one honest row aims at and what stops it.
@@ -49,7 +57,8 @@ struct HonestSummary {
   std::vector<std::string> constraints;  // the run's, as "NAME<=VALUE"
   double untrained_speed = 0;            // the preset walk's speed, m/s
   double target_factor = 0;              // issue 12: 2x basic, 3x tripod
-  double speed_mps = 0;                  // the honest row's speed
+  double speed_mps = 0;                  // the honest row's speed: the fastest over the seeds
+  std::vector<double> seed_speeds;       // each seed's best honest speed (NaN: none found)
   // The honest walk re-run with its commanded speed raised: the speed it reached and the
   // constraints it then broke (with their values), which is the constraint that binds.
   struct Step {
@@ -81,8 +90,10 @@ struct TableResult {
   double refine_gain = 0;  // BOBYQA fitness gain over the trained basic GA best
   double refine_start = 0;
   std::size_t refine_evaluations = 0;
-  std::size_t evaluations = 0;  // rollouts in all
-  double seconds = 0;           // wall time
+  std::size_t evaluations = 0;   // rollouts in all
+  double seconds = 0;            // wall time of this call
+  std::size_t resumed_jobs = 0;  // jobs continued from a --work checkpoint
+  double job_seconds = 0;        // the jobs' own wall time, summed over their sessions
   unsigned threads = 0;
 };
 

@@ -42,8 +42,18 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   for (auto& c : ref.columns) EXPECT_TRUE(t.has_column(c)) << c;
   for (auto c : {"slip_ratio", "support_ratio", "evaluations", "fitness_q1", "speed_q3"})
     EXPECT_TRUE(t.has_column(c)) << c;
-  for (auto c : {"leg_contact_steps", "max_sector_deg", "left_sector", "feasible_seeds"})
+  for (auto c : {"leg_contact_steps", "max_sector_deg", "left_sector", "feasible_seeds",
+                 "torque_reversals", "chatters", "speed_mps_4", "rotation_deg_4", "gyro_deg_4"})
     EXPECT_TRUE(t.has_column(c)) << c;
+  // The physics cross-check: the presets hold their servos still (no chatter), and at 4
+  // sub-steps walk within 10% of their speed at 2.
+  for (std::size_t i : {0u, 2u}) {
+    EXPECT_EQ(t.number(i, t.column("torque_reversals")), 0.0) << i;
+    EXPECT_EQ(t.number(i, t.column("chatters")), 0.0) << i;
+    EXPECT_NEAR(t.number(i, t.column("speed_mps_4")), t.number(i, t.column("speed_mps")),
+                0.1 * t.number(i, t.column("speed_mps")))
+        << i;
+  }
   // The thesis's rows in its order, then the honest rows.
   ASSERT_EQ(t.rows.size(), ref.rows.size() + 2);
   for (std::size_t i = 0; i < ref.rows.size(); ++i)
