@@ -20,6 +20,7 @@ struct Args {
   std::vector<std::string> constraints;
   std::string weights;
   bool json = false;
+  bool no_cache = false;
 };
 
 gaitlab::cli::Register reg{
@@ -71,6 +72,8 @@ gaitlab::cli::Register reg{
                    "nsga2: initial population around the start point (default: uniform)");
       gaitlab::cli::add_out(app, a->job.out, "Run folder");
       app.add_flag("--resume", a->job.resume, "Continue the run in --out (generations may rise)");
+      app.add_flag("--no-cache", a->no_cache,
+                   "Simulate every requested point, repeats too (outputs are the same either way)");
       gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");
       app.callback([a] {
         using namespace gaitlab;
@@ -123,6 +126,7 @@ gaitlab::cli::Register reg{
           job.optimiser_config.weights = gaitlab::cli::parse_list(a->weights, "--weights");
         }
         job.constraints = a->constraints;
+        job.cache = !a->no_cache;
         const auto out = run_job(job);
         const auto info = out.problem->objectives();
         nlohmann::ordered_json best = nullptr;
@@ -141,6 +145,8 @@ gaitlab::cli::Register reg{
                                  {"problem", job.problem},
                                  {"generations", out.run.generations},
                                  {"evaluations", out.run.evaluations},
+                                 {"session_evaluations", out.run.session_evaluations},
+                                 {"cache_hits", out.run.cache_hits},
                                  {"stopped_by", describe(out.run.stop)},
                                  {"seconds", out.run.elapsed_s},
                                  {"population", out.run.population.size()},
@@ -157,9 +163,10 @@ gaitlab::cli::Register reg{
         }
         if (!out.start_source.empty()) std::cout << "start: " << out.start_source << "\n";
         std::cout << "done: " << out.run.generations << " generations, " << out.run.evaluations
-                  << " evaluations, " << out.run.elapsed_s << " s; stopped by the "
-                  << describe(out.run.stop) << "; " << out.best_text << "; results in " << job.out
-                  << "/\n";
+                  << " evaluations (this session " << out.run.session_evaluations << ", "
+                  << out.run.cache_hits << " of them cache hits), " << out.run.elapsed_s
+                  << " s; stopped by the " << describe(out.run.stop) << "; " << out.best_text
+                  << "; results in " << job.out << "/\n";
       });
     }};
 }  // namespace

@@ -56,6 +56,7 @@ class ConstrainedProblem : public Problem {
   Vector read_point_file(const std::string& path) const override {
     return inner_->read_point_file(path);
   }
+  bool deterministic() const override { return inner_->deterministic(); }
   Evaluation evaluate(const Vector& x) const override;
 
   const Problem& inner() const { return *inner_; }

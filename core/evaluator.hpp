@@ -1,8 +1,17 @@
 #pragma once
 // Batch evaluation: the one place that knows about threads (a later MPI backend goes here too).
 // Results are written by index, so the output never depends on the thread count or scheduling.
+//
+// Per-run evaluation cache (off by default; results/run.cpp turns it on for one run): while on,
+// a point of a batch that is bitwise equal to one evaluated earlier with the cache on (in an
+// earlier batch or earlier in the same batch) is answered with that Evaluation instead of being
+// evaluated again, for problems whose Problem::deterministic() holds. Such a problem would have
+// returned the same Evaluation, so no output changes; only fewer rollouts run. count() still
+// counts every evaluation requested (a budget is the optimiser's requests), cache_hits() those
+// answered from the cache, so simulated = count() - cache_hits() over the cache's life.
 #include <atomic>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "core/problem.hpp"
@@ -13,11 +22,14 @@ class Evaluator {
  public:
   // threads == 0 means all hardware threads.
   explicit Evaluator(unsigned threads = 0);
+  ~Evaluator();
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
   unsigned threads() const { return threads_; }
   // Evaluate a batch in parallel; a problem that throws marks that point infeasible with the
   // exception's message as the reason, and the batch goes on.
   std::vector<Evaluation> evaluate(const Problem& problem, const std::vector<Vector>& batch) const;
-  // Total number of single evaluations done through this evaluator.
+  // Total number of single evaluations requested through this evaluator (cache hits included).
   std::size_t count() const { return count_.load(); }
   void set_count(std::size_t n) { count_.store(n); }
   // Budget: total evaluations allowed (0 = no limit). An optimiser sizes each batch to
@@ -28,10 +40,23 @@ class Evaluator {
   // Evaluations still allowed; SIZE_MAX when there is no limit.
   std::size_t remaining() const;
 
+  // Turns the cache (header comment) on or off; either way it is emptied and cache_hits() reset.
+  // While on, it serves one problem object: a batch of another is a std::logic_error. It holds
+  // at most cache_capacity entries and is emptied when a batch would overflow it.
+  void set_cache(bool on);
+  bool cache() const { return cache_on_; }
+  // Evaluations answered from the cache since the last set_cache.
+  std::size_t cache_hits() const { return hits_; }
+  static constexpr std::size_t cache_capacity = std::size_t{1} << 16;
+
  private:
+  struct Cache;
   unsigned threads_;
   mutable std::atomic<std::size_t> count_{0};
   std::size_t limit_ = 0;
+  bool cache_on_ = false;
+  mutable std::size_t hits_ = 0;
+  std::unique_ptr<Cache> cache_;
 };
 
 }  // namespace gaitlab

@@ -81,6 +81,10 @@ class Problem {
   // The point a file written by point_file (or edited by hand) gives; empty when the problem has
   // no point files. InputError naming the file when it is not one of this problem's.
   virtual Vector read_point_file(const std::string& /*path*/) const { return {}; }
+  // True when evaluate(x) always returns the same Evaluation for bitwise the same x (every
+  // built-in problem: seeded rollouts, closed-form benchmarks). The Evaluator's per-run cache
+  // answers repeated points only for such problems; a noisy problem returns false.
+  virtual bool deterministic() const { return true; }
   // Thread-safe single evaluation.
   virtual Evaluation evaluate(const Vector& x) const = 0;
 };

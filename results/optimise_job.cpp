@@ -299,6 +299,7 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
   ro.out_dir = job.out;
   ro.resume = job.resume;
   ro.quiet = job.quiet;
+  ro.cache = job.cache;
   ro.config_text = job_config(job, problem);
   ro.on_generation = job.on_generation;
   const Criterion criterion = out.criterion;

@@ -43,6 +43,7 @@ struct OptimiseJob {
   std::string out;       // run folder
   bool resume = false;
   bool quiet = false;
+  bool cache = true;  // RunOptions::cache: outputs are byte-identical either way
   // default empty: passed to RunOptions::on_generation (see results/run.hpp).
   std::function<void(std::size_t, std::size_t, const Population&)> on_generation;
 };

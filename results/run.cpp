@@ -275,6 +275,13 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     throw std::logic_error("RunOptions::folder is '" + folder.dir().string() + "', out_dir '" +
                            options.out_dir + "'");
 
+  // The cache lives for this call: a later run on the same Evaluator starts without it.
+  struct CacheScope {
+    Evaluator& e;
+    ~CacheScope() { e.set_cache(false); }
+  } cache_scope{evaluator};
+  evaluator.set_cache(options.cache);
+
   RunResult result;
   Rng rng(options.seed);
   std::vector<HistoryRow> history;
@@ -332,6 +339,7 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   } else {
     prepare_fresh(folder);
   }
+  const std::size_t evaluations_before = result.resumed ? evaluator.count() : 0;
 
   // With no generation limit the progress steps are evaluations, so the ETA counts the budget.
   const bool by_evaluations = options.generations == 0;
@@ -377,6 +385,8 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
 
   result.generations = generation;
   result.evaluations = evaluator.count();
+  result.session_evaluations = evaluator.count() - evaluations_before;
+  result.cache_hits = evaluator.cache_hits();
   result.optimiser_done = optimiser.done(problem, pop);
   result.budget_reached = budget_reached();
   result.stop = result.optimiser_done   ? StopReason::optimiser

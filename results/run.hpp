@@ -80,6 +80,10 @@ struct RunOptions {
   // that writes more into the folder after the run (run_job's best.toml) opens it first and
   // passes it here, so one lock covers every write; its dir() must be out_dir.
   RunFolder* folder = nullptr;
+  // default true: the Evaluator's per-run cache (core/evaluator.hpp) answers points the run has
+  // already evaluated, for a deterministic problem; every output is byte-identical either way,
+  // so it is not part of config_text. It starts empty on resume.
+  bool cache = true;
 };
 
 // Throws InputError naming the violated field.
@@ -96,11 +100,15 @@ const char* describe(StopReason reason);
 struct RunResult {
   Population population;        // the final population
   std::size_t generations = 0;  // generation number of `population` (0 = initial)
-  std::size_t evaluations = 0;  // total evaluations, over all sessions
-  double elapsed_s = 0.0;       // wall time, summed over all sessions [s]
-  double session_s = 0.0;       // wall time of this call [s]
-  bool optimiser_done = false;  // the optimiser's done() held for the final population
-  bool budget_reached = false;  // max_evaluations was reached
+  std::size_t evaluations = 0;  // total evaluations requested, over all sessions (the budget's)
+  // Of this session's evaluations, those answered from the per-run cache (RunOptions::cache), so
+  // this session simulated (evaluations - evaluations at its start) - cache_hits.
+  std::size_t cache_hits = 0;
+  std::size_t session_evaluations = 0;  // evaluations requested in this call
+  double elapsed_s = 0.0;               // wall time, summed over all sessions [s]
+  double session_s = 0.0;               // wall time of this call [s]
+  bool optimiser_done = false;          // the optimiser's done() held for the final population
+  bool budget_reached = false;          // max_evaluations was reached
   StopReason stop = StopReason::generations;  // what ended the run (first that held, in the
                                               // order optimiser, evaluations, generations)
   bool resumed = false;                       // continued from a checkpoint
@@ -108,7 +116,8 @@ struct RunResult {
 
 // Runs (or resumes) an optimisation into options.out_dir. The driver owns `evaluator`'s count:
 // it is set to 0 on a fresh run and to the checkpoint's count on resume, so an optimiser that
-// reads it behaves the same either way. `start` is passed to Optimiser::initialise (fresh runs).
+// reads it behaves the same either way; its cache is on (RunOptions::cache) for the call only.
+// `start` is passed to Optimiser::initialise (fresh runs).
 // A fresh run into a folder that already holds a run is an InputError (nothing is overwritten).
 RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, Evaluator& evaluator,
                            const RunOptions& options, const Vector& start = {});

@@ -541,3 +541,35 @@ TEST_F(OptimiseCli, WalkRefusesAParamsFileOfAnotherGait) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, ::testing::HasSubstr("tripod walk"));
 }
+
+TEST(OptimiseJob, TheEvaluationCacheLeavesEveryFileOfAGaGaitRunByteIdentical) {
+  const auto on = fresh_dir("cache_on"), off = fresh_dir("cache_off");
+  auto job = [](const std::string& out, bool cache) {
+    OptimiseJob j;
+    j.optimiser = "ga";
+    j.problem = "gait-basic";
+    j.generations = 3;
+    j.seed = 2;
+    j.threads = 2;
+    j.out = out;
+    j.quiet = true;
+    j.cache = cache;
+    return j;
+  };
+  const auto a = run_job(job(on, true));
+  const auto b = run_job(job(off, false));
+  EXPECT_EQ(a.run.evaluations, b.run.evaluations);
+  EXPECT_GT(a.run.cache_hits, 0u);  // the comparison below is not vacuous
+  EXPECT_EQ(b.run.cache_hits, 0u);
+  for (const char* f : {"front.csv", "best.toml", "checkpoint/population.csv"})
+    EXPECT_EQ(bytes(on + "/" + f), bytes(off + "/" + f)) << f;
+  auto sa = parse_state_toml(bytes(on + "/checkpoint/state.toml"), "on");
+  auto sb = parse_state_toml(bytes(off + "/checkpoint/state.toml"), "off");
+  EXPECT_EQ(sa.rng_state, sb.rng_state);
+  EXPECT_EQ(sa.population_hash, sb.population_hash);
+  EXPECT_EQ(sa.config_text, sb.config_text);
+  EXPECT_EQ(sa.evaluations, sb.evaluations);
+  EXPECT_EQ(sa.history.erase("elapsed_s"), 1u);
+  EXPECT_EQ(sb.history.erase("elapsed_s"), 1u);
+  EXPECT_EQ(sa.history, sb.history);  // every history.csv column but the wall time
+}

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "optimisers/ga.hpp"
 #include "results/run_files.hpp"
 #include "results/run_folder.hpp"
 #include "tests/temp_path.hpp"
@@ -920,6 +922,47 @@ TEST(Run, ValidationNamesTheField) {
   RandomWalk opt;
   EXPECT_THROW(run(opt, prob, o), InputError);
   EXPECT_FALSE(fs::exists(o.out_dir));
+}
+
+// Sphere that counts the evaluations really run.
+class CountedSphere : public Sphere {
+ public:
+  Evaluation evaluate(const Vector& x) const override {
+    ++calls;
+    return Sphere::evaluate(x);
+  }
+  mutable std::atomic<std::size_t> calls{0};
+};
+
+TEST(Run, TheEvaluationCacheChangesNoOutputAndCountsItsHits) {
+  const Ga ga{GaOptions{}};  // the thesis GA: elites copied, mutation 1/n (often changes nothing)
+  CountedSphere with, without;
+  const fs::path on = fresh_dir("cache_on"), off = fresh_dir("cache_off");
+  const RunResult r_on = run(ga, with, opts(on, 30), 2);
+  RunOptions o = opts(off, 30);
+  o.cache = false;
+  const RunResult r_off = run(ga, without, o, 2);
+  expect_same_run(on, off);
+  EXPECT_EQ(r_on.evaluations, r_off.evaluations);
+  EXPECT_EQ(r_on.session_evaluations, r_on.evaluations);
+  EXPECT_GT(r_on.cache_hits, 0u);
+  EXPECT_EQ(r_off.cache_hits, 0u);
+  EXPECT_EQ(with.calls.load(), r_on.evaluations - r_on.cache_hits);
+  EXPECT_EQ(without.calls.load(), r_off.evaluations);
+
+  // Stopped at generation 12 and resumed (the cache starts empty): still the same run, and the
+  // session's figures are the session's.
+  CountedSphere resumed_problem;
+  const fs::path resumed = fresh_dir("cache_resumed");
+  const RunResult first = run(ga, resumed_problem, opts(resumed, 12), 1);
+  o = opts(resumed, 30);
+  o.resume = true;
+  resumed_problem.calls = 0;
+  const RunResult second = run(ga, resumed_problem, o, 1);
+  expect_same_run(on, resumed);
+  EXPECT_EQ(second.evaluations, r_on.evaluations);
+  EXPECT_EQ(second.session_evaluations, r_on.evaluations - first.evaluations);
+  EXPECT_EQ(resumed_problem.calls.load(), second.session_evaluations - second.cache_hits);
 }
 
 }  // namespace

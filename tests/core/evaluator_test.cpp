@@ -1,0 +1,150 @@
+#include "core/evaluator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/error.hpp"
+
+namespace gaitlab {
+namespace {
+
+// f = (x0 + 2 x1, x0 * x1); counts the calls that really ran. Throws for x0 > 9, so the error
+// path is cached like any other result. `noisy` declares it non-deterministic.
+class Counted : public Problem {
+ public:
+  explicit Counted(bool noisy = false) : noisy_(noisy) {}
+  std::string name() const override { return "counted"; }
+  std::size_t dimension() const override { return 2; }
+  Vector lower() const override { return {-10, -10}; }
+  Vector upper() const override { return {10, 10}; }
+  std::vector<std::string> variable_names() const override { return {"a", "b"}; }
+  std::vector<ObjectiveInfo> objectives() const override {
+    return {{"f", Sense::minimise, ""}, {"g", Sense::minimise, ""}};
+  }
+  bool deterministic() const override { return !noisy_; }
+  Evaluation evaluate(const Vector& x) const override {
+    ++calls;
+    if (x[0] > 9) throw std::runtime_error("a above 9");
+    Evaluation e;
+    // Tells 0.0 from -0.0, so a cache keyed by value (not bits) would answer wrongly.
+    e.objectives = {x[0] + 2 * x[1], x[1] == 0 ? std::copysign(1.0, x[1]) : x[0] * x[1]};
+    return e;
+  }
+  mutable std::atomic<int> calls{0};
+
+ private:
+  bool noisy_;
+};
+
+void expect_same(const std::vector<Evaluation>& a, const std::vector<Evaluation>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].objectives, b[i].objectives) << i;
+    EXPECT_EQ(a[i].feasible, b[i].feasible) << i;
+    EXPECT_EQ(a[i].reason, b[i].reason) << i;
+    EXPECT_EQ(a[i].violation, b[i].violation) << i;
+  }
+}
+
+TEST(Evaluator, CacheIsOffByDefault) {
+  Counted p;
+  Evaluator ev(1);
+  EXPECT_FALSE(ev.cache());
+  ev.evaluate(p, {{1, 2}, {1, 2}});
+  ev.evaluate(p, {{1, 2}});
+  EXPECT_EQ(p.calls, 3);
+  EXPECT_EQ(ev.count(), 3u);
+  EXPECT_EQ(ev.cache_hits(), 0u);
+}
+
+TEST(Evaluator, CacheAnswersRepeatsWithinAndAcrossBatchesAndCountsThem) {
+  for (unsigned threads : {1u, 2u}) {
+    Counted cached, plain;
+    Evaluator ev(threads), reference(threads);
+    ev.set_cache(true);
+    const std::vector<Vector> first = {{1, 2}, {3, 4}, {1, 2}, {9.5, 0}, {9.5, 0}};
+    const std::vector<Vector> second = {{3, 4}, {5, 6}, {9.5, 0}, {1, 2}};
+    expect_same(ev.evaluate(cached, first), reference.evaluate(plain, first));
+    EXPECT_EQ(cached.calls, 3) << threads;  // (1,2), (3,4), (9.5,0)
+    EXPECT_EQ(ev.cache_hits(), 2u);
+    expect_same(ev.evaluate(cached, second), reference.evaluate(plain, second));
+    EXPECT_EQ(cached.calls, 4) << threads;  // only (5,6) is new
+    EXPECT_EQ(ev.cache_hits(), 5u);
+    // The budget counts requests, hits included.
+    EXPECT_EQ(ev.count(), 9u);
+    EXPECT_EQ(ev.count() - ev.cache_hits(), static_cast<std::size_t>(cached.calls.load()));
+    const auto failed = ev.evaluate(cached, {{9.5, 0}});
+    EXPECT_FALSE(failed[0].feasible);
+    EXPECT_EQ(failed[0].reason, "a above 9");
+  }
+}
+
+TEST(Evaluator, CacheKeysAreBitwise) {
+  Counted p;
+  Evaluator ev(1);
+  ev.set_cache(true);
+  const auto out = ev.evaluate(p, {{1, 0.0}, {1, -0.0}});
+  EXPECT_EQ(p.calls, 2);
+  EXPECT_EQ(out[0].objectives[1], 1.0);
+  EXPECT_EQ(out[1].objectives[1], -1.0);
+  ev.evaluate(p, {{1, std::nextafter(0.0, 1.0)}});
+  EXPECT_EQ(p.calls, 3);
+  EXPECT_EQ(ev.cache_hits(), 0u);
+}
+
+TEST(Evaluator, ANonDeterministicProblemOptsOut) {
+  Counted noisy(true);
+  Evaluator ev(2);
+  ev.set_cache(true);
+  ev.evaluate(noisy, {{1, 2}, {1, 2}});
+  ev.evaluate(noisy, {{1, 2}});
+  EXPECT_EQ(noisy.calls, 3);
+  EXPECT_EQ(ev.cache_hits(), 0u);
+  EXPECT_EQ(ev.count(), 3u);
+}
+
+TEST(Evaluator, SetCacheEmptiesItAndOneCacheServesOneProblem) {
+  Counted a, b;
+  Evaluator ev(1);
+  ev.set_cache(true);
+  ev.evaluate(a, {{1, 2}});
+  ev.evaluate(a, {{1, 2}});
+  EXPECT_EQ(ev.cache_hits(), 1u);
+  EXPECT_THROW(ev.evaluate(b, {{1, 2}}), std::logic_error);
+  ev.set_cache(true);  // emptied: a new run, possibly of another problem
+  EXPECT_EQ(ev.cache_hits(), 0u);
+  ev.evaluate(b, {{1, 2}});
+  EXPECT_EQ(b.calls, 1);
+  ev.set_cache(false);
+  ev.evaluate(b, {{1, 2}});
+  EXPECT_EQ(b.calls, 2);
+}
+
+TEST(Evaluator, AFullCacheIsEmptiedNotGrown) {
+  Counted p;
+  Evaluator ev(1);
+  ev.set_cache(true);
+  std::vector<Vector> batch;
+  for (std::size_t i = 0; i < Evaluator::cache_capacity; ++i)
+    batch.push_back({static_cast<double>(i) * 1e-4, 1});
+  ev.evaluate(p, batch);
+  ev.evaluate(p, {batch[0]});  // would overflow: emptied first, so evaluated again
+  EXPECT_EQ(p.calls, static_cast<int>(Evaluator::cache_capacity) + 1);
+  ev.evaluate(p, {batch[0]});
+  EXPECT_EQ(ev.cache_hits(), 1u);
+}
+
+TEST(Evaluator, ABudgetTooSmallForTheBatchIsRefusedWithTheCacheOn) {
+  Counted p;
+  Evaluator ev(1);
+  ev.set_cache(true);
+  ev.set_limit(2);
+  EXPECT_THROW(ev.evaluate(p, {{1, 2}, {1, 2}, {1, 2}}), InputError);
+  EXPECT_EQ(p.calls, 0);
+}
+
+}  // namespace
+}  // namespace gaitlab
