@@ -17,9 +17,11 @@
 #include <vector>
 
 #include "apps/command.hpp"
+#include "benchmarks/problems.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
 #include "core/physics.hpp"
+#include "optimisers/nsga2.hpp"
 #include "results/optimise_job.hpp"
 #include "robots/steve/gait_problem.hpp"
 #include "robots/steve/robot.hpp"
@@ -111,6 +113,42 @@ struct BareWorld {
     world->set_targets(q);
   }
 };
+
+// NSGA-II's cost per generation beside the rollouts (issue 14): ZDT1, population 100, 1,000
+// generations, one thread, through the run driver (evaluation, variation, sorting, history and
+// checkpoints) into a temporary folder, checkpointed every generation and every 100.
+nlohmann::ordered_json nsga2_overhead(double budget_s) {
+  using namespace gaitlab;
+  namespace fs = std::filesystem;
+  constexpr std::size_t kGenerations = 1000;
+  const auto zdt1 = make_benchmark("zdt1");
+  Nsga2Options o;
+  o.population = 100;
+  const Nsga2 nsga2(o);
+  std::string tmpl = (fs::temp_directory_path() / "gaitlab-bench-XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw InputError("cannot create a temporary folder in /tmp");
+  nlohmann::ordered_json j{{"problem", "zdt1"}, {"population", 100}, {"generations", kGenerations}};
+  for (std::size_t every : {1u, 100u}) {
+    const auto t = time_own(
+        [&] {
+          fs::remove_all(fs::path(tmpl) / "run");
+          Evaluator evaluator(1);
+          RunOptions ro;
+          ro.generations = kGenerations;
+          ro.out_dir = (fs::path(tmpl) / "run").string();
+          ro.quiet = true;
+          ro.checkpoint_every = every;
+          const auto t0 = Clock::now();
+          (void)run_optimisation(nsga2, *zdt1, evaluator, ro);
+          return seconds_since(t0);
+        },
+        budget_s);
+    j["ms_per_generation_checkpoint_every_" + std::to_string(every)] =
+        1e3 * median(t) / double(kGenerations);
+  }
+  fs::remove_all(tmpl);
+  return j;
+}
 
 nlohmann::ordered_json run_bench(const Args& a) {
   using namespace gaitlab;
@@ -229,6 +267,7 @@ nlohmann::ordered_json run_bench(const Args& a) {
                      {"max_rss_mb", max_rss_mb()}};
     fs::remove_all(dir);
   }
+  j["nsga2"] = nsga2_overhead(budget);
   j["max_rss_mb"] = max_rss_mb();
   return j;
 }
@@ -266,6 +305,11 @@ void print_text(const nlohmann::ordered_json& j) {
         o.at("threads").get<int>(), d(o, "wall_s"), d(o, "evaluations_per_s"), d(o, "max_rss_mb"),
         d(o, "max_rss_before_mb"));
   }
+  const auto& n = j.at("nsga2");
+  std::printf(
+      "  nsga2 on zdt1       %8.3f ms per generation (population 100, 1000 generations, 1 "
+      "thread, checkpoint every generation), %.3f ms (every 100)\n",
+      d(n, "ms_per_generation_checkpoint_every_1"), d(n, "ms_per_generation_checkpoint_every_100"));
   std::printf("  max RSS             %8.1f MB\n", d(j, "max_rss_mb"));
 }
 
@@ -277,7 +321,10 @@ constexpr const char* kMethod =
     "of one closed-loop rollout on 1 thread (run_walk, World build included); the same model "
     "bare (standing pose, constant targets, no controller or IK; World built outside the timing) "
     "stepped by World::step for as many control steps, and World::step_physics per step; "
-    "optionally the wall time and peak RSS (getrusage) of an optimisation run of --evaluations. "
+    "optionally the wall time and peak RSS (getrusage) of an optimisation run of --evaluations; "
+    "NSGA-II's wall time per generation on ZDT1 (population 100, 1000 generations, 1 thread, "
+    "through the run driver: evaluation, variation, sorting, history and checkpoints every "
+    "generation or every 100, into a temporary folder). "
     "Each case: one warm-up, then repeats for --seconds-per-case (at least 5); the median is "
     "reported. The machine's load average is printed: other processes distort every figure";
 

@@ -72,6 +72,14 @@ gaitlab::cli::Register reg{
                    "nsga2: initial population around the start point (default: uniform)");
       gaitlab::cli::add_out(app, a->job.out, "Run folder");
       app.add_flag("--resume", a->job.resume, "Continue the run in --out (generations may rise)");
+      gaitlab::cli::add_count(app, "--checkpoint-every", a->job.checkpoint_every,
+                              "Checkpoint every N generations (default 1; the first and last "
+                              "always): a kill loses at most N - 1, --resume ends the same",
+                              1, gaitlab::cli::kMaxGenerations);
+      app.add_option("--checkpoint-seconds", a->job.checkpoint_seconds,
+                     "Also checkpoint a generation ending S s or more after the last checkpoint "
+                     "(default 0: off)")
+          ->check(gaitlab::cli::real_in(0, 1e6, "s"));
       app.add_flag("--no-cache", a->no_cache,
                    "Simulate every requested point, repeats too (outputs are the same either way)");
       gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");

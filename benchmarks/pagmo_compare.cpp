@@ -9,12 +9,21 @@
 //   runs.csv        one row per (problem, optimiser, seed): evaluations, front size, hypervolume
 //   comparison.csv  per problem: medians, quartiles, IQRs, two-sided rank-sum p, verdict
 //   comparison.md   the same as a table, with the settings and the command that regenerates it
+// With --timing it writes nothing and prints speed figures beside pagmo's instead (issue 14):
+// NSGA-II on ZDT1, population 100, 1,000 generations, one thread, wall ms per generation (pagmo's
+// evolve; gaitlab's evolve alone; gaitlab's whole run through results/run, checkpoint every 1 and
+// every 100 generations), and exact hypervolume of 2,000 points on the unit sphere in 4 and 5
+// objectives (pagmo's hypervolume::compute; gaitlab's benchmarks/indicators), each the median of
+// interleaved repeats.
 // Exit codes: 0 success, 2 bad input, 1 internal failure.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -23,6 +32,7 @@
 #include <pagmo/config.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
+#include <pagmo/utils/hypervolume.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,6 +45,7 @@
 #include "core/evaluator.hpp"
 #include "core/rng.hpp"
 #include "optimisers/nsga2.hpp"
+#include "results/run.hpp"
 
 namespace gaitlab {
 namespace {
@@ -216,6 +227,110 @@ int run(const Settings& s, const std::string& command) {
   return 0;
 }
 
+double seconds_of(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The cases' medians over `repeats` rounds, each round running every case once (so a change of
+// load hits them alike).
+std::vector<double> interleaved(const std::vector<std::function<void()>>& cases, int repeats) {
+  std::vector<std::vector<double>> t(cases.size());
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t i = 0; i < cases.size(); ++i) t[i].push_back(seconds_of(cases[i]));
+  std::vector<double> out;
+  for (auto& v : t) out.push_back(median_of(v));
+  return out;
+}
+
+int timing(int repeats) {
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) < 1) load[0] = -1;
+  std::cout << "gaitlab_pagmo_compare --timing (pagmo " << PAGMO_VERSION << "; median of "
+            << repeats << " interleaved repeats; load average " << load[0] << ")\n";
+  const std::shared_ptr<const BenchmarkProblem> zdt1 = make_benchmark("zdt1");
+  constexpr std::size_t kGenerations = 1000, kPopulation = 100;
+  Nsga2Options o;
+  o.population = kPopulation;
+  o.eta_c = eta_c;
+  o.p_c = p_c;
+  o.eta_m = eta_m;
+  o.p_m = 1.0 / double(zdt1->dimension());
+  const Nsga2 nsga2(o);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("gaitlab-pagmo-timing-" + std::to_string(::getpid()));
+  auto gaitlab_run = [&](std::size_t every) {
+    std::filesystem::remove_all(dir);
+    Evaluator evaluator(1);
+    RunOptions ro;
+    ro.generations = kGenerations;
+    ro.out_dir = dir.string();
+    ro.quiet = true;
+    ro.checkpoint_every = every;
+    (void)run_optimisation(nsga2, *zdt1, evaluator, ro);
+  };
+  const std::vector<double> t =
+      interleaved({[&] {
+                     const pagmo::problem prob{PagmoProblem{zdt1}};
+                     pagmo::population pop(prob, kPopulation, 1u);
+                     const pagmo::algorithm algo{pagmo::nsga2(static_cast<unsigned>(kGenerations),
+                                                              p_c, eta_c, o.p_m, eta_m, 1u)};
+                     pop = algo.evolve(pop);
+                   },
+                   [&] {
+                     const Evaluator evaluator(1);
+                     Rng rng(1);
+                     Population pop = nsga2.initialise(*zdt1, {}, evaluator, rng);
+                     for (std::size_t g = 0; g < kGenerations; ++g)
+                       pop = nsga2.evolve(*zdt1, pop, evaluator, rng);
+                   },
+                   [&] { gaitlab_run(1); }, [&] { gaitlab_run(100); }},
+                  repeats);
+  std::filesystem::remove_all(dir);
+  const double per = 1e3 / double(kGenerations);
+  std::cout << std::fixed << std::setprecision(3)
+            << "NSGA-II, ZDT1, population 100, 1000 generations, 1 thread [ms per generation]\n"
+            << "  pagmo nsga2 evolve                    " << t[0] * per << "\n"
+            << "  gaitlab Nsga2::evolve loop            " << t[1] * per << "  (" << t[1] / t[0]
+            << "x pagmo)\n"
+            << "  gaitlab run, checkpoint every gen     " << t[2] * per << "  (" << t[2] / t[0]
+            << "x pagmo)\n"
+            << "  gaitlab run, checkpoint every 100     " << t[3] * per << "  (" << t[3] / t[0]
+            << "x pagmo)\n";
+
+  std::cout << "Exact hypervolume, 2000 points on the unit sphere, reference 1.1 [s]\n";
+  for (std::size_t m : {4u, 5u}) {
+    Rng rng(20261213);
+    std::vector<Vector> pts;
+    while (pts.size() < 2000) {
+      Vector p(m);
+      double norm = 0;
+      for (double& c : p) {
+        c = rng.uniform(1e-6, 1.0);
+        norm += c * c;
+      }
+      for (double& c : p) c /= std::sqrt(norm);
+      pts.push_back(p);
+    }
+    const Vector ref(m, 1.1);
+    double hv_pagmo = 0, hv_gaitlab = 0;
+    const std::vector<double> h =
+        interleaved({[&] { hv_pagmo = pagmo::hypervolume(pts, false).compute(ref); },
+                     [&] { hv_gaitlab = hypervolume(pts, ref); }},
+                    repeats);
+    std::cout << std::setprecision(4) << "  M = " << m << ": pagmo " << h[0] << ", gaitlab " << h[1]
+              << " (" << h[1] / h[0] << "x pagmo); values " << std::setprecision(15) << hv_pagmo
+              << " / " << hv_gaitlab << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 }  // namespace gaitlab
 
@@ -228,6 +343,11 @@ int main(int argc, char** argv) {
   app.add_option("--generations", s.generations, "generations per run");
   app.add_option("--population", s.population, "population (a multiple of 4, pagmo's rule)");
   app.add_option("--out", s.out, "output folder");
+  int timing_repeats = 0;
+  app.add_option("--timing", timing_repeats,
+                 "print speed figures beside pagmo's (NSGA-II per generation, hypervolume) from "
+                 "this many interleaved repeats, write nothing")
+      ->check(CLI::Range(1, 1000));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -240,6 +360,7 @@ int main(int argc, char** argv) {
   std::string command;
   for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
   try {
+    if (timing_repeats > 0) return gaitlab::timing(timing_repeats);
     return gaitlab::run(s, command);
   } catch (const gaitlab::InputError& e) {
     std::cerr << "gaitlab_pagmo_compare: " << e.what() << "\n";

@@ -74,10 +74,17 @@ std::string CsvTable::comment_value(const std::string& key) const {
 
 std::string CsvTable::to_string() const {
   std::string out;
-  for (auto& c : comments) out += "# " + c + "\n";
-  auto line = [&](const std::vector<std::string>& cells) {
-    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
-    out += "\n";
+  for (auto& c : comments) {
+    out += "# ";
+    out += c;
+    out += '\n';
+  }
+  auto line = [&](const std::vector<std::string>& cells) {  // appended in place: no temporaries
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i) out += ',';
+      out += cells[i];
+    }
+    out += '\n';
   };
   line(columns);
   for (auto& r : rows) line(r);

@@ -47,7 +47,7 @@ class Evaluator {
   bool cache() const { return cache_on_; }
   // Evaluations answered from the cache since the last set_cache.
   std::size_t cache_hits() const { return hits_; }
-  static constexpr std::size_t cache_capacity = std::size_t{1} << 16;
+  static constexpr std::size_t cache_capacity = std::size_t{1} << 14;
 
  private:
   struct Cache;

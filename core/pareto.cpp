@@ -73,15 +73,87 @@ std::vector<Front> sort_fronts(const std::vector<Point>& points, Dominates dom) 
   return fronts;
 }
 
+// Two objectives, O(N log N) (the sweep of Jensen 2003 / ENS-BS): in lexicographic order of
+// (f1, f2) every point's dominators come before it, and within a front f2 falls as f1 rises, so
+// a front dominates p exactly when its last member does; p joins the first front that does not,
+// which is its Deb rank (fronts are nested: if front k dominates p, so does front k - 1). Gives
+// the same fronts as sort_fronts. `items` are indices into f, appended to `fronts`.
+void sort_fronts_2d(const std::vector<const Vector*>& f, std::vector<std::size_t> items,
+                    std::vector<Front>& fronts) {
+  std::sort(items.begin(), items.end(), [&](std::size_t a, std::size_t b) {
+    const Vector &x = *f[a], &y = *f[b];
+    if (x[0] != y[0]) return x[0] < y[0];
+    if (x[1] != y[1]) return x[1] < y[1];
+    return a < b;
+  });
+  const std::size_t first = fronts.size();
+  std::vector<std::size_t> last;  // last member of each new front
+  for (std::size_t p : items) {
+    const Vector& q = *f[p];
+    auto dominated = [&](std::size_t l) {
+      const Vector& m = *f[l];
+      return m[1] < q[1] || (m[1] == q[1] && m[0] < q[0]);  // m[0] <= q[0] by the order
+    };
+    const auto k = static_cast<std::size_t>(
+        std::partition_point(last.begin(), last.end(), dominated) - last.begin());
+    if (k == last.size()) {
+      last.push_back(p);
+      fronts.emplace_back();
+    }
+    last[k] = p;
+    fronts[first + k].push_back(p);
+  }
+  for (std::size_t k = first; k < fronts.size(); ++k) std::sort(fronts[k].begin(), fronts[k].end());
+}
+
+bool two_objectives_without_nan(const std::vector<const Vector*>& f) {
+  for (const Vector* v : f)
+    if (v->size() != 2 || std::isnan((*v)[0]) || std::isnan((*v)[1])) return false;
+  return !f.empty();
+}
+
 }  // namespace
 
 std::vector<Front> non_dominated_sort(const std::vector<Vector>& points) {
+  std::vector<const Vector*> f;
+  f.reserve(points.size());
+  for (const Vector& p : points) f.push_back(&p);
+  if (two_objectives_without_nan(f)) {
+    std::vector<std::size_t> all(points.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    std::vector<Front> fronts;
+    sort_fronts_2d(f, std::move(all), fronts);
+    return fronts;
+  }
   return sort_fronts(points, [](const Vector& a, const Vector& b) { return dominates(a, b); });
 }
 
 std::vector<Front> non_dominated_sort(const std::vector<Fitness>& points) {
-  return sort_fronts(points,
-                     [](const Fitness& a, const Fitness& b) { return constraint_dominates(a, b); });
+  std::vector<const Vector*> f;
+  f.reserve(points.size());
+  for (const Fitness& p : points) f.push_back(&p.f);
+  bool fast = true;
+  for (const Fitness& p : points)
+    fast = fast && !std::isnan(p.violation) && (!p.feasible || two_objectives_without_nan({&p.f}));
+  if (!fast || points.empty())
+    return sort_fronts(
+        points, [](const Fitness& a, const Fitness& b) { return constraint_dominates(a, b); });
+  // Feasible points by Pareto rank, then the infeasible ones, a front per violation value
+  // (smaller violation dominates; equal ones do not dominate each other).
+  std::vector<std::size_t> feasible, infeasible;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    (points[i].feasible ? feasible : infeasible).push_back(i);
+  std::vector<Front> fronts;
+  if (!feasible.empty()) sort_fronts_2d(f, std::move(feasible), fronts);
+  std::stable_sort(infeasible.begin(), infeasible.end(), [&](std::size_t a, std::size_t b) {
+    return points[a].violation < points[b].violation;
+  });
+  for (std::size_t k = 0; k < infeasible.size(); ++k) {
+    const std::size_t i = infeasible[k];
+    if (k == 0 || points[infeasible[k - 1]].violation < points[i].violation) fronts.emplace_back();
+    fronts.back().push_back(i);
+  }
+  return fronts;
 }
 
 std::vector<std::size_t> front_ranks(const std::vector<Front>& fronts, std::size_t n) {

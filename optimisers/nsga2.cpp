@@ -75,7 +75,7 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
   std::vector<Front> fronts = non_dominated_sort(fit);
   const std::vector<std::size_t> rank = front_ranks(fronts, current.size());
   std::vector<Vector> f(fit.size());
-  for (std::size_t i = 0; i < fit.size(); ++i) f[i] = fit[i].f;
+  for (std::size_t i = 0; i < fit.size(); ++i) f[i] = std::move(fit[i].f);  // fit is done with
   const std::vector<double> crowding = crowding_distances(f, fronts);
 
   // Tournament without replacement: every parent enters exactly two tournaments. The generation
@@ -97,13 +97,15 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
   }
 
   // (mu + lambda): parents then offspring, survivors by front, the split front by crowding.
-  Population combined = current;
+  Population combined;
+  combined.reserve(current.size() + offspring.size());
+  combined.insert(combined.end(), current.begin(), current.end());
   for (Individual& child : evaluate_points(problem, evaluator, std::move(offspring)))
     combined.push_back(std::move(child));
   fit = fitness_of(combined, info);
   fronts = non_dominated_sort(fit);
   f.resize(fit.size());
-  for (std::size_t i = 0; i < fit.size(); ++i) f[i] = fit[i].f;
+  for (std::size_t i = 0; i < fit.size(); ++i) f[i] = std::move(fit[i].f);
 
   Population next;
   next.reserve(options_.population);
@@ -111,7 +113,7 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
     const std::size_t room = options_.population - next.size();
     if (room == 0) break;
     if (front.size() <= room) {
-      for (std::size_t i : front) next.push_back(combined[i]);
+      for (std::size_t i : front) next.push_back(std::move(combined[i]));  // each index once
       continue;
     }
     const std::vector<double> d = crowding_distance(f, front);
@@ -119,7 +121,7 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return d[a] > d[b]; });
-    for (std::size_t k = 0; k < room; ++k) next.push_back(combined[front[order[k]]]);
+    for (std::size_t k = 0; k < room; ++k) next.push_back(std::move(combined[front[order[k]]]));
   }
   return next;
 }

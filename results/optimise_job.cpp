@@ -300,6 +300,8 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
   ro.resume = job.resume;
   ro.quiet = job.quiet;
   ro.cache = job.cache;
+  ro.checkpoint_every = job.checkpoint_every;
+  ro.checkpoint_seconds = job.checkpoint_seconds;
   ro.config_text = job_config(job, problem);
   ro.on_generation = job.on_generation;
   const Criterion criterion = out.criterion;

@@ -254,6 +254,10 @@ void validate(const RunOptions& o) {
     throw InputError(
         "generations and max_evaluations are both 0: give a generation limit or a budget");
   if (o.out_dir.empty()) throw InputError("out_dir must not be empty");
+  if (o.checkpoint_every < 1) throw InputError("checkpoint_every must be >= 1, got 0");
+  if (!std::isfinite(o.checkpoint_seconds) || o.checkpoint_seconds < 0)
+    throw InputError("checkpoint_seconds must be finite and >= 0, got " +
+                     format_double(o.checkpoint_seconds));
   try {
     (void)toml::parse(o.config_text, std::string("config_text"));
   } catch (const toml::parse_error& e) {
@@ -290,11 +294,18 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   Population pop;
 
   auto elapsed = [&] { return elapsed_before + (now_s() - t0); };
+  std::unique_ptr<HistoryFile> history_file;  // history.csv's text, a row at a time
+  auto start_history = [&] {
+    history_file = std::make_unique<HistoryFile>(problem);
+    for (const HistoryRow& row : history) history_file->add(row);
+  };
+  std::size_t last_checkpoint = 0;  // generation
+  double last_checkpoint_s = 0.0;   // now_s() of it
   // Atomic writes in commit order (see run.hpp).
-  auto write_generation = [&] {
-    history.push_back(history_row(problem, pop, generation, evaluator.count(), elapsed()));
-    folder.write(kHistory, history_csv(problem, history));
-    const std::string csv = population_csv(problem, pop, generation);
+  auto commit = [&] {
+    folder.write(kHistory, history_file->text());
+    const CsvTable table = population_table(problem, pop, generation);
+    const std::string csv = table.to_string();
     folder.write(kPending, csv);
     CheckpointState s;
     s.generation = generation;
@@ -306,10 +317,17 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     s.population_hash = content_hash(csv);
     s.elapsed_s = history.back().elapsed_s;
     s.config_text = options.config_text;
-    s.history = history_checksums(history);
-    s.population_columns = column_checksums(parse_csv(csv, kPending));
+    s.history = history_file->checksums();
+    s.population_columns = column_checksums(table);
     folder.write(kState, state_toml(s));
     folder.rename(kPending, kPopulation);
+    last_checkpoint = generation;
+    last_checkpoint_s = now_s();
+  };
+  auto end_generation = [&](bool checkpoint) {
+    history.push_back(history_row(problem, pop, generation, evaluator.count(), elapsed()));
+    history_file->add(history.back());
+    if (checkpoint) commit();
     if (options.on_generation) options.on_generation(generation, evaluator.count(), pop);
   };
   auto check_population = [&](const char* step) {
@@ -334,6 +352,8 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     generation = l.state.generation;
     history = std::move(l.history);
     elapsed_before = l.state.elapsed_s;
+    last_checkpoint = generation;
+    last_checkpoint_s = now_s();
     result.resumed = true;
     if (options.on_generation) options.on_generation(generation, evaluator.count(), pop);
   } else {
@@ -353,17 +373,19 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   po.out = options.log;
   Progress progress(po);
   auto report = [&] {
+    if (options.quiet) return;  // the summary (a hypervolume, say) is not free
     std::string summary = options.summary ? options.summary(pop) : default_summary(problem, pop);
     if (by_evaluations) summary = "generation " + std::to_string(generation) + "  " + summary;
     progress.report(by_evaluations ? evaluator.count() : generation, evaluator.count(), summary);
   };
 
+  start_history();
   if (!options.resume) {
     evaluator.set_count(0);
     evaluator.set_limit(options.max_evaluations);
     pop = optimiser.initialise(problem, start, evaluator, rng);
     check_population("initialise");
-    write_generation();
+    end_generation(true);
     report();
   }
   auto budget_reached = [&] {
@@ -372,15 +394,22 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   auto generations_left = [&] {
     return options.generations == 0 || generation < options.generations;
   };
-  while (generations_left() && !budget_reached() && !optimiser.done(problem, pop)) {
+  auto more = [&] {
+    return generations_left() && !budget_reached() && !optimiser.done(problem, pop);
+  };
+  for (bool go = more(); go;) {
     pop = optimiser.evolve(problem, pop, evaluator, rng);
     check_population("evolve");
     ++generation;
-    write_generation();
+    go = more();
+    const bool due = !go || generation - last_checkpoint >= options.checkpoint_every ||
+                     (options.checkpoint_seconds > 0 &&
+                      now_s() - last_checkpoint_s >= options.checkpoint_seconds);
+    end_generation(due);
     report();
   }
   // Dropped history rows (resume) must not linger even when no generation was run.
-  if (result.resumed) folder.write(kHistory, history_csv(problem, history));
+  if (result.resumed) folder.write(kHistory, history_file->text());
   folder.write(kFront, front_csv(problem, pop, front_order(problem, pop)));
 
   result.generations = generation;

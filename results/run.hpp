@@ -11,7 +11,10 @@
 //   history.csv                one row per generation, 0 = the initial population
 //   front.csv                  written at the end
 // Every write replaces a file atomically through a temporary of a name unique to the writer
-// (NAME.tmp.<pid>.<n>). After every generation the files are written in the order history.csv,
+// (NAME.tmp.<pid>.<n>). After every checkpointed generation (RunOptions::checkpoint_every,
+// checkpoint_seconds; generation 0 and the last are always checkpointed; resume continues from
+// the last checkpoint, so the final files do not depend on the cadence) the files are written
+// in the order history.csv,
 // checkpoint/population.pending.csv, state.toml (the commit point), then the pending file is
 // renamed over population.csv. A kill -9 at any instant leaves one of:
 //   - no state.toml: only files this command writes before its first commit (history.csv, the
@@ -72,9 +75,10 @@ struct RunOptions {
   // objective and the feasible count.
   std::function<std::string(const Population&)> summary;
   // default empty: called with (generation, total evaluations, population) after each
-  // generation's checkpoint is committed (generation 0 included). On resume it is first called
-  // for the checkpoint's generation, so a consumer that keeps its own per-generation file can
-  // rebuild the row a kill may have cost it (rows for that generation and later are stale).
+  // generation (generation 0 included), after its checkpoint is committed when it has one. On
+  // resume it is first called for the checkpoint's generation, so a consumer that keeps its own
+  // per-generation file can rebuild the row a kill may have cost it (rows for that generation and
+  // later are stale).
   std::function<void(std::size_t, std::size_t, const Population&)> on_generation;
   // default nullptr: the driver opens and locks out_dir itself (results/run_folder.hpp). A caller
   // that writes more into the folder after the run (run_job's best.toml) opens it first and
@@ -84,6 +88,13 @@ struct RunOptions {
   // already evaluated, for a deterministic problem; every output is byte-identical either way,
   // so it is not part of config_text. It starts empty on resume.
   bool cache = true;
+  // default 1: checkpoint (history.csv and checkpoint/) every checkpoint_every-th generation after
+  // the last checkpoint; >= 1. A kill loses at most the generations since, which --resume runs
+  // again to the same result, so neither this nor checkpoint_seconds is part of config_text.
+  std::size_t checkpoint_every = 1;
+  // default 0 (off): also checkpoint a generation that ends this many seconds or more after the
+  // last checkpoint; finite, >= 0.
+  double checkpoint_seconds = 0.0;
 };
 
 // Throws InputError naming the violated field.

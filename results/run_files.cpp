@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "core/error.hpp"
 #include "core/pareto.hpp"
@@ -71,11 +73,18 @@ void describe_columns(const Problem& problem, std::vector<std::string>& comments
   comments.push_back("doubles are written round-trip exact; an empty cell is a value not recorded");
 }
 
+// How many genes, objectives and metrics a problem's rows hold (asked once per file: the
+// problem's methods build vectors of names).
+struct Shape {
+  std::size_t genes, objectives, metrics;
+  explicit Shape(const Problem& p)
+      : genes(p.dimension()), objectives(p.objectives().size()), metrics(p.metric_names().size()) {}
+};
+
 // Cells for one individual: genes, objectives, metrics (empty cells for values not recorded).
-void value_cells(const Problem& problem, const Individual& ind, std::vector<std::string>& row) {
-  const std::size_t n = problem.dimension();
-  const std::size_t m = problem.objectives().size();
-  const std::size_t k = problem.metric_names().size();
+void value_cells(const Problem& problem, const Shape& shape, const Individual& ind,
+                 std::vector<std::string>& row) {
+  const std::size_t n = shape.genes, m = shape.objectives, k = shape.metrics;
   if (ind.x.size() != n)
     throw std::logic_error("individual has " + std::to_string(ind.x.size()) + " genes, problem '" +
                            problem.name() + "' has " + std::to_string(n));
@@ -162,6 +171,21 @@ void check_header(const CsvTable& t, const std::vector<std::string>& expected,
                    "': expected " + join(expected) + "; found " + join(t.columns));
 }
 
+// 64-bit FNV-1a, streamable: fnv1a(fnv1a(kFnvBasis, a), b) is the hash of a + b.
+constexpr std::uint64_t kFnvBasis = 14695981039346656037ull;
+std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;  // FNV prime
+  }
+  return h;
+}
+std::string hash_text(std::uint64_t h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 std::vector<std::string> history_columns() {
   return {"generation", "evaluations", "best", "median", "feasible_count", "elapsed_s"};
 }
@@ -205,8 +229,8 @@ std::vector<std::string> population_columns(const Problem& problem) {
   return cols;
 }
 
-std::string population_csv(const Problem& problem, const Population& population,
-                           std::size_t generation) {
+CsvTable population_table(const Problem& problem, const Population& population,
+                          std::size_t generation) {
   CsvTable t;
   t.comments.push_back("gaitlab checkpoint population: problem " + problem.name() +
                        ", generation " + std::to_string(generation) + ", " +
@@ -214,13 +238,23 @@ std::string population_csv(const Problem& problem, const Population& population,
   t.comments.push_back(objectives_comment(problem));
   describe_columns(problem, t.comments);
   t.columns = population_columns(problem);
+  t.rows.reserve(population.size());
+  const Shape shape(problem);
   for (std::size_t i = 0; i < population.size(); ++i) {
-    std::vector<std::string> row = {std::to_string(generation), std::to_string(i)};
-    value_cells(problem, population[i], row);
+    std::vector<std::string> row;
+    row.reserve(t.columns.size());
+    row.push_back(std::to_string(generation));
+    row.push_back(std::to_string(i));
+    value_cells(problem, shape, population[i], row);
     tail_cells(population[i], row);
     t.rows.push_back(std::move(row));
   }
-  return t.to_string();
+  return t;
+}
+
+std::string population_csv(const Problem& problem, const Population& population,
+                           std::size_t generation) {
+  return population_table(problem, population, generation).to_string();
 }
 
 Population parse_population_csv(const Problem& problem, const std::string& text,
@@ -279,7 +313,7 @@ std::string front_csv(const Problem& problem, const Population& population,
   for (std::size_t i : order) {
     const Individual& ind = population.at(i);
     std::vector<std::string> row = {std::to_string(i)};
-    value_cells(problem, ind, row);
+    value_cells(problem, Shape(problem), ind, row);
     if (!own_fitness)
       row.push_back(ind.eval.objectives.empty() ? "" : format_double(ind.eval.objectives[0]));
     tail_cells(ind, row);
@@ -452,6 +486,26 @@ std::map<std::string, std::string> history_checksums(const std::vector<HistoryRo
   return out;
 }
 
+HistoryFile::HistoryFile(const Problem& problem)
+    : text_(history_csv(problem, {})), hashes_(history_columns().size(), kFnvBasis) {}
+
+void HistoryFile::add(const HistoryRow& row) {
+  const auto cells = history_cells(row);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) text_ += ',';
+    text_ += cells[i];
+    hashes_[i] = fnv1a(fnv1a(hashes_[i], cells[i]), "\n");
+  }
+  text_ += '\n';
+}
+
+std::map<std::string, std::string> HistoryFile::checksums() const {
+  const auto columns = history_columns();
+  std::map<std::string, std::string> out;
+  for (std::size_t i = 0; i < columns.size(); ++i) out[columns[i]] = hash_text(hashes_[i]);
+  return out;
+}
+
 // ---- state ---------------------------------------------------------------------------------
 
 std::string state_toml(const CheckpointState& s) {
@@ -554,22 +608,15 @@ CheckpointState parse_state_toml(const std::string& text, const std::string& wha
 // ---- small helpers -------------------------------------------------------------------------
 
 std::string content_hash(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64-bit offset basis
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;  // FNV prime
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return hash_text(fnv1a(kFnvBasis, bytes));
 }
 
 std::map<std::string, std::string> column_checksums(const CsvTable& table) {
   std::map<std::string, std::string> out;
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
-    std::string text;
-    for (auto& row : table.rows) text += row[c] + "\n";
-    out[table.columns[c]] = content_hash(text);
+    std::uint64_t h = kFnvBasis;  // of the cells joined by newlines, streamed
+    for (auto& row : table.rows) h = fnv1a(fnv1a(h, row[c]), "\n");
+    out[table.columns[c]] = hash_text(h);
   }
   return out;
 }

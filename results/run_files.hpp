@@ -37,6 +37,10 @@ inline std::string metric_column(const std::string& metric) {
 std::vector<std::string> population_columns(const Problem& problem);
 std::string population_csv(const Problem& problem, const Population& population,
                            std::size_t generation);
+// The same as a table: population_csv is its to_string(), and column_checksums of it equal those
+// of the parsed text (the driver hashes the cells it wrote instead of parsing them back).
+CsvTable population_table(const Problem& problem, const Population& population,
+                          std::size_t generation);
 // Parses population CSV text; `what` names the source in error messages. The header must equal
 // population_columns(problem) and every row's generation must be the same; returns it in
 // `generation`.
@@ -86,6 +90,20 @@ std::vector<HistoryRow> read_history_csv(const std::string& path);
 // content_hash of each history.csv column over `rows` (as history_csv writes them), by column
 // name: state.toml keeps them so an edited history value is found and named on resume.
 std::map<std::string, std::string> history_checksums(const std::vector<HistoryRow>& rows);
+// history.csv built a row at a time, so a run's checkpoint formats and hashes only its new row:
+// after add() of rows r, text() == history_csv(problem, r) and checksums() ==
+// history_checksums(r).
+class HistoryFile {
+ public:
+  explicit HistoryFile(const Problem& problem);
+  void add(const HistoryRow& row);
+  const std::string& text() const { return text_; }
+  std::map<std::string, std::string> checksums() const;
+
+ private:
+  std::string text_;
+  std::vector<std::uint64_t> hashes_;  // running FNV-1a state of each column's cells
+};
 
 // ---- checkpoint/state.toml -----------------------------------------------------------------
 struct CheckpointState {

@@ -118,6 +118,58 @@ TEST(NonDominatedSort, MatchesDefinitionOnRandomGridPoints) {
   }
 }
 
+// The two-objective sweep against the definition under constraint-domination: grid values (ties,
+// duplicates, -0.0 beside 0.0, infinities), infeasible points with tied violations, every size.
+TEST(NonDominatedSort, TwoObjectiveSweepMatchesTheDefinitionWithConstraints) {
+  Rng rng(21);
+  const double values[] = {-0.0, 0.0, 1, 2, 3, kInf};
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = rng.below(40);
+    std::vector<Fitness> p(n);
+    for (Fitness& q : p) {
+      q.f = {values[rng.below(6)], values[rng.below(6)]};
+      q.feasible = rng.below(4) != 0;
+      q.violation = q.feasible ? 0.0 : static_cast<double>(rng.below(3)) * 0.5;
+    }
+    std::vector<std::size_t> naive(n, SIZE_MAX);
+    std::size_t assigned = 0;
+    for (std::size_t r = 0; assigned < n; ++r) {
+      std::vector<std::size_t> now;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (naive[i] != SIZE_MAX) continue;
+        bool dominated = false;
+        for (std::size_t j = 0; j < n && !dominated; ++j)
+          dominated = naive[j] == SIZE_MAX && constraint_dominates(p[j], p[i]);
+        if (!dominated) now.push_back(i);
+      }
+      for (std::size_t i : now) naive[i] = r;
+      assigned += now.size();
+    }
+    const std::vector<Front> fronts = non_dominated_sort(p);
+    EXPECT_EQ(front_ranks(fronts, n), naive) << "trial " << trial;
+    std::size_t total = 0;
+    for (const Front& f : fronts) {
+      EXPECT_FALSE(f.empty());
+      EXPECT_TRUE(std::is_sorted(f.begin(), f.end()));
+      total += f.size();
+    }
+    EXPECT_EQ(total, n);
+    std::vector<Vector> plain;
+    for (const Fitness& q : p) plain.push_back(q.f);
+    EXPECT_EQ(front_ranks(non_dominated_sort(plain), n), naive_ranks(plain)) << "trial " << trial;
+  }
+}
+
+TEST(NonDominatedSort, TwoObjectiveSweepOnContinuousPointsMatchesTheDefinition) {
+  Rng rng(22);
+  std::vector<Vector> p(400, Vector(2));
+  for (Vector& v : p) {
+    v[0] = rng.uniform();
+    v[1] = 1 - v[0] + 0.3 * rng.uniform();  // many fronts, few ties
+  }
+  EXPECT_EQ(front_ranks(non_dominated_sort(p), p.size()), naive_ranks(p));
+}
+
 TEST(CrowdingDistance, HandComputedWithDuplicateTies) {
   // a=(0,4) b=(1,2) c=(1,2) d=(3,1) e=(4,0); ranges 4 and 4.
   // f0 order a,b,c,d,e (b before c by index): b (1-0)/4, c (3-1)/4, d (4-1)/4.

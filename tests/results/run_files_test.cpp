@@ -469,6 +469,36 @@ TEST(RunFiles, HistoryRowFiguresAndRoundTrip) {
   EXPECT_NE(t.comment_value("best").find("maximum"), std::string::npos);
 }
 
+TEST(RunFiles, HistoryFileBuiltRowByRowEqualsTheWholeFileAndItsChecksums) {
+  Toy p;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<HistoryRow> rows = {{0, 10, 1.0 / 3.0, 0.25, 10, 0.015625},
+                                        {1, 20, nan, nan, 0, 1e-300},
+                                        {2, 25, -0.0, 123456789.125, 7, 2.5}};
+  HistoryFile file(p);
+  EXPECT_EQ(file.text(), history_csv(p, {}));
+  EXPECT_EQ(file.checksums(), history_checksums({}));
+  std::vector<HistoryRow> so_far;
+  for (const HistoryRow& r : rows) {
+    file.add(r);
+    so_far.push_back(r);
+    EXPECT_EQ(file.text(), history_csv(p, so_far));
+    EXPECT_EQ(file.checksums(), history_checksums(so_far));
+  }
+  EXPECT_NE(history_checksums(so_far), history_checksums({rows[0], rows[1]}));
+}
+
+TEST(RunFiles, PopulationTableIsTheCsvAndHashesLikeItsParsedText) {
+  Toy p;
+  const Population pop = awkward();
+  const CsvTable t = population_table(p, pop, 4);
+  const std::string text = population_csv(p, pop, 4);
+  EXPECT_EQ(t.to_string(), text);
+  const auto sums = column_checksums(t);
+  EXPECT_EQ(sums, column_checksums(parse_csv(text, "mem")));
+  EXPECT_EQ(sums.size(), population_columns(p).size());
+}
+
 TEST(RunFiles, ReadFileBytesNamesAMissingFile) {
   try {
     read_file_bytes(temp_file("does_not_exist").string());

@@ -934,6 +934,90 @@ class CountedSphere : public Sphere {
   mutable std::atomic<std::size_t> calls{0};
 };
 
+// A sparser checkpoint cadence writes fewer checkpoints, never other files: the run ends as one
+// checkpointed every generation, and a kill after any of its steps resumes to the same files.
+TEST(Run, CheckpointEveryNGenerationsEndsTheSameAndSurvivesAKillAnywhere) {
+  struct Killed {};
+  TradeOff prob;
+  FewPoints opt;
+  const std::size_t G = 7;
+  const fs::path whole = fresh_dir("every_whole");
+  run(opt, prob, opts(whole, G));
+  auto sparse_opts = [&](const fs::path& dir) {
+    RunOptions o = opts(dir, G);
+    o.checkpoint_every = 3;
+    return o;
+  };
+  const fs::path sparse = fresh_dir("every_sparse");
+  std::vector<std::size_t> committed, reported;
+  std::size_t steps = 0;
+  {
+    RunFolder f(sparse.string(), "optimise");
+    f.after_step = [&](const std::string& step) {
+      ++steps;
+      if (step == "write checkpoint/state.toml")
+        committed.push_back(
+            parse_state_toml(bytes(sparse / "checkpoint/state.toml"), "state").generation);
+    };
+    RunOptions o = sparse_opts(sparse);
+    o.folder = &f;
+    o.on_generation = [&](std::size_t g, std::size_t, const Population&) { reported.push_back(g); };
+    run(opt, prob, o);
+  }
+  EXPECT_EQ(committed, (std::vector<std::size_t>{0, 3, 6, 7}));  // the first and last always
+  EXPECT_EQ(reported, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(steps, 4 * committed.size() + 1);
+  expect_same_run(whole, sparse);
+  for (std::size_t k = 1; k < steps; ++k) {
+    SCOPED_TRACE("killed after step " + std::to_string(k));
+    const fs::path part = fresh_dir("every_part");
+    {
+      RunFolder f(part.string(), "optimise");
+      std::size_t done = 0;
+      f.after_step = [&](const std::string&) {
+        if (++done >= k) throw Killed{};
+      };
+      RunOptions o = sparse_opts(part);
+      o.folder = &f;
+      EXPECT_THROW(run(opt, prob, o), Killed);
+    }
+    RunOptions o = sparse_opts(part);
+    o.resume = fs::exists(part / "checkpoint/state.toml");
+    run(opt, prob, o);
+    expect_same_run(whole, part);
+  }
+  RunOptions bad = opts(fresh_dir("every_bad"), G);
+  bad.checkpoint_every = 0;
+  EXPECT_THROW(validate(bad), InputError);
+  bad.checkpoint_every = 1;
+  bad.checkpoint_seconds = std::nan("");
+  EXPECT_THROW(validate(bad), InputError);
+  bad.checkpoint_seconds = -1;
+  EXPECT_THROW(validate(bad), InputError);
+}
+
+TEST(Run, CheckpointSecondsAddsCheckpointsBetweenTheEveryNOnes) {
+  TradeOff prob;
+  FewPoints opt;
+  const fs::path dir = fresh_dir("seconds");
+  std::size_t commits = 0;
+  {
+    RunFolder f(dir.string(), "optimise");
+    f.after_step = [&](const std::string& step) {
+      if (step == "write checkpoint/state.toml") ++commits;
+    };
+    RunOptions o = opts(dir, 6);
+    o.folder = &f;
+    o.checkpoint_every = 100;
+    o.checkpoint_seconds = 1e-9;  // every generation takes longer than that
+    run(opt, prob, o);
+  }
+  EXPECT_EQ(commits, 7u);
+  const fs::path whole = fresh_dir("seconds_whole");
+  run(opt, prob, opts(whole, 6));
+  expect_same_run(whole, dir);
+}
+
 TEST(Run, TheEvaluationCacheChangesNoOutputAndCountsItsHits) {
   const Ga ga{GaOptions{}};  // the thesis GA: elites copied, mutation 1/n (often changes nothing)
   CountedSphere with, without;
