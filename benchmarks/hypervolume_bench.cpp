@@ -1,5 +1,7 @@
 // Hypervolume timing: M = 2, 3, 4 objectives, N = 100, 200, 1000 mutually non-dominated points
-// (uniform on the positive part of the unit sphere, fixed seed), reference 1.1 per objective.
+// (uniform on the positive part of the unit sphere, fixed seed), reference 1.1 per objective; and
+// issue 14's cases, N = 2000 in 4 and 5 objectives (pagmo 2.18's hypervolume::compute: 0.12 s and
+// 0.27 s on that machine; gaitlab_pagmo_compare --timing measures both side by side).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -40,6 +42,8 @@ void BM_Hypervolume(benchmark::State& state) {
 
 BENCHMARK(BM_Hypervolume)
     ->ArgsProduct({{2, 3, 4}, {100, 200, 1000}})
+    ->Args({4, 2000})
+    ->Args({5, 2000})
     ->ArgNames({"M", "N"})
     ->Unit(benchmark::kMillisecond);
 

@@ -9,7 +9,6 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
-#include <unordered_map>
 
 #include "core/error.hpp"
 
@@ -17,40 +16,68 @@ namespace gaitlab {
 
 namespace {
 
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
 // Bitwise identity of decision vectors: 0.0 and -0.0 differ (a problem may tell them apart), and
 // a NaN gene equals itself.
-struct BitHash {
-  std::size_t operator()(const Vector& x) const {
-    std::uint64_t h = 0xcbf29ce484222325ull ^ x.size();
-    for (double v : x) {
-      std::uint64_t b;
-      std::memcpy(&b, &v, sizeof b);
-      h = (h ^ b) * 0x100000001b3ull;
-      h ^= h >> 29;
-    }
-    return static_cast<std::size_t>(h);
+std::uint64_t bit_hash(const Vector& x) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (double v : x) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    h = (h ^ b) * 0x9e3779b97f4a7c15ull;
   }
-};
-struct BitEqual {
-  bool operator()(const Vector& a, const Vector& b) const {
-    return a.size() == b.size() &&
-           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-  }
-};
-
-constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  h ^= h >> 32;  // the index takes the low bits: fold the well-mixed high ones in
+  return h * 0xd6e8feb86659fd93ull ^ (h >> 29);
+}
 
 }  // namespace
 
+// Flat and allocation-light (a cheap problem must not pay more for the cache than it saves):
+// points in one array, an open-addressing index over them, emptied as a whole when full.
 struct Evaluator::Cache {
-  struct Entry {
-    Evaluation eval;
-    std::size_t pending = kNone;  // index in the current batch that will fill `eval`
-  };
   // Held for a whole cached batch: a pending index means something only within its own batch.
   std::mutex mutex;
   const Problem* problem = nullptr;
-  std::unordered_map<Vector, Entry, BitHash, BitEqual> entries;
+  std::size_t dim = 0;
+  std::vector<double> points;         // entry k's point at [k * dim, (k + 1) * dim)
+  std::vector<std::uint64_t> hashes;  // entry k's bit_hash
+  std::vector<Evaluation> evals;      // entry k's result, once evaluated
+  std::vector<std::size_t> pending;   // entry k: kNone, or the batch index that will fill it
+  std::vector<std::uint32_t> slots;   // entry index + 1, 0 = empty; linear probing
+
+  Cache() : slots(2 * cache_capacity, 0) {}
+  std::size_t size() const { return hashes.size(); }
+  void clear() {
+    points.clear();
+    hashes.clear();
+    evals.clear();
+    pending.clear();
+    std::fill(slots.begin(), slots.end(), 0);
+  }
+  // The entry of x, or a new one (then `added`); kNone when x does not fit (size) or it is full.
+  std::size_t find_or_add(const Vector& x, bool& added) {
+    added = false;
+    if (x.size() != dim) return kNone;
+    const std::uint64_t h = bit_hash(x);
+    const std::size_t mask = slots.size() - 1;
+    std::size_t s = static_cast<std::size_t>(h) & mask;
+    for (; slots[s] != 0; s = (s + 1) & mask) {
+      const std::size_t k = slots[s] - 1;
+      if (hashes[k] == h &&
+          (dim == 0 || std::memcmp(points.data() + k * dim, x.data(), dim * sizeof(double)) == 0))
+        return k;
+    }
+    if (size() >= cache_capacity) return kNone;
+    const std::size_t k = size();
+    points.insert(points.end(), x.begin(), x.end());
+    hashes.push_back(h);
+    evals.emplace_back();
+    pending.push_back(kNone);
+    slots[s] = static_cast<std::uint32_t>(k + 1);
+    added = true;
+    return k;
+  }
 };
 
 Evaluator::Evaluator(unsigned threads)
@@ -82,30 +109,39 @@ std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
   // Which points run: every one, or with the cache, the first occurrence of each point it lacks.
   // Decided in batch order on this thread, so the hits never depend on the thread count.
   std::vector<std::size_t> todo;
-  std::vector<Cache::Entry*> fill;   // cache entry of todo[k]
+  std::vector<std::size_t> fill;     // cache entry of todo[k], or kNone
   std::vector<std::size_t> copy_of;  // earlier index in the batch holding the same point
   const bool cached = cache_on_ && problem.deterministic();
   std::unique_lock<std::mutex> lock;
   if (cached) {
     lock = std::unique_lock<std::mutex>(cache_->mutex);
-    if (cache_->problem && cache_->problem != &problem)
+    Cache& c = *cache_;
+    if (c.problem && c.problem != &problem)
       throw std::logic_error("Evaluator: the cache serves one problem per run; call set_cache");
-    cache_->problem = &problem;
-    auto& entries = cache_->entries;
-    if (entries.size() + batch.size() > cache_capacity) entries.clear();
+    if (!c.problem) {
+      c.problem = &problem;
+      c.dim = problem.dimension();
+      // Address space only: pages are touched as entries arrive, and nothing is moved on growth.
+      c.points.reserve(cache_capacity * c.dim);
+      c.hashes.reserve(cache_capacity);
+      c.evals.reserve(cache_capacity);
+      c.pending.reserve(cache_capacity);
+    }
+    if (c.size() + batch.size() > cache_capacity) c.clear();
     copy_of.assign(batch.size(), kNone);
     for (std::size_t i = 0; i < batch.size(); ++i) {
-      auto [it, inserted] = entries.try_emplace(batch[i]);
-      if (inserted) {
-        it->second.pending = i;
+      bool added = false;
+      const std::size_t k = c.find_or_add(batch[i], added);
+      if (k == kNone || added) {
+        if (added) c.pending[k] = i;
         todo.push_back(i);
-        fill.push_back(&it->second);
+        fill.push_back(k);
       } else {
         ++hits_;
-        if (it->second.pending != kNone)
-          copy_of[i] = it->second.pending;
+        if (c.pending[k] != kNone)
+          copy_of[i] = c.pending[k];
         else
-          out[i] = it->second.eval;
+          out[i] = c.evals[k];
       }
     }
   } else {
@@ -137,10 +173,11 @@ std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
   }
 
   if (cached) {
-    for (std::size_t k = 0; k < todo.size(); ++k) {
-      fill[k]->eval = out[todo[k]];
-      fill[k]->pending = kNone;
-    }
+    for (std::size_t k = 0; k < todo.size(); ++k)
+      if (fill[k] != kNone) {
+        cache_->evals[fill[k]] = out[todo[k]];
+        cache_->pending[fill[k]] = kNone;
+      }
     for (std::size_t i = 0; i < batch.size(); ++i)
       if (copy_of[i] != kNone) out[i] = out[copy_of[i]];
   }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace gaitlab {
 
@@ -23,7 +24,7 @@ double sbx_beta_q(double beta, double eta_c, double u) {
 std::pair<Vector, Vector> sbx_crossover(const Vector& a, const Vector& b, const Vector& lower,
                                         const Vector& upper, double eta_c, double p_c, Rng& rng) {
   Vector c1 = a, c2 = b;
-  if (rng.uniform() > p_c) return {c1, c2};
+  if (rng.uniform() > p_c) return {std::move(c1), std::move(c2)};
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (rng.uniform() > 0.5) continue;
     if (std::fabs(a[i] - b[i]) <= 1e-14) continue;
@@ -40,7 +41,7 @@ std::pair<Vector, Vector> sbx_crossover(const Vector& a, const Vector& b, const 
     c1[i] = child1;
     c2[i] = child2;
   }
-  return {c1, c2};
+  return {std::move(c1), std::move(c2)};
 }
 
 void polynomial_mutation(Vector& x, const Vector& lower, const Vector& upper, double eta_m,
@@ -69,7 +70,7 @@ std::pair<Vector, Vector> uniform_crossover(const Vector& a, const Vector& b, Rn
   Vector c1 = a, c2 = b;
   for (std::size_t i = 0; i < a.size(); ++i)
     if (rng.coin()) std::swap(c1[i], c2[i]);
-  return {c1, c2};
+  return {std::move(c1), std::move(c2)};
 }
 
 namespace {

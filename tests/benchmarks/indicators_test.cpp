@@ -185,6 +185,28 @@ TEST(Hypervolume, SweepAndWfgAgreeOnLargerSets) {
   EXPECT_GT(hv, 1.331 - std::numbers::pi / 6.0 - 0.02);
 }
 
+// The 4- and 5-objective paths (presorted sweeps) against the plain WFG recursion on random
+// fronts: grid points (ties, duplicates, dominated points, some outside the reference), sphere
+// points, and fronts mixed from both.
+TEST(Hypervolume, FourAndFiveObjectivePathsAgreeWithPlainWfgOnRandomFronts) {
+  Rng rng(17);
+  for (std::size_t m : {4u, 5u}) {
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<Vector> pts = grid_points(rng, 1 + rng.below(60), m);
+      const auto sphere = sphere_points(rng, rng.below(40), m);
+      if (trial % 2) pts.insert(pts.end(), sphere.begin(), sphere.end());
+      const Vector ref(m, trial % 3 ? 1.1 : 1.0);
+      const double plain = hypervolume_wfg(pts, ref);
+      EXPECT_NEAR(hypervolume(pts, ref), plain, 1e-12 * std::max(1.0, plain))
+          << "M = " << m << ", trial " << trial;
+    }
+    const auto big = sphere_points(rng, m == 4 ? 150 : 80, m);
+    const double plain = hypervolume_wfg(big, Vector(m, 1.1));
+    EXPECT_GT(plain, 0.5);
+    EXPECT_NEAR(hypervolume(big, Vector(m, 1.1)), plain, 1e-12) << "M = " << m;
+  }
+}
+
 TEST(Hypervolume, ReferenceCheck) {
   const std::vector<Vector> s{{1, 3}, {2, 2}, {3, 1}};
   EXPECT_TRUE(reference_dominated(s, {4, 4}));
