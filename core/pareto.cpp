@@ -80,28 +80,32 @@ std::vector<Front> sort_fronts(const std::vector<Point>& points, Dominates dom) 
 // the same fronts as sort_fronts. `items` are indices into f, appended to `fronts`.
 void sort_fronts_2d(const std::vector<const Vector*>& f, std::vector<std::size_t> items,
                     std::vector<Front>& fronts) {
-  std::sort(items.begin(), items.end(), [&](std::size_t a, std::size_t b) {
-    const Vector &x = *f[a], &y = *f[b];
-    if (x[0] != y[0]) return x[0] < y[0];
-    if (x[1] != y[1]) return x[1] < y[1];
-    return a < b;
+  struct Key {
+    double f0, f1;
+    std::size_t i;
+  };
+  std::vector<Key> keys;  // copied out: the sort then touches no vector of the caller's
+  keys.reserve(items.size());
+  for (std::size_t i : items) keys.push_back({(*f[i])[0], (*f[i])[1], i});
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    if (a.f0 != b.f0) return a.f0 < b.f0;
+    if (a.f1 != b.f1) return a.f1 < b.f1;
+    return a.i < b.i;
   });
   const std::size_t first = fronts.size();
-  std::vector<std::size_t> last;  // last member of each new front
-  for (std::size_t p : items) {
-    const Vector& q = *f[p];
-    auto dominated = [&](std::size_t l) {
-      const Vector& m = *f[l];
-      return m[1] < q[1] || (m[1] == q[1] && m[0] < q[0]);  // m[0] <= q[0] by the order
+  std::vector<Key> last;  // last member of each new front
+  for (const Key& q : keys) {
+    auto dominated = [&](const Key& m) {
+      return m.f1 < q.f1 || (m.f1 == q.f1 && m.f0 < q.f0);  // m.f0 <= q.f0 by the order
     };
     const auto k = static_cast<std::size_t>(
         std::partition_point(last.begin(), last.end(), dominated) - last.begin());
     if (k == last.size()) {
-      last.push_back(p);
+      last.push_back(q);
       fronts.emplace_back();
     }
-    last[k] = p;
-    fronts[first + k].push_back(p);
+    last[k] = q;
+    fronts[first + k].push_back(q.i);
   }
   for (std::size_t k = first; k < fronts.size(); ++k) std::sort(fronts[k].begin(), fronts[k].end());
 }
@@ -169,22 +173,27 @@ std::vector<double> crowding_distance(const std::vector<Vector>& points, const F
   if (k <= 2) return std::vector<double>(k, inf);
   std::vector<double> distance(k, 0.0);
   const std::size_t m_count = points[front[0]].size();
-  std::vector<std::size_t> order(k);  // positions in `front`
+  struct Entry {
+    double value;
+    std::size_t index, pos;  // index into points (the tie-break), position in `front`
+  };
+  std::vector<Entry> order(k);  // copied out: the sort touches no vector of the caller's
   for (std::size_t m = 0; m < m_count; ++m) {
-    auto value = [&](std::size_t pos) { return points[front[pos]][m]; };
     bool finite = true;
-    for (std::size_t pos = 0; pos < k && finite; ++pos) finite = std::isfinite(value(pos));
+    for (std::size_t pos = 0; pos < k; ++pos) {
+      order[pos] = {points[front[pos]][m], front[pos], pos};
+      finite = finite && std::isfinite(order[pos].value);
+    }
     if (!finite) continue;  // an infinite/NaN value has no meaningful spacing
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return value(a) != value(b) ? value(a) < value(b) : front[a] < front[b];
+    std::sort(order.begin(), order.end(), [](const Entry& a, const Entry& b) {
+      return a.value != b.value ? a.value < b.value : a.index < b.index;
     });
-    const double lo = value(order.front()), hi = value(order.back());
+    const double lo = order.front().value, hi = order.back().value;
     if (!(hi > lo)) continue;  // zero range: skip, no division by zero
-    distance[order.front()] = inf;
-    distance[order.back()] = inf;
+    distance[order.front().pos] = inf;
+    distance[order.back().pos] = inf;
     for (std::size_t i = 1; i + 1 < k; ++i)
-      distance[order[i]] += (value(order[i + 1]) - value(order[i - 1])) / (hi - lo);
+      distance[order[i].pos] += (order[i + 1].value - order[i - 1].value) / (hi - lo);
   }
   return distance;
 }
