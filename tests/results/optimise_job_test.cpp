@@ -501,6 +501,28 @@ TEST_F(OptimiseCli, ProgressClosingLineAndJsonAgreeInTheObjectivesSense) {
   EXPECT_THAT(m.out, ::testing::HasSubstr("front of "));
 }
 
+TEST_F(OptimiseCli, ClosingLineAndJsonCountCacheHitsAndNoCacheChangesNoFile) {
+  // The thesis GA on whole numbers in [0, 10]: mutation at 1/5 often changes nothing.
+  const std::string args =
+      "optimise --problem sum-of-values --optimiser ga --generations 15 --seed 3 "
+      "--checkpoint-every "
+      "4 ";
+  const auto j = run_json(args + "--out " + path("cached"));
+  const auto k = run_json(args + "--no-cache --out " + path("plain"));
+  EXPECT_EQ(j["evaluations"], k["evaluations"]);
+  EXPECT_EQ(j["session_evaluations"], j["evaluations"]);
+  EXPECT_GT(j["cache_hits"].get<std::size_t>(), 0u);
+  EXPECT_EQ(k["cache_hits"], 0);
+  for (const char* f : {"front.csv", "checkpoint/population.csv"})
+    EXPECT_EQ(bytes(path("cached") + "/" + f), bytes(path("plain") + "/" + f)) << f;
+  const auto r = run(args + "--out " + path("line"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out,
+              ::testing::HasSubstr(
+                  "(this session " + std::to_string(j["evaluations"].get<std::size_t>()) + ", " +
+                  std::to_string(j["cache_hits"].get<std::size_t>()) + " of them cache hits)"));
+}
+
 TEST_F(OptimiseCli, WeightsWithConstraintsAreAWeightedSumSubjectToThem) {
   // minimise 1*f1 + 0*f2 subject to f1 >= 0.3: the best is f1 = 0.3 or a little above.
   const auto j = run_json(
