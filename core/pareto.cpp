@@ -73,15 +73,91 @@ std::vector<Front> sort_fronts(const std::vector<Point>& points, Dominates dom) 
   return fronts;
 }
 
+// Two objectives, O(N log N) (the sweep of Jensen 2003 / ENS-BS): in lexicographic order of
+// (f1, f2) every point's dominators come before it, and within a front f2 falls as f1 rises, so
+// a front dominates p exactly when its last member does; p joins the first front that does not,
+// which is its Deb rank (fronts are nested: if front k dominates p, so does front k - 1). Gives
+// the same fronts as sort_fronts. `items` are indices into f, appended to `fronts`.
+void sort_fronts_2d(const std::vector<const Vector*>& f, std::vector<std::size_t> items,
+                    std::vector<Front>& fronts) {
+  struct Key {
+    double f0, f1;
+    std::size_t i;
+  };
+  std::vector<Key> keys;  // copied out: the sort then touches no vector of the caller's
+  keys.reserve(items.size());
+  for (std::size_t i : items) keys.push_back({(*f[i])[0], (*f[i])[1], i});
+  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+    if (a.f0 != b.f0) return a.f0 < b.f0;
+    if (a.f1 != b.f1) return a.f1 < b.f1;
+    return a.i < b.i;
+  });
+  const std::size_t first = fronts.size();
+  std::vector<Key> last;  // last member of each new front
+  for (const Key& q : keys) {
+    auto dominated = [&](const Key& m) {
+      return m.f1 < q.f1 || (m.f1 == q.f1 && m.f0 < q.f0);  // m.f0 <= q.f0 by the order
+    };
+    const auto k = static_cast<std::size_t>(
+        std::partition_point(last.begin(), last.end(), dominated) - last.begin());
+    if (k == last.size()) {
+      last.push_back(q);
+      fronts.emplace_back();
+    }
+    last[k] = q;
+    fronts[first + k].push_back(q.i);
+  }
+  for (std::size_t k = first; k < fronts.size(); ++k) std::sort(fronts[k].begin(), fronts[k].end());
+}
+
+bool two_objectives_without_nan(const std::vector<const Vector*>& f) {
+  for (const Vector* v : f)
+    if (v->size() != 2 || std::isnan((*v)[0]) || std::isnan((*v)[1])) return false;
+  return !f.empty();
+}
+
 }  // namespace
 
 std::vector<Front> non_dominated_sort(const std::vector<Vector>& points) {
+  std::vector<const Vector*> f;
+  f.reserve(points.size());
+  for (const Vector& p : points) f.push_back(&p);
+  if (two_objectives_without_nan(f)) {
+    std::vector<std::size_t> all(points.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    std::vector<Front> fronts;
+    sort_fronts_2d(f, std::move(all), fronts);
+    return fronts;
+  }
   return sort_fronts(points, [](const Vector& a, const Vector& b) { return dominates(a, b); });
 }
 
 std::vector<Front> non_dominated_sort(const std::vector<Fitness>& points) {
-  return sort_fronts(points,
-                     [](const Fitness& a, const Fitness& b) { return constraint_dominates(a, b); });
+  std::vector<const Vector*> f;
+  f.reserve(points.size());
+  for (const Fitness& p : points) f.push_back(&p.f);
+  bool fast = true;
+  for (const Fitness& p : points)
+    fast = fast && !std::isnan(p.violation) && (!p.feasible || two_objectives_without_nan({&p.f}));
+  if (!fast || points.empty())
+    return sort_fronts(
+        points, [](const Fitness& a, const Fitness& b) { return constraint_dominates(a, b); });
+  // Feasible points by Pareto rank, then the infeasible ones, a front per violation value
+  // (smaller violation dominates; equal ones do not dominate each other).
+  std::vector<std::size_t> feasible, infeasible;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    (points[i].feasible ? feasible : infeasible).push_back(i);
+  std::vector<Front> fronts;
+  if (!feasible.empty()) sort_fronts_2d(f, std::move(feasible), fronts);
+  std::stable_sort(infeasible.begin(), infeasible.end(), [&](std::size_t a, std::size_t b) {
+    return points[a].violation < points[b].violation;
+  });
+  for (std::size_t k = 0; k < infeasible.size(); ++k) {
+    const std::size_t i = infeasible[k];
+    if (k == 0 || points[infeasible[k - 1]].violation < points[i].violation) fronts.emplace_back();
+    fronts.back().push_back(i);
+  }
+  return fronts;
 }
 
 std::vector<std::size_t> front_ranks(const std::vector<Front>& fronts, std::size_t n) {
@@ -97,22 +173,27 @@ std::vector<double> crowding_distance(const std::vector<Vector>& points, const F
   if (k <= 2) return std::vector<double>(k, inf);
   std::vector<double> distance(k, 0.0);
   const std::size_t m_count = points[front[0]].size();
-  std::vector<std::size_t> order(k);  // positions in `front`
+  struct Entry {
+    double value;
+    std::size_t index, pos;  // index into points (the tie-break), position in `front`
+  };
+  std::vector<Entry> order(k);  // copied out: the sort touches no vector of the caller's
   for (std::size_t m = 0; m < m_count; ++m) {
-    auto value = [&](std::size_t pos) { return points[front[pos]][m]; };
     bool finite = true;
-    for (std::size_t pos = 0; pos < k && finite; ++pos) finite = std::isfinite(value(pos));
+    for (std::size_t pos = 0; pos < k; ++pos) {
+      order[pos] = {points[front[pos]][m], front[pos], pos};
+      finite = finite && std::isfinite(order[pos].value);
+    }
     if (!finite) continue;  // an infinite/NaN value has no meaningful spacing
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return value(a) != value(b) ? value(a) < value(b) : front[a] < front[b];
+    std::sort(order.begin(), order.end(), [](const Entry& a, const Entry& b) {
+      return a.value != b.value ? a.value < b.value : a.index < b.index;
     });
-    const double lo = value(order.front()), hi = value(order.back());
+    const double lo = order.front().value, hi = order.back().value;
     if (!(hi > lo)) continue;  // zero range: skip, no division by zero
-    distance[order.front()] = inf;
-    distance[order.back()] = inf;
+    distance[order.front().pos] = inf;
+    distance[order.back().pos] = inf;
     for (std::size_t i = 1; i + 1 < k; ++i)
-      distance[order[i]] += (value(order[i + 1]) - value(order[i - 1])) / (hi - lo);
+      distance[order[i].pos] += (order[i + 1].value - order[i - 1].value) / (hi - lo);
   }
   return distance;
 }

@@ -11,7 +11,10 @@
 //   history.csv                one row per generation, 0 = the initial population
 //   front.csv                  written at the end
 // Every write replaces a file atomically through a temporary of a name unique to the writer
-// (NAME.tmp.<pid>.<n>). After every generation the files are written in the order history.csv,
+// (NAME.tmp.<pid>.<n>). After every checkpointed generation (RunOptions::checkpoint_every,
+// checkpoint_seconds; generation 0 and the last are always checkpointed; resume continues from
+// the last checkpoint, so the final files do not depend on the cadence) the files are written
+// in the order history.csv,
 // checkpoint/population.pending.csv, state.toml (the commit point), then the pending file is
 // renamed over population.csv. A kill -9 at any instant leaves one of:
 //   - no state.toml: only files this command writes before its first commit (history.csv, the
@@ -72,14 +75,26 @@ struct RunOptions {
   // objective and the feasible count.
   std::function<std::string(const Population&)> summary;
   // default empty: called with (generation, total evaluations, population) after each
-  // generation's checkpoint is committed (generation 0 included). On resume it is first called
-  // for the checkpoint's generation, so a consumer that keeps its own per-generation file can
-  // rebuild the row a kill may have cost it (rows for that generation and later are stale).
+  // generation (generation 0 included), after its checkpoint is committed when it has one. On
+  // resume it is first called for the checkpoint's generation, so a consumer that keeps its own
+  // per-generation file can rebuild the row a kill may have cost it (rows for that generation and
+  // later are stale).
   std::function<void(std::size_t, std::size_t, const Population&)> on_generation;
   // default nullptr: the driver opens and locks out_dir itself (results/run_folder.hpp). A caller
   // that writes more into the folder after the run (run_job's best.toml) opens it first and
   // passes it here, so one lock covers every write; its dir() must be out_dir.
   RunFolder* folder = nullptr;
+  // default true: the Evaluator's per-run cache (core/evaluator.hpp) answers points the run has
+  // already evaluated, for a deterministic problem; every output is byte-identical either way,
+  // so it is not part of config_text. It starts empty on resume.
+  bool cache = true;
+  // default 1: checkpoint (history.csv and checkpoint/) every checkpoint_every-th generation after
+  // the last checkpoint; >= 1. A kill loses at most the generations since, which --resume runs
+  // again to the same result, so neither this nor checkpoint_seconds is part of config_text.
+  std::size_t checkpoint_every = 1;
+  // default 0 (off): also checkpoint a generation that ends this many seconds or more after the
+  // last checkpoint; finite, >= 0.
+  double checkpoint_seconds = 0.0;
 };
 
 // Throws InputError naming the violated field.
@@ -96,11 +111,15 @@ const char* describe(StopReason reason);
 struct RunResult {
   Population population;        // the final population
   std::size_t generations = 0;  // generation number of `population` (0 = initial)
-  std::size_t evaluations = 0;  // total evaluations, over all sessions
-  double elapsed_s = 0.0;       // wall time, summed over all sessions [s]
-  double session_s = 0.0;       // wall time of this call [s]
-  bool optimiser_done = false;  // the optimiser's done() held for the final population
-  bool budget_reached = false;  // max_evaluations was reached
+  std::size_t evaluations = 0;  // total evaluations requested, over all sessions (the budget's)
+  // Of this session's evaluations, those answered from the per-run cache (RunOptions::cache), so
+  // this session simulated (evaluations - evaluations at its start) - cache_hits.
+  std::size_t cache_hits = 0;
+  std::size_t session_evaluations = 0;  // evaluations requested in this call
+  double elapsed_s = 0.0;               // wall time, summed over all sessions [s]
+  double session_s = 0.0;               // wall time of this call [s]
+  bool optimiser_done = false;          // the optimiser's done() held for the final population
+  bool budget_reached = false;          // max_evaluations was reached
   StopReason stop = StopReason::generations;  // what ended the run (first that held, in the
                                               // order optimiser, evaluations, generations)
   bool resumed = false;                       // continued from a checkpoint
@@ -108,7 +127,8 @@ struct RunResult {
 
 // Runs (or resumes) an optimisation into options.out_dir. The driver owns `evaluator`'s count:
 // it is set to 0 on a fresh run and to the checkpoint's count on resume, so an optimiser that
-// reads it behaves the same either way. `start` is passed to Optimiser::initialise (fresh runs).
+// reads it behaves the same either way; its cache is on (RunOptions::cache) for the call only.
+// `start` is passed to Optimiser::initialise (fresh runs).
 // A fresh run into a folder that already holds a run is an InputError (nothing is overwritten).
 RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, Evaluator& evaluator,
                            const RunOptions& options, const Vector& start = {});

@@ -501,6 +501,28 @@ TEST_F(OptimiseCli, ProgressClosingLineAndJsonAgreeInTheObjectivesSense) {
   EXPECT_THAT(m.out, ::testing::HasSubstr("front of "));
 }
 
+TEST_F(OptimiseCli, ClosingLineAndJsonCountCacheHitsAndNoCacheChangesNoFile) {
+  // The thesis GA on whole numbers in [0, 10]: mutation at 1/5 often changes nothing.
+  const std::string args =
+      "optimise --problem sum-of-values --optimiser ga --generations 15 --seed 3 "
+      "--checkpoint-every "
+      "4 ";
+  const auto j = run_json(args + "--out " + path("cached"));
+  const auto k = run_json(args + "--no-cache --out " + path("plain"));
+  EXPECT_EQ(j["evaluations"], k["evaluations"]);
+  EXPECT_EQ(j["session_evaluations"], j["evaluations"]);
+  EXPECT_GT(j["cache_hits"].get<std::size_t>(), 0u);
+  EXPECT_EQ(k["cache_hits"], 0);
+  for (const char* f : {"front.csv", "checkpoint/population.csv"})
+    EXPECT_EQ(bytes(path("cached") + "/" + f), bytes(path("plain") + "/" + f)) << f;
+  const auto r = run(args + "--out " + path("line"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out,
+              ::testing::HasSubstr(
+                  "(this session " + std::to_string(j["evaluations"].get<std::size_t>()) + ", " +
+                  std::to_string(j["cache_hits"].get<std::size_t>()) + " of them cache hits)"));
+}
+
 TEST_F(OptimiseCli, WeightsWithConstraintsAreAWeightedSumSubjectToThem) {
   // minimise 1*f1 + 0*f2 subject to f1 >= 0.3: the best is f1 = 0.3 or a little above.
   const auto j = run_json(
@@ -540,4 +562,36 @@ TEST_F(OptimiseCli, WalkRefusesAParamsFileOfAnotherGait) {
   const auto r = run("walk --params " + path("tripod.toml") + " --seconds 0.2");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, ::testing::HasSubstr("tripod walk"));
+}
+
+TEST(OptimiseJob, TheEvaluationCacheLeavesEveryFileOfAGaGaitRunByteIdentical) {
+  const auto on = fresh_dir("cache_on"), off = fresh_dir("cache_off");
+  auto job = [](const std::string& out, bool cache) {
+    OptimiseJob j;
+    j.optimiser = "ga";
+    j.problem = "gait-basic";
+    j.generations = 3;
+    j.seed = 2;
+    j.threads = 2;
+    j.out = out;
+    j.quiet = true;
+    j.cache = cache;
+    return j;
+  };
+  const auto a = run_job(job(on, true));
+  const auto b = run_job(job(off, false));
+  EXPECT_EQ(a.run.evaluations, b.run.evaluations);
+  EXPECT_GT(a.run.cache_hits, 0u);  // the comparison below is not vacuous
+  EXPECT_EQ(b.run.cache_hits, 0u);
+  for (const char* f : {"front.csv", "best.toml", "checkpoint/population.csv"})
+    EXPECT_EQ(bytes(on + "/" + f), bytes(off + "/" + f)) << f;
+  auto sa = parse_state_toml(bytes(on + "/checkpoint/state.toml"), "on");
+  auto sb = parse_state_toml(bytes(off + "/checkpoint/state.toml"), "off");
+  EXPECT_EQ(sa.rng_state, sb.rng_state);
+  EXPECT_EQ(sa.population_hash, sb.population_hash);
+  EXPECT_EQ(sa.config_text, sb.config_text);
+  EXPECT_EQ(sa.evaluations, sb.evaluations);
+  EXPECT_EQ(sa.history.erase("elapsed_s"), 1u);
+  EXPECT_EQ(sb.history.erase("elapsed_s"), 1u);
+  EXPECT_EQ(sa.history, sb.history);  // every history.csv column but the wall time
 }

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "optimisers/ga.hpp"
 #include "results/run_files.hpp"
 #include "results/run_folder.hpp"
 #include "tests/temp_path.hpp"
@@ -920,6 +922,131 @@ TEST(Run, ValidationNamesTheField) {
   RandomWalk opt;
   EXPECT_THROW(run(opt, prob, o), InputError);
   EXPECT_FALSE(fs::exists(o.out_dir));
+}
+
+// Sphere that counts the evaluations really run.
+class CountedSphere : public Sphere {
+ public:
+  Evaluation evaluate(const Vector& x) const override {
+    ++calls;
+    return Sphere::evaluate(x);
+  }
+  mutable std::atomic<std::size_t> calls{0};
+};
+
+// A sparser checkpoint cadence writes fewer checkpoints, never other files: the run ends as one
+// checkpointed every generation, and a kill after any of its steps resumes to the same files.
+TEST(Run, CheckpointEveryNGenerationsEndsTheSameAndSurvivesAKillAnywhere) {
+  struct Killed {};
+  TradeOff prob;
+  FewPoints opt;
+  const std::size_t G = 7;
+  const fs::path whole = fresh_dir("every_whole");
+  run(opt, prob, opts(whole, G));
+  auto sparse_opts = [&](const fs::path& dir) {
+    RunOptions o = opts(dir, G);
+    o.checkpoint_every = 3;
+    return o;
+  };
+  const fs::path sparse = fresh_dir("every_sparse");
+  std::vector<std::size_t> committed, reported;
+  std::size_t steps = 0;
+  {
+    RunFolder f(sparse.string(), "optimise");
+    f.after_step = [&](const std::string& step) {
+      ++steps;
+      if (step == "write checkpoint/state.toml")
+        committed.push_back(
+            parse_state_toml(bytes(sparse / "checkpoint/state.toml"), "state").generation);
+    };
+    RunOptions o = sparse_opts(sparse);
+    o.folder = &f;
+    o.on_generation = [&](std::size_t g, std::size_t, const Population&) { reported.push_back(g); };
+    run(opt, prob, o);
+  }
+  EXPECT_EQ(committed, (std::vector<std::size_t>{0, 3, 6, 7}));  // the first and last always
+  EXPECT_EQ(reported, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(steps, 4 * committed.size() + 1);
+  expect_same_run(whole, sparse);
+  for (std::size_t k = 1; k < steps; ++k) {
+    SCOPED_TRACE("killed after step " + std::to_string(k));
+    const fs::path part = fresh_dir("every_part");
+    {
+      RunFolder f(part.string(), "optimise");
+      std::size_t done = 0;
+      f.after_step = [&](const std::string&) {
+        if (++done >= k) throw Killed{};
+      };
+      RunOptions o = sparse_opts(part);
+      o.folder = &f;
+      EXPECT_THROW(run(opt, prob, o), Killed);
+    }
+    RunOptions o = sparse_opts(part);
+    o.resume = fs::exists(part / "checkpoint/state.toml");
+    run(opt, prob, o);
+    expect_same_run(whole, part);
+  }
+  RunOptions bad = opts(fresh_dir("every_bad"), G);
+  bad.checkpoint_every = 0;
+  EXPECT_THROW(validate(bad), InputError);
+  bad.checkpoint_every = 1;
+  bad.checkpoint_seconds = std::nan("");
+  EXPECT_THROW(validate(bad), InputError);
+  bad.checkpoint_seconds = -1;
+  EXPECT_THROW(validate(bad), InputError);
+}
+
+TEST(Run, CheckpointSecondsAddsCheckpointsBetweenTheEveryNOnes) {
+  TradeOff prob;
+  FewPoints opt;
+  const fs::path dir = fresh_dir("seconds");
+  std::size_t commits = 0;
+  {
+    RunFolder f(dir.string(), "optimise");
+    f.after_step = [&](const std::string& step) {
+      if (step == "write checkpoint/state.toml") ++commits;
+    };
+    RunOptions o = opts(dir, 6);
+    o.folder = &f;
+    o.checkpoint_every = 100;
+    o.checkpoint_seconds = 1e-9;  // every generation takes longer than that
+    run(opt, prob, o);
+  }
+  EXPECT_EQ(commits, 7u);
+  const fs::path whole = fresh_dir("seconds_whole");
+  run(opt, prob, opts(whole, 6));
+  expect_same_run(whole, dir);
+}
+
+TEST(Run, TheEvaluationCacheChangesNoOutputAndCountsItsHits) {
+  const Ga ga{GaOptions{}};  // the thesis GA: elites copied, mutation 1/n (often changes nothing)
+  CountedSphere with, without;
+  const fs::path on = fresh_dir("cache_on"), off = fresh_dir("cache_off");
+  const RunResult r_on = run(ga, with, opts(on, 30), 2);
+  RunOptions o = opts(off, 30);
+  o.cache = false;
+  const RunResult r_off = run(ga, without, o, 2);
+  expect_same_run(on, off);
+  EXPECT_EQ(r_on.evaluations, r_off.evaluations);
+  EXPECT_EQ(r_on.session_evaluations, r_on.evaluations);
+  EXPECT_GT(r_on.cache_hits, 0u);
+  EXPECT_EQ(r_off.cache_hits, 0u);
+  EXPECT_EQ(with.calls.load(), r_on.evaluations - r_on.cache_hits);
+  EXPECT_EQ(without.calls.load(), r_off.evaluations);
+
+  // Stopped at generation 12 and resumed (the cache starts empty): still the same run, and the
+  // session's figures are the session's.
+  CountedSphere resumed_problem;
+  const fs::path resumed = fresh_dir("cache_resumed");
+  const RunResult first = run(ga, resumed_problem, opts(resumed, 12), 1);
+  o = opts(resumed, 30);
+  o.resume = true;
+  resumed_problem.calls = 0;
+  const RunResult second = run(ga, resumed_problem, o, 1);
+  expect_same_run(on, resumed);
+  EXPECT_EQ(second.evaluations, r_on.evaluations);
+  EXPECT_EQ(second.session_evaluations, r_on.evaluations - first.evaluations);
+  EXPECT_EQ(resumed_problem.calls.load(), second.session_evaluations - second.cache_hits);
 }
 
 }  // namespace
