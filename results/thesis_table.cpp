@@ -110,6 +110,30 @@ TableRow row_from(const std::string& outcome, const Vector& m) {
   return r;
 }
 
+// The row of run `chosen` (its best point), with fitness and speed quartiles over the runs
+// `over`, seeds counted from `first_seed`.
+TableRow seed_row(const std::string& outcome, const std::vector<OptimiseOutcome>& runs,
+                  const std::vector<std::size_t>& over, std::size_t chosen,
+                  std::size_t first_seed) {
+  auto metrics = [&](std::size_t i) -> const Vector& {
+    return runs[i].run.population[runs[i].best].eval.metrics;
+  };
+  TableRow r = row_from(outcome, metrics(chosen));
+  r.seed = first_seed + chosen;
+  r.evaluations = runs[chosen].run.evaluations;
+  std::vector<double> fit, speed;
+  for (auto i : over) {
+    fit.push_back(metrics(i)[kFitness]);
+    speed.push_back(metrics(i)[kSpeed]);
+  }
+  const auto qf = quartiles(fit), qs = quartiles(speed);
+  r.fitness_q1 = qf.q1;
+  r.fitness_q3 = qf.q3;
+  r.speed_q1 = qs.q1;
+  r.speed_q3 = qs.q3;
+  return r;
+}
+
 std::string fmt(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
@@ -277,21 +301,7 @@ TableResult run_table(const TableOptions& o) {
     std::sort(order.begin(), order.end(),
               [&](auto a, auto b) { return ga[a].best_value < ga[b].best_value; });
     const std::size_t med = order[(order.size() - 1) / 2];  // lower median for even counts
-    const Individual& best = ga[med].run.population[ga[med].best];
-    TableRow trained = row_from("trained_" + gait, best.eval.metrics);
-    trained.seed = o.first_seed + med;
-    trained.evaluations = ga[med].run.evaluations;
-    std::vector<double> fit, speed;
-    for (auto& g : ga) {
-      const auto& m = g.run.population[g.best].eval.metrics;
-      fit.push_back(m[kFitness]);
-      speed.push_back(m[kSpeed]);
-    }
-    const auto qf = quartiles(fit), qs = quartiles(speed);
-    trained.fitness_q1 = qf.q1;
-    trained.fitness_q3 = qf.q3;
-    trained.speed_q1 = qs.q1;
-    trained.speed_q3 = qs.q3;
+    TableRow trained = seed_row("trained_" + gait, ga, order, med, o.first_seed);
     write_file_atomic(o.out + "/params/trained_" + gait + ".toml",
                       read_file_bytes(work + "/ga-" + gait + "/seed" +
                                       std::to_string(o.first_seed + med) + "/best.toml"));
@@ -446,20 +456,7 @@ TableResult run_table(const TableOptions& o) {
         std::sort(ok.begin(), ok.end(),
                   [&](auto a, auto b) { return runs[a].best_value < runs[b].best_value; });
         const std::size_t hm = ok.back();
-        const Individual& hb = runs[hm].run.population[runs[hm].best];
-        honest = row_from("honest_" + gait, hb.eval.metrics);
-        honest.seed = o.first_seed + hm;
-        std::vector<double> hf, hsp;
-        for (auto i : ok) {
-          const auto& m = runs[i].run.population[runs[i].best].eval.metrics;
-          hf.push_back(m[kFitness]);
-          hsp.push_back(m[kSpeed]);
-        }
-        const auto qf = quartiles(hf), qs = quartiles(hsp);
-        honest.fitness_q1 = qf.q1;
-        honest.fitness_q3 = qf.q3;
-        honest.speed_q1 = qs.q1;
-        honest.speed_q3 = qs.q3;
+        honest = seed_row("honest_" + gait, runs, ok, hm, o.first_seed);
         write_file_atomic(o.out + "/params/honest_" + gait + ".toml",
                           read_file_bytes(work + "/honest-" + gait + "/seed" +
                                           std::to_string(honest.seed) + "/best.toml"));

@@ -12,13 +12,13 @@ using testing::Outcome;
 class CmdWalk : public testing::CliTest {};
 
 TEST_F(CmdWalk, TurningWalkReportsYawCommandedAndPathRadiusError) {
-  const auto j = run_json("walk --gait tripod --turn 20");
+  const auto j = run_json("walk --gait tripod --speed 0.05 --turn 20");
   ASSERT_TRUE(j.contains("yaw_commanded_deg")) << j.dump();
   EXPECT_DOUBLE_EQ(j["yaw_commanded_deg"].get<double>(), 100.0);  // 20 deg/s x 5 s
   EXPECT_GT(j["yaw_change_deg"].get<double>(), 50.0);
   ASSERT_TRUE(j["path_radius_error_m"].is_number());
-  // The commanded circle: radius 0.069 / (20 deg/s in rad/s) about (0, radius).
-  const double radius = 0.069 / (20 * M_PI / 180);
+  // The commanded circle: radius 0.05 / (20 deg/s in rad/s) about (0, radius).
+  const double radius = 0.05 / (20 * M_PI / 180);
   EXPECT_NEAR(
       j["path_radius_error_m"].get<double>(),
       std::hypot(j["forward_m"].get<double>(), j["lateral_m"].get<double>() - radius) - radius,
