@@ -100,7 +100,13 @@ ParamSpace ParamSpace::parse(const std::string& text, const std::string& path,
     auto num = [&](const char* key) -> std::optional<double> {
       auto n = (*p)[key];
       if (!n) return std::nullopt;
-      if (n.is_number()) return *n.value<double>();
+      if (n.is_number()) {
+        // An integer past 2^53 has no exact double, and toml++ then gives none (found by
+        // space_fuzz: lower = 0x7fffffffffffffff).
+        if (auto v = n.value<double>()) return *v;
+        problems.push_back(*name + ": '" + key + "' is not representable as a double");
+        return std::nullopt;
+      }
       problems.push_back(*name + ": '" + key + "' must be a number");
       return std::nullopt;
     };

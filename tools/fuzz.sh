@@ -5,9 +5,14 @@
 # crash, a leak, a sanitizer error, a failed property, a hang (-timeout) or an out-of-memory; the
 # input that did it is left in build-fuzz/artifacts/<target>/.
 # Reproduce one: build-fuzz/<target> build-fuzz/artifacts/<target>/crash-...
+# The mutation sequence is seeded ($GAITLAB_FUZZ_SEED, default 1), so a run explores the same
+# inputs in the same order on every machine (a slower one gets less far in the same time): CI is
+# not flaky, and a random seed (GAITLAB_FUZZ_SEED=0: libFuzzer picks one) is for hunting.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-${GAITLAB_FUZZ_SECONDS:-60}}"
+seed="${GAITLAB_FUZZ_SEED:-1}"
+[[ "$seed" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: GAITLAB_FUZZ_SEED must be a non-negative integer, got '$seed'" >&2; exit 2; }
 [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: SECONDS must be a positive integer, got '$seconds'" >&2; exit 2; }
 cxx="${GAITLAB_FUZZ_CXX:-clang++-14}"
 command -v "$cxx" >/dev/null || cxx=clang++
@@ -31,7 +36,7 @@ for target in "${targets[@]}"; do
   dict=tests/fuzz/csv.dict; [ "$target" = csv_fuzz ] || dict=tests/fuzz/toml.dict
   log="build-fuzz/$target.log"
   echo "fuzz: $target for ${seconds}s"
-  if build-fuzz/"$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
+  if build-fuzz/"$target" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
       -dict="$dict" -artifact_prefix="$artifacts" -print_final_stats=1 "$work" >"$log" 2>&1; then
     grep -E "^stat::number_of_executed_units|^stat::new_units_added" "$log" | tr '\n' ' '; echo
   else

@@ -229,28 +229,40 @@ WalkParams gait_preset(const std::string& name, const SteveModel& model) {
   return load_walk_params(path, &base);
 }
 
+namespace {
+// A double as TOML text: format_double's shortest exact text, which for a whole number is digits
+// alone and so reads back as a TOML integer; past int64 (|v| >= 2^63) that integer does not
+// parse, so it gets a ".0" (found by params_fuzz: looking_distance = -9223372036854775808e1).
+std::string toml_double(double v) {
+  std::string t = format_double(v);
+  if (std::abs(v) >= 9223372036854775808.0 && t.find_first_of(".eEni") == std::string::npos)
+    t += ".0";
+  return t;
+}
+}  // namespace
+
 std::string to_toml(const WalkParams& p) {
   std::ostringstream o;
   o << "# gaitlab walk parameters: SI units, angles in degrees (keys ending _deg), phases and\n"
        "# durations in units of the 360-unit leg cycle.\n";
   // Escaped by toml++ (a name holding a quote or a newline must read back; found by params_fuzz).
   o << toml::toml_formatter(toml::table{{"name", p.gait}}, toml::format_flags::none) << "\n";
-  o << "speed = " << format_double(p.speed) << "  # m/s\n";
-  o << "direction_deg = " << format_double(p.direction / kDeg) << "\n";
-  o << "turn_rate_deg = " << format_double(p.turn_rate / kDeg) << "  # deg/s\n";
-  o << "looking_distance = " << format_double(p.looking_distance) << "  # m\n";
-  o << "walk_height = " << format_double(p.walk_height) << "  # m\n";
-  o << "ellipse_ratio = " << format_double(p.ellipse_ratio) << "\n";
+  o << "speed = " << toml_double(p.speed) << "  # m/s\n";
+  o << "direction_deg = " << toml_double(p.direction / kDeg) << "\n";
+  o << "turn_rate_deg = " << toml_double(p.turn_rate / kDeg) << "  # deg/s\n";
+  o << "looking_distance = " << toml_double(p.looking_distance) << "  # m\n";
+  o << "walk_height = " << toml_double(p.walk_height) << "  # m\n";
+  o << "ellipse_ratio = " << toml_double(p.ellipse_ratio) << "\n";
   o << "\n[swing_duration]  # cycle units\n";
   for (int i = 0; i < kLegCount; ++i)
-    o << kLegNames[i] << " = " << format_double(p.swing_duration[i]) << "\n";
+    o << kLegNames[i] << " = " << toml_double(p.swing_duration[i]) << "\n";
   o << "\n[swing_start]  # cycle units\n";
   for (int i = 0; i < kLegCount; ++i)
-    o << kLegNames[i] << " = " << format_double(p.swing_start[i]) << "\n";
+    o << kLegNames[i] << " = " << toml_double(p.swing_start[i]) << "\n";
   o << "\n[start]  # [x, y] in the body frame, m\n";
   for (int i = 0; i < kLegCount; ++i)
-    o << kLegNames[i] << " = [" << format_double(p.start[i].x()) << ", "
-      << format_double(p.start[i].y()) << "]\n";
+    o << kLegNames[i] << " = [" << toml_double(p.start[i].x()) << ", "
+      << toml_double(p.start[i].y()) << "]\n";
   return o.str();
 }
 

@@ -81,6 +81,18 @@ default = 3
   EXPECT_EQ(s.encode(d), (Vector{0.1, 0.3, 0.7, 7.0}));
 }
 
+TEST(ParamSpace, RefusesABoundWithNoExactDouble) {
+  // Found by space_fuzz: an integer bound past 2^53 has no exact double and crashed the parser.
+  try {
+    load("[[parameter]]\nname = \"a\"\nlower = 0x7fffffffffffffff\nupper = 1\n");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a: 'lower' is not representable as a double"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ParamSpace, ReportsEveryProblemInOneError) {
   try {
     load(R"(

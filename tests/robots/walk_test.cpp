@@ -268,6 +268,16 @@ TEST(Walk, ToTomlEscapesTheName) {
   }
 }
 
+TEST(Walk, ToTomlWritesWholeNumbersPastInt64AsFloats) {
+  // Found by params_fuzz: a whole-number double past int64 was written as integer digits, which
+  // TOML cannot read back.
+  auto p = gait_preset("basic", robot().kinematics());
+  for (double v : {-9223372036854775808.0, 9.2233720368547758e19, 1e300, 40.0, -0.5}) {
+    p.looking_distance = v;
+    EXPECT_EQ(parse_walk_params(to_toml(p), "to_toml").looking_distance, v) << v;
+  }
+}
+
 TEST(Walk, ParamsFileRoundTripsAndRejectsBadInput) {
   const auto p = gait_preset("basic", robot().kinematics());
   const auto path = temp_file("round.toml", to_toml(p));
