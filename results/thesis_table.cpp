@@ -241,6 +241,18 @@ TableResult run_table(const TableOptions& o) {
     result.job_seconds += out.run.elapsed_s;
     return out;
   };
+  // A job of the table: `optimiser` on gait `gait` with seed `s`, in work/<name>-<gait>/seed<s>.
+  auto table_job = [&](const std::string& optimiser, const std::string& name,
+                       const std::string& gait, std::size_t s) {
+    OptimiseJob job;
+    job.optimiser = optimiser;
+    job.problem = "gait-" + gait;
+    job.seed = s;
+    job.threads = o.threads;
+    job.out = work + "/" + name + "-" + gait + "/seed" + std::to_string(s);
+    job.quiet = true;
+    return job;
+  };
   fs::create_directories(o.out + "/params");
 
   // Jobs: per gait, GA and NSGA-II for every seed, then one BOBYQA refinement.
@@ -279,15 +291,9 @@ TableResult run_table(const TableOptions& o) {
     // Trained rows: the thesis GA per seed.
     std::vector<OptimiseOutcome> ga;
     for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-      OptimiseJob job;
-      job.optimiser = "ga";
-      job.problem = "gait-" + gait;
+      OptimiseJob job = table_job("ga", "ga", gait, s);
       job.problem_config.gait_objectives = {"fitness"};
       job.generations = o.generations;
-      job.seed = s;
-      job.threads = o.threads;
-      job.out = work + "/ga-" + gait + "/seed" + std::to_string(s);
-      job.quiet = true;
       ga.push_back(run_in_work(job));
       if (!ga.back().has_best)
         throw std::runtime_error("GA on " + gait + " found no feasible walk");
@@ -326,17 +332,11 @@ TableResult run_table(const TableOptions& o) {
         "eq. (19)"};
     front_csv.columns = {"seed", "speed", "lateral", "rotation", "gyro", "fitness", "slip_ratio"};
     for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-      OptimiseJob job;
-      job.optimiser = "nsga2";
-      job.problem = "gait-" + gait;
+      OptimiseJob job = table_job("nsga2", "nsga2", gait, s);
       job.optimiser_config.population = 10;
       // Deb's uniform initial population (with the default walk as one member): starting
       // around the default, as the GA does, explores less and finds slower fronts here.
       job.evaluations = ga_evals;
-      job.seed = s;
-      job.threads = o.threads;
-      job.out = work + "/nsga2-" + gait + "/seed" + std::to_string(s);
-      job.quiet = true;
       const auto out = run_in_work(job);
       result.evaluations += out.run.evaluations;
       ps.evaluations = out.run.evaluations;
@@ -418,17 +418,11 @@ TableResult run_table(const TableOptions& o) {
       const auto constraints = honest_constraints(gait);
       std::vector<OptimiseOutcome> runs;
       for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-        OptimiseJob job;
-        job.optimiser = "nsga2";
-        job.problem = "gait-" + gait;
+        OptimiseJob job = table_job("nsga2", "honest", gait, s);
         job.problem_config.gait_objectives = {"speed"};
         job.optimiser_config.population = o.honest_population;
         job.generations = o.honest_generations;
         job.constraints = constraints;
-        job.seed = s;
-        job.threads = o.threads;
-        job.out = work + "/honest-" + gait + "/seed" + std::to_string(s);
-        job.quiet = true;
         runs.push_back(run_in_work(job));
         result.evaluations += runs.back().run.evaluations;
         progress.report(
