@@ -269,7 +269,8 @@ TableResult run_table(const TableOptions& o) {
   std::size_t job_count = 0;
 
   std::vector<TableRow> rows, honest_rows;
-  std::string median_ga_best;  // trained basic best.toml, for the refinement
+  const auto robot = steve::Robot::load();  // the honest ladders and the physics cross-checks
+  std::string median_ga_best;               // trained basic best.toml, for the refinement
   double median_ga_fitness = 0;
   for (const auto& gait : gaits) {
     // The thesis protocol's untrained row: the preset, one rollout.
@@ -457,7 +458,6 @@ TableResult run_table(const TableOptions& o) {
         hs.speed_mps = honest.speed_mps;
         std::vector<Constraint> parsed;
         for (auto& c : constraints) parsed.push_back(parse_constraint(*problem, c));
-        const auto robot = steve::Robot::load();
         hs.ladder = speed_ladder(
             *robot, steve::load_walk_params(o.out + "/params/honest_" + gait + ".toml"), parsed);
         result.evaluations += hs.ladder.size();
@@ -500,7 +500,6 @@ TableResult run_table(const TableOptions& o) {
   // The physics cross-check of every row's walk (see TableRow): its servo chatter, and its
   // figures at 4 sub-steps.
   {
-    const auto robot = steve::Robot::load();
     for (auto& r : result.rows) {
       const std::string params = o.out + "/params/" + r.outcome + ".toml";
       if (!fs::exists(params)) continue;  // an honest row no seed found
