@@ -47,4 +47,22 @@ double Robot::standing_height() const {
   return -kStandingFootLeg.z() + foot_radius_;
 }
 
+void Robot::to_physics(const std::array<Eigen::Vector3d, kLegCount>& per_leg,
+                       std::vector<double>& q) const {
+  for (int l = 0; l < kLegCount; ++l)
+    for (int j = 0; j < 3; ++j) q[joint(l, j)] = per_leg[l][j];
+}
+
+void Robot::from_physics(const std::vector<double>& q,
+                         std::array<Eigen::Vector3d, kLegCount>& per_leg) const {
+  for (int l = 0; l < kLegCount; ++l)
+    for (int j = 0; j < 3; ++j) per_leg[l][j] = q[joint(l, j)];
+}
+
+Eigen::Isometry3d Robot::walk_start_pose(double walk_height) const {
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = walk_height + foot_radius_ + 1e-3;
+  return base;
+}
+
 }  // namespace gaitlab::steve

@@ -31,6 +31,15 @@ class Robot {
   // Base height (m) at which the standing feet just touch the ground.
   double standing_height() const;
   double foot_radius() const { return foot_radius_; }
+  // Per-leg joint angles (hip yaw, hip pitch, knee per leg) written into, or read from, a vector
+  // in the physics joint order (the rollout and the servo-chatter loop use the same map).
+  void to_physics(const std::array<Eigen::Vector3d, kLegCount>& per_leg,
+                  std::vector<double>& q) const;
+  void from_physics(const std::vector<double>& q,
+                    std::array<Eigen::Vector3d, kLegCount>& per_leg) const;
+  // The base pose a walk starts from: the hip plane walk_height above the foot-sphere centres,
+  // plus 1 mm so the feet start just clear of the ground.
+  Eigen::Isometry3d walk_start_pose(double walk_height) const;
 
  private:
   SteveModel kinematics_;

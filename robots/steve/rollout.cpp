@@ -81,14 +81,8 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
 
   World world(robot.body(), options.physics, robot.feet());
   std::vector<double> q(robot.body().joints.size(), 0.0);
-  auto to_physics = [&](const std::array<Eigen::Vector3d, kLegCount>& per_leg) {
-    for (int l = 0; l < kLegCount; ++l)
-      for (int j = 0; j < 3; ++j) q[robot.joint(l, j)] = per_leg[l][j];
-  };
-  to_physics(leg_q);
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation().z() = params.walk_height + robot.foot_radius() + 1e-3;
-  world.reset(base, q);
+  robot.to_physics(leg_q, q);
+  world.reset(robot.walk_start_pose(params.walk_height), q);
 
   std::vector<int> foot_link, body_links;
   for (auto& f : robot.feet()) foot_link.push_back(robot.body().link_index(f));
@@ -120,10 +114,9 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   std::array<Eigen::Vector3d, kLegCount> measured, target = leg_q;
   long k = 0;
   for (; k < steps; ++k) {
-    for (int l = 0; l < kLegCount; ++l)
-      for (int j = 0; j < 3; ++j) measured[l][j] = s.q[robot.joint(l, j)];
+    robot.from_physics(s.q, measured);
     controller.step(measured, target);
-    to_physics(target);
+    robot.to_physics(target, q);
     world.set_targets(q);
     world.step();
     if (world.blown_up()) {

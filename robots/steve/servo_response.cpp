@@ -186,14 +186,8 @@ WalkChatter count_torque_reversals(const Robot& robot, const WalkParams& params,
   std::array<Eigen::Vector3d, kLegCount> target = controller.initial_angles();
   World world(robot.body(), physics, robot.feet());
   std::vector<double> q(robot.body().joints.size(), 0.0);
-  auto to_physics = [&](const std::array<Eigen::Vector3d, kLegCount>& per_leg) {
-    for (int l = 0; l < kLegCount; ++l)
-      for (int j = 0; j < 3; ++j) q[robot.joint(l, j)] = per_leg[l][j];
-  };
-  to_physics(target);
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation().z() = params.walk_height + robot.foot_radius() + 1e-3;
-  world.reset(base, q);
+  robot.to_physics(target, q);
+  world.reset(robot.walk_start_pose(params.walk_height), q);
   Sensors s = world.sensors();
   const Eigen::Vector3d start = s.base_position;
   // Joint index -> (leg, joint kind), for the per-kind and swing counts.
@@ -205,10 +199,9 @@ WalkChatter count_torque_reversals(const Robot& robot, const WalkParams& params,
   std::array<Eigen::Vector3d, kLegCount> measured;
   const long steps = std::lround(seconds / dt);
   for (long k = 0; k < steps; ++k) {
-    for (int l = 0; l < kLegCount; ++l)
-      for (int j = 0; j < 3; ++j) measured[l][j] = s.q[robot.joint(l, j)];
+    robot.from_physics(s.q, measured);
     controller.step(measured, target);
-    to_physics(target);
+    robot.to_physics(target, q);
     world.set_targets(q);
     for (int sub = 0; sub < physics.substeps; ++sub) {
       world.step_physics();
