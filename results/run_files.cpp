@@ -550,7 +550,9 @@ CheckpointState parse_state_toml(const std::string& text, const std::string& wha
                      " (line " + std::to_string(e.source().begin.line) + ")");
   }
   auto integer = [&](const char* key) {
-    auto v = t[key].value<std::int64_t>();
+    // An integer node only: toml++ casts a float past int64 to int64 unchecked (UB, found by
+    // checkpoint_fuzz: generation = 1e25).
+    auto v = t[key].value_exact<std::int64_t>();
     if (!v || *v < 0)
       throw InputError("'" + what + "': '" + key + "' is missing or not a non-negative integer");
     return static_cast<std::size_t>(*v);

@@ -5,9 +5,10 @@
 # crash, a leak, a sanitizer error, a failed property, a hang (-timeout) or an out-of-memory; the
 # input that did it is left in build-fuzz/artifacts/<target>/.
 # Reproduce one: build-fuzz/<target> build-fuzz/artifacts/<target>/crash-...
-# The mutation sequence is seeded ($GAITLAB_FUZZ_SEED, default 1), so a run explores the same
-# inputs in the same order on every machine (a slower one gets less far in the same time): CI is
-# not flaky, and a random seed (GAITLAB_FUZZ_SEED=0: libFuzzer picks one) is for hunting.
+# The mutation sequence is seeded ($GAITLAB_FUZZ_SEED, default 1), so one build explores the same
+# inputs in the same order on every run (a slower machine gets less far in the same time); a code
+# change alters the coverage feedback and so the inputs tried. GAITLAB_FUZZ_SEED=0 (libFuzzer
+# picks a seed) is for hunting.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-${GAITLAB_FUZZ_SECONDS:-60}}"

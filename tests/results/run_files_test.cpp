@@ -225,6 +225,15 @@ TEST(RunFiles, StateTomlErrorsNameTheKey) {
   std::string negative = good;
   negative.replace(negative.find("generation = 0"), 14, "generation = -2");
   EXPECT_NE(message(negative).find("'generation'"), std::string::npos) << message(negative);
+  // A float is not an integer, however large (found by checkpoint_fuzz: toml++ cast 1e25 to
+  // int64 unchecked, which is undefined behaviour).
+  for (auto v : {"1e25", "3.0"}) {
+    std::string as_float = good;
+    as_float.replace(as_float.find("generation = 0"), 14, std::string("generation = ") + v);
+    EXPECT_NE(message(as_float).find("'generation' is missing or not a non-negative integer"),
+              std::string::npos)
+        << message(as_float);
+  }
   EXPECT_NE(message(good.substr(0, good.size() / 2)).find("state.toml"), std::string::npos);
 }
 
