@@ -128,7 +128,8 @@ nlohmann::ordered_json nsga2_overhead(double budget_s) {
   std::string tmpl = (fs::temp_directory_path() / "gaitlab-bench-XXXXXX").string();
   if (!mkdtemp(tmpl.data())) throw InputError("cannot create a temporary folder in /tmp");
   nlohmann::ordered_json j{{"problem", "zdt1"}, {"population", 100}, {"generations", kGenerations}};
-  for (std::size_t every : {1u, 100u}) {
+  // 1: every generation; 0: RunOptions' default cadence (one checkpoint per second).
+  for (std::size_t every : {1u, 0u}) {
     const auto t = time_own(
         [&] {
           fs::remove_all(fs::path(tmpl) / "run");
@@ -137,14 +138,14 @@ nlohmann::ordered_json nsga2_overhead(double budget_s) {
           ro.generations = kGenerations;
           ro.out_dir = (fs::path(tmpl) / "run").string();
           ro.quiet = true;
-          ro.checkpoint_every = every;
+          if (every == 1) ro.checkpoint_seconds = 0;
           const auto t0 = Clock::now();
           (void)run_optimisation(nsga2, *zdt1, evaluator, ro);
           return seconds_since(t0);
         },
         budget_s);
-    j["ms_per_generation_checkpoint_every_" + std::to_string(every)] =
-        1e3 * median(t) / double(kGenerations);
+    j[every == 1 ? "ms_per_generation_checkpoint_every_generation"
+                 : "ms_per_generation_checkpoint_default"] = 1e3 * median(t) / double(kGenerations);
   }
   fs::remove_all(tmpl);
   return j;
@@ -308,8 +309,10 @@ void print_text(const nlohmann::ordered_json& j) {
   const auto& n = j.at("nsga2");
   std::printf(
       "  nsga2 on zdt1       %8.3f ms per generation (population 100, 1000 generations, 1 "
-      "thread, checkpoint every generation), %.3f ms (every 100)\n",
-      d(n, "ms_per_generation_checkpoint_every_1"), d(n, "ms_per_generation_checkpoint_every_100"));
+      "thread, default checkpoint cadence: one per second), %.3f ms (checkpoint every "
+      "generation)\n",
+      d(n, "ms_per_generation_checkpoint_default"),
+      d(n, "ms_per_generation_checkpoint_every_generation"));
   std::printf("  max RSS             %8.1f MB\n", d(j, "max_rss_mb"));
 }
 
@@ -323,8 +326,8 @@ constexpr const char* kMethod =
     "stepped by World::step for as many control steps, and World::step_physics per step; "
     "optionally the wall time and peak RSS (getrusage) of an optimisation run of --evaluations; "
     "NSGA-II's wall time per generation on ZDT1 (population 100, 1000 generations, 1 thread, "
-    "through the run driver: evaluation, variation, sorting, history and checkpoints every "
-    "generation or every 100, into a temporary folder). "
+    "through the run driver: evaluation, variation, sorting, history and checkpoints at the "
+    "default cadence, one per second, or every generation, into a temporary folder). "
     "Each case: one warm-up, then repeats for --seconds-per-case (at least 5); the median is "
     "reported. The machine's load average is printed: other processes distort every figure";
 

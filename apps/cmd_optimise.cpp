@@ -1,6 +1,7 @@
 // gaitlab optimise: one optimiser on one problem, checkpointed into --out.
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,8 @@ struct Args {
   std::string weights;
   bool json = false;
   bool no_cache = false;
+  CLI::Option* every = nullptr;    // --checkpoint-every
+  CLI::Option* seconds = nullptr;  // --checkpoint-seconds
 };
 
 gaitlab::cli::Register reg{
@@ -72,20 +75,25 @@ gaitlab::cli::Register reg{
                    "nsga2: initial population around the start point (default: uniform)");
       gaitlab::cli::add_out(app, a->job.out, "Run folder");
       app.add_flag("--resume", a->job.resume, "Continue the run in --out (generations may rise)");
-      gaitlab::cli::add_count(app, "--checkpoint-every", a->job.checkpoint_every,
-                              "Checkpoint every N generations (default 1; the first and last "
-                              "always): a kill loses at most N - 1, --resume ends the same",
-                              1, gaitlab::cli::kMaxGenerations);
-      app.add_option("--checkpoint-seconds", a->job.checkpoint_seconds,
-                     "Also checkpoint a generation ending S s or more after the last checkpoint "
-                     "(default 0: off)")
-          ->check(gaitlab::cli::real_in(0, 1e6, "s"));
+      a->every = gaitlab::cli::add_count(
+          app, "--checkpoint-every", a->job.checkpoint_every,
+          "Checkpoint at least every N generations (the first and last always): a kill loses at "
+          "most N - 1, --resume ends the same; given alone, it replaces the 1 s default",
+          1, gaitlab::cli::kMaxGenerations);
+      a->seconds =
+          app.add_option("--checkpoint-seconds", a->job.checkpoint_seconds,
+                         "Checkpoint a generation ending S s or more after the last checkpoint "
+                         "(default 1: every generation of a gait run; 0: every generation)")
+              ->check(gaitlab::cli::real_in(0, 1e6, "s"));
       app.add_flag("--no-cache", a->no_cache,
                    "Simulate every requested point, repeats too (outputs are the same either way)");
       gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");
       app.callback([a] {
         using namespace gaitlab;
         auto& job = a->job;
+        // --checkpoint-every alone means exactly that cadence, without the 1 s time rule.
+        if (a->every->count() && !a->seconds->count())
+          job.checkpoint_seconds = std::numeric_limits<double>::infinity();
         if (!a->gait.empty() && !a->problem.empty())
           throw InputError("give --gait or --problem, not both");
         if (!a->gait.empty()) {

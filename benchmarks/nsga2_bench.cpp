@@ -2,14 +2,16 @@
 //   BM_Nsga2Evolve       one evolve() (variation, evaluation, sorting, survival) alone
 //   BM_Nsga2Run          a whole run through the driver (results/run: history, checkpoints),
 //                        200 generations into a temporary folder; the arguments are
-//                        RunOptions::checkpoint_every and RunOptions::cache. generations/s is
-//                        the rate: 1000 / it = wall ms per generation
+//                        checkpoint_every (N: every N generations, no time rule; 0: the
+//                        default cadence, one checkpoint per second) and RunOptions::cache.
+//                        generations/s is the rate: 1000 / it = wall ms per generation
 // Figures only, never asserted (pagmo 2.18's nsga2 takes 0.50-0.54 ms per generation of evolve
 // on the machine of the issue; benchmarks/pagmo_compare.cpp --timing measures it beside ours).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "benchmarks/problems.hpp"
@@ -54,7 +56,10 @@ void BM_Nsga2Run(benchmark::State& state) {
     ro.generations = kGenerations;
     ro.out_dir = dir.string();
     ro.quiet = true;
-    ro.checkpoint_every = static_cast<std::size_t>(state.range(0));
+    if (state.range(0) > 0) {
+      ro.checkpoint_every = static_cast<std::size_t>(state.range(0));
+      ro.checkpoint_seconds = std::numeric_limits<double>::infinity();
+    }
     ro.cache = state.range(1) != 0;
     const auto r = gaitlab::run_optimisation(nsga2, *problem, evaluator, ro);
     benchmark::DoNotOptimize(r.evaluations);
@@ -66,7 +71,7 @@ void BM_Nsga2Run(benchmark::State& state) {
 
 BENCHMARK(BM_Nsga2Evolve)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Nsga2Run)
-    ->ArgsProduct({{1, 100}, {1, 0}})
+    ->ArgsProduct({{1, 100, 0}, {1, 0}})
     ->ArgNames({"checkpoint_every", "cache"})
     ->UseRealTime()  // file writes included
     ->Unit(benchmark::kMillisecond);

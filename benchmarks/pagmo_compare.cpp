@@ -12,10 +12,10 @@
 // With --timing it writes nothing and prints speed figures beside pagmo's instead (issue 14):
 // NSGA-II on ZDT1, population 100, 1,000 generations, one thread, wall ms per generation (pagmo's
 // evolve; gaitlab's evolve alone; gaitlab's whole run through results/run, checkpoint every 1 and
-// every 100 generations), and exact hypervolume of 2,000 points on the unit sphere in 4 and 5
-// objectives (pagmo's hypervolume::compute; gaitlab's benchmarks/indicators), each the median of
-// interleaved repeats.
-// Exit codes: 0 success, 2 bad input, 1 internal failure.
+// every 100 generations, and at the default cadence of one per second), and exact hypervolume of
+// 2,000 points on the unit sphere in 4 and 5 objectives (pagmo's hypervolume::compute; gaitlab's
+// benchmarks/indicators), each the median of interleaved repeats. Exit codes: 0 success, 2 bad
+// input, 1 internal failure.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +26,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/nsga2.hpp>
@@ -265,6 +266,7 @@ int timing(int repeats) {
   const Nsga2 nsga2(o);
   const auto dir = std::filesystem::temp_directory_path() /
                    ("gaitlab-pagmo-timing-" + std::to_string(::getpid()));
+  // every: checkpoint every N generations (no time rule); 0: RunOptions' default (1 s).
   auto gaitlab_run = [&](std::size_t every) {
     std::filesystem::remove_all(dir);
     Evaluator evaluator(1);
@@ -272,7 +274,10 @@ int timing(int repeats) {
     ro.generations = kGenerations;
     ro.out_dir = dir.string();
     ro.quiet = true;
-    ro.checkpoint_every = every;
+    if (every > 0) {
+      ro.checkpoint_every = every;
+      ro.checkpoint_seconds = std::numeric_limits<double>::infinity();
+    }
     (void)run_optimisation(nsga2, *zdt1, evaluator, ro);
   };
   const std::vector<double> t =
@@ -290,7 +295,7 @@ int timing(int repeats) {
                      for (std::size_t g = 0; g < kGenerations; ++g)
                        pop = nsga2.evolve(*zdt1, pop, evaluator, rng);
                    },
-                   [&] { gaitlab_run(1); }, [&] { gaitlab_run(100); }},
+                   [&] { gaitlab_run(1); }, [&] { gaitlab_run(100); }, [&] { gaitlab_run(0); }},
                   repeats);
   std::filesystem::remove_all(dir);
   const double per = 1e3 / double(kGenerations);
@@ -302,6 +307,8 @@ int timing(int repeats) {
             << "  gaitlab run, checkpoint every gen     " << t[2] * per << "  (" << t[2] / t[0]
             << "x pagmo)\n"
             << "  gaitlab run, checkpoint every 100     " << t[3] * per << "  (" << t[3] / t[0]
+            << "x pagmo)\n"
+            << "  gaitlab run, default cadence (1 s)    " << t[4] * per << "  (" << t[4] / t[0]
             << "x pagmo)\n";
 
   std::cout << "Exact hypervolume, 2000 points on the unit sphere, reference 1.1 [s]\n";

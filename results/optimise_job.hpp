@@ -44,8 +44,8 @@ struct OptimiseJob {
   bool resume = false;
   bool quiet = false;
   bool cache = true;                 // RunOptions::cache: outputs are byte-identical either way
-  std::size_t checkpoint_every = 1;  // RunOptions::checkpoint_every
-  double checkpoint_seconds = 0.0;   // RunOptions::checkpoint_seconds
+  std::size_t checkpoint_every = 0;  // RunOptions::checkpoint_every (0: no generation rule)
+  double checkpoint_seconds = 1.0;   // RunOptions::checkpoint_seconds
   // default empty: passed to RunOptions::on_generation (see results/run.hpp).
   std::function<void(std::size_t, std::size_t, const Population&)> on_generation;
 };

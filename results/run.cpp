@@ -254,9 +254,8 @@ void validate(const RunOptions& o) {
     throw InputError(
         "generations and max_evaluations are both 0: give a generation limit or a budget");
   if (o.out_dir.empty()) throw InputError("out_dir must not be empty");
-  if (o.checkpoint_every < 1) throw InputError("checkpoint_every must be >= 1, got 0");
-  if (!std::isfinite(o.checkpoint_seconds) || o.checkpoint_seconds < 0)
-    throw InputError("checkpoint_seconds must be finite and >= 0, got " +
+  if (std::isnan(o.checkpoint_seconds) || o.checkpoint_seconds < 0)
+    throw InputError("checkpoint_seconds must be >= 0 (infinity: no time rule), got " +
                      format_double(o.checkpoint_seconds));
   try {
     (void)toml::parse(o.config_text, std::string("config_text"));
@@ -402,9 +401,10 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     check_population("evolve");
     ++generation;
     go = more();
-    const bool due = !go || generation - last_checkpoint >= options.checkpoint_every ||
-                     (options.checkpoint_seconds > 0 &&
-                      now_s() - last_checkpoint_s >= options.checkpoint_seconds);
+    const bool due = !go ||
+                     (options.checkpoint_every > 0 &&
+                      generation - last_checkpoint >= options.checkpoint_every) ||
+                     now_s() - last_checkpoint_s >= options.checkpoint_seconds;
     end_generation(due);
     report();
   }

@@ -12,11 +12,11 @@
 //   front.csv                  written at the end
 // Every write replaces a file atomically through a temporary of a name unique to the writer
 // (NAME.tmp.<pid>.<n>). After every checkpointed generation (RunOptions::checkpoint_every,
-// checkpoint_seconds; generation 0 and the last are always checkpointed; resume continues from
-// the last checkpoint, so the final files do not depend on the cadence) the files are written
-// in the order history.csv,
-// checkpoint/population.pending.csv, state.toml (the commit point), then the pending file is
-// renamed over population.csv. A kill -9 at any instant leaves one of:
+// checkpoint_seconds: by default one per second; generation 0 and the last are always checkpointed;
+// resume continues from the last checkpoint, so the final files do not depend on the cadence) the
+// files are written in the order history.csv, checkpoint/population.pending.csv, state.toml (the
+// commit point), then the pending file is renamed over population.csv. A kill -9 at any instant
+// leaves one of:
 //   - no state.toml: only files this command writes before its first commit (history.csv, the
 //     pending file, temporaries) in a folder whose lock file names optimise. A fresh run accepts
 //     that folder, removes those files and starts again; --resume says it holds no run.
@@ -88,13 +88,15 @@ struct RunOptions {
   // already evaluated, for a deterministic problem; every output is byte-identical either way,
   // so it is not part of config_text. It starts empty on resume.
   bool cache = true;
-  // default 1: checkpoint (history.csv and checkpoint/) every checkpoint_every-th generation after
-  // the last checkpoint; >= 1. A kill loses at most the generations since, which --resume runs
-  // again to the same result, so neither this nor checkpoint_seconds is part of config_text.
-  std::size_t checkpoint_every = 1;
-  // default 0 (off): also checkpoint a generation that ends this many seconds or more after the
-  // last checkpoint; finite, >= 0.
-  double checkpoint_seconds = 0.0;
+  // When a generation is checkpointed (history.csv and checkpoint/): when checkpoint_every
+  // generations (0: no such rule) or checkpoint_seconds of wall time have passed since the last
+  // checkpoint, whichever comes first; the first and the last generation always. Both bound the
+  // work a kill loses, which --resume runs again to the same result, so neither is part of
+  // config_text. The default, 1 s and no generation rule, checkpoints every generation of a gait
+  // run (one takes seconds) and keeps a 0.2 ms benchmark generation from paying a ~2 ms
+  // checkpoint each time (issue 14); checkpoint_seconds = 0 checkpoints every generation.
+  std::size_t checkpoint_every = 0;
+  double checkpoint_seconds = 1.0;  // s, >= 0; infinity: no time rule
 };
 
 // Throws InputError naming the violated field.

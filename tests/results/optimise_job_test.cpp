@@ -75,6 +75,8 @@ TEST(OptimiseJob, KillNineThenResumeEndsByteIdentical) {
                                "--gait",        "basic",    "--population", "8",
                                "--generations", "6",        "--seed",       "3",
                                "--threads",     "2",        "--out",        out};
+    // Every generation checkpointed, so the kill below lands between checkpoints.
+    for (const char* s : {"--checkpoint-seconds", "0"}) a.push_back(s);
     if (resume) a.push_back("--resume");
     return a;
   };

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -207,6 +208,7 @@ RunOptions opts(const fs::path& dir, std::size_t generations, std::uint64_t seed
   o.seed = seed;
   o.out_dir = dir.string();
   o.quiet = true;
+  o.checkpoint_seconds = 0;  // every generation: the kill tests walk through every commit
   o.config_text =
       "[problem]\nname = \"toy\"\n[optimiser]\nsize = 8\nnote = \"a \\\"quoted\\\" word\"\n";
   return o;
@@ -946,6 +948,7 @@ TEST(Run, CheckpointEveryNGenerationsEndsTheSameAndSurvivesAKillAnywhere) {
   auto sparse_opts = [&](const fs::path& dir) {
     RunOptions o = opts(dir, G);
     o.checkpoint_every = 3;
+    o.checkpoint_seconds = std::numeric_limits<double>::infinity();  // no time rule
     return o;
   };
   const fs::path sparse = fresh_dir("every_sparse");
@@ -987,13 +990,39 @@ TEST(Run, CheckpointEveryNGenerationsEndsTheSameAndSurvivesAKillAnywhere) {
     expect_same_run(whole, part);
   }
   RunOptions bad = opts(fresh_dir("every_bad"), G);
-  bad.checkpoint_every = 0;
-  EXPECT_THROW(validate(bad), InputError);
-  bad.checkpoint_every = 1;
+  bad.checkpoint_every = 0;  // no generation rule: valid
+  EXPECT_NO_THROW(validate(bad));
   bad.checkpoint_seconds = std::nan("");
   EXPECT_THROW(validate(bad), InputError);
   bad.checkpoint_seconds = -1;
   EXPECT_THROW(validate(bad), InputError);
+}
+
+TEST(Run, DefaultCadenceCheckpointsByTimeNotEveryGeneration) {
+  // RunOptions' default: one checkpoint per second of wall time at most, the first and last
+  // generation always. 60 toy generations take far less than a second.
+  TradeOff prob;
+  FewPoints opt;
+  const fs::path dir = fresh_dir("default_cadence");
+  std::size_t commits = 0;
+  {
+    RunFolder f(dir.string(), "optimise");
+    f.after_step = [&](const std::string& step) {
+      if (step == "write checkpoint/state.toml") ++commits;
+    };
+    RunOptions o = opts(dir, 60);
+    o.checkpoint_seconds = RunOptions{}.checkpoint_seconds;
+    o.checkpoint_every = RunOptions{}.checkpoint_every;
+    o.folder = &f;
+    run(opt, prob, o);
+  }
+  EXPECT_EQ(RunOptions{}.checkpoint_seconds, 1.0);
+  EXPECT_EQ(RunOptions{}.checkpoint_every, 0u);
+  EXPECT_GE(commits, 2u);   // the first and the last
+  EXPECT_LT(commits, 61u);  // not every generation (each would have to take 1 s)
+  const fs::path whole = fresh_dir("default_cadence_whole");
+  run(opt, prob, opts(whole, 60));
+  expect_same_run(whole, dir);
 }
 
 TEST(Run, CheckpointSecondsAddsCheckpointsBetweenTheEveryNOnes) {
