@@ -59,9 +59,12 @@ foreach(dir ${GAITLAB_DIRS})
   list(APPEND GAITLAB_SOURCES ${dir_sources})
 endforeach()
 add_library(gaitlab_lib STATIC ${GAITLAB_SOURCES})
-target_include_directories(gaitlab_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-# System headers: third-party warnings must not fail our -Werror build.
-target_include_directories(gaitlab_lib SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS})
+# Installed, the headers keep the tree's layout under include/gaitlab (cmake/install.cmake).
+target_include_directories(gaitlab_lib PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+                           $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated> $<INSTALL_INTERFACE:include/gaitlab>)
+# System headers: third-party warnings must not fail our -Werror build (a consumer gets them from
+# the PkgConfig:: targets).
+target_include_directories(gaitlab_lib SYSTEM PUBLIC "$<BUILD_INTERFACE:${BULLET_INCLUDE_DIRS};${URDFDOM_INCLUDE_DIRS}>")
 target_compile_definitions(gaitlab_lib PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Ceres::ceres NLopt::nlopt nlohmann_json::nlohmann_json
                       PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TOMLPP Threads::Threads)
@@ -71,6 +74,9 @@ add_executable(gaitlab ${APP_SOURCES})
 target_link_libraries(gaitlab PRIVATE gaitlab_lib CLI11::CLI11)
 # `gaitlab --version`; only the CLI objects see it.
 target_compile_definitions(gaitlab PRIVATE GAITLAB_VERSION="${PROJECT_VERSION}")
+
+# `cmake --install`: the binary, the library and its CMake package, the data (cmake/install.cmake).
+include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)
 
 # Microbenchmarks print figures; they are never timed tests.
 find_package(benchmark QUIET)

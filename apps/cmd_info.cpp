@@ -1,4 +1,5 @@
-// gaitlab info: STEVE's geometry, joints and masses as read from its URDF.
+// gaitlab info: STEVE's geometry, joints and masses as read from its URDF, and where the data
+// root is (core/paths.hpp: an installed binary reads its own prefix's share/gaitlab).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -6,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
+#include "core/paths.hpp"
 #include "robots/steve/steve_model.hpp"
 
 namespace {
@@ -46,14 +48,19 @@ void run(const Options& o) {
     }
     nlohmann::json masses = nlohmann::json::object();
     for (const auto& [link, m] : model.link_masses()) masses[link] = m;
+    const gaitlab::DataRoot& data = gaitlab::data_root();
     const nlohmann::json out{{"urdf", o.urdf},
+                             {"data_dir", data.dir},
+                             {"data_found_by", data.found_by},
                              {"legs", legs},
                              {"masses_kg", masses},
                              {"total_mass_kg", model.total_mass()}};
     std::cout << out.dump(2) << "\n";
     return;
   }
-  std::printf("STEVE from %s (base_link: x forward, y left, z up; SI units)\n\n", o.urdf.c_str());
+  std::printf("STEVE from %s (base_link: x forward, y left, z up; SI units)\n", o.urdf.c_str());
+  std::printf("data from %s (%s)\n\n", gaitlab::data_root().dir.c_str(),
+              gaitlab::data_root().found_by.c_str());
   std::printf("%-4s %9s %9s %9s %9s %10s %8s %8s %8s\n", "leg", "mount_x", "mount_y", "mount_z",
               "psi_deg", "psi_rad", "coxa_m", "femur_m", "tibia_m");
   for (const auto& leg : model.legs())

@@ -61,8 +61,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   auto& list = gaitlab::cli::commands();
   std::sort(list.begin(), list.end(), [](auto& a, auto& b) { return a.name < b.name; });
-  for (auto& c : list) c.setup(*app.add_subcommand(c.name, c.description));
   try {
+    // Inside the try: option defaults read the data root (core/paths.hpp), and a GAITLAB_DATA
+    // without gaitlab's data is the user's error, exit 2.
+    for (auto& c : list) c.setup(*app.add_subcommand(c.name, c.description));
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
