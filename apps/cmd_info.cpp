@@ -48,13 +48,12 @@ void run(const Options& o) {
     }
     nlohmann::json masses = nlohmann::json::object();
     for (const auto& [link, m] : model.link_masses()) masses[link] = m;
-    const gaitlab::DataRoot& data = gaitlab::data_root();
-    const nlohmann::json out{{"urdf", o.urdf},
-                             {"data_dir", data.dir},
-                             {"data_found_by", data.found_by},
-                             {"legs", legs},
-                             {"masses_kg", masses},
-                             {"total_mass_kg", model.total_mass()}};
+    nlohmann::json out{{"urdf", o.urdf},
+                       {"legs", legs},
+                       {"masses_kg", masses},
+                       {"total_mass_kg", model.total_mass()}};
+    out["data_dir"] = gaitlab::data_root().dir;
+    out["data_found_by"] = gaitlab::data_root().found_by;
     std::cout << out.dump(2) << "\n";
     return;
   }

@@ -37,7 +37,8 @@ DataRoot find_data_root(const char* env, const std::string& executable,
     // lexically_normal: <prefix>/bin/../share/gaitlab reads <prefix>/share/gaitlab in messages.
     const fs::path share =
         (fs::path(executable).parent_path() / ".." / "share" / "gaitlab").lexically_normal();
-    if (holds_data(share)) return {without_trailing_slash(share.string()), "next to the executable"};
+    if (holds_data(share))
+      return {without_trailing_slash(share.string()), "next to the executable"};
   }
   return {without_trailing_slash(source_tree), "source tree"};
 }

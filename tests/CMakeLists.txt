@@ -27,3 +27,13 @@ foreach(py ${py_tests})
                        "GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>"
                        TIMEOUT 300)
 endforeach()
+
+# Install tests (tests/install/test_install.py): `cmake --install` into a prefix under the build
+# folder, the prefix moved and its binary run (walk, optimise, GAITLAB_DATA), and
+# examples/cpp_problem built against it with find_package(gaitlab). One ctest test per class.
+foreach(case RelocatedInstall Consumer)
+  add_test(NAME install.${case} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.py
+                                        ${case})
+  set_tests_properties(install.${case} PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITLAB_BUILD_DIR=${CMAKE_BINARY_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>;CMAKE_COMMAND=${CMAKE_COMMAND};CXX=${CMAKE_CXX_COMPILER};GAITLAB_CXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+endforeach()
