@@ -38,4 +38,35 @@ struct RankSumResult {
 // Empty samples are an InputError; NaN values are an InputError.
 RankSumResult rank_sum_test(const std::vector<double>& a, const std::vector<double>& b);
 
+// The smallest two-sided p the exact rank-sum test can give for samples of sizes n_a and n_b
+// (no ties): 2 / C(n_a + n_b, n_a), capped at 1. With 3 runs each it is 0.1, so no comparison of
+// 3 seeds can be significant at 0.05 whatever the data.
+double min_rank_sum_p(std::size_t n_a, std::size_t n_b);
+
+// Vargha & Delaney's (2000) A12 effect size: P(A > B) + P(A = B) / 2 over all pairs, in [0, 1];
+// 0.5 is no effect. Their thresholds on |A12 - 0.5|: < 0.06 negligible, < 0.14 small, < 0.21
+// medium, else large. Empty samples and NaN are an InputError.
+double vargha_delaney_a12(const std::vector<double>& a, const std::vector<double>& b);
+const char* a12_magnitude(double a12);  // "negligible" | "small" | "medium" | "large"
+
+// Holm's (1979) step-down adjustment of a family of p-values (R's p.adjust "holm"): with the
+// p sorted ascending, p'_(i) = max_{j <= i} min(1, (m - j + 1) p_(j)), returned in input order.
+std::vector<double> holm_adjust(const std::vector<double>& p);
+
+// Friedman's test over blocks (problems) x treatments (optimisers): values[b][t], every block
+// ranking the treatments 1..k (mid-ranks for ties; rank 1 = best, i.e. the smallest value when
+// !larger_is_better). chi2 is the statistic with the ties correction (Hollander & Wolfe, sec.
+// 7.1), p its upper tail on k - 1 degrees of freedom. At least 2 blocks and 2 treatments.
+struct FriedmanResult {
+  std::vector<double> average_rank;  // per treatment, over blocks
+  double chi2 = 0;
+  std::size_t df = 0;
+  double p = 1;
+};
+FriedmanResult friedman_test(const std::vector<std::vector<double>>& values,
+                             bool larger_is_better = false);
+
+// Upper tail of the chi-square distribution with df degrees of freedom at x >= 0.
+double chi2_upper_tail(double x, std::size_t df);
+
 }  // namespace gaitlab

@@ -126,5 +126,78 @@ TEST(RankSum, LargeSamplesUseTheNormalApproximation) {
   EXPECT_THROW(rank_sum_test({}, {1}), InputError);
 }
 
+TEST(RankSum, MinimumAttainablePIsTheExactTestsSmallest) {
+  // 3 runs each: 2 / C(6, 3) = 0.1, the p of complete separation; 11 each: 2 / 705432.
+  EXPECT_DOUBLE_EQ(min_rank_sum_p(3, 3), 0.1);
+  EXPECT_DOUBLE_EQ(rank_sum_test({1, 2, 3}, {4, 5, 6}).p, min_rank_sum_p(3, 3));
+  EXPECT_DOUBLE_EQ(min_rank_sum_p(11, 11), 2.0 / 705432.0);
+  EXPECT_DOUBLE_EQ(min_rank_sum_p(1, 1), 1.0);
+  EXPECT_DOUBLE_EQ(min_rank_sum_p(2, 5), 2.0 / 21.0);
+  EXPECT_LT(min_rank_sum_p(500, 500), 1e-290);  // C(1000, 500) ~ 2.7e299: no overflow
+  EXPECT_FALSE(std::isnan(min_rank_sum_p(500, 500)));
+  EXPECT_THROW(min_rank_sum_p(0, 3), InputError);
+}
+
+TEST(EffectSize, VarghaDelaneyA12ByHand) {
+  // a = {1, 2, 3}, b = {2, 3, 4}: of 9 pairs a wins (3, 2) and ties (2, 2), (3, 3): 2 / 9.
+  EXPECT_DOUBLE_EQ(vargha_delaney_a12({1, 2, 3}, {2, 3, 4}), 2.0 / 9.0);
+  EXPECT_DOUBLE_EQ(vargha_delaney_a12({2, 3, 4}, {1, 2, 3}), 7.0 / 9.0);  // 1 - A21
+  EXPECT_DOUBLE_EQ(vargha_delaney_a12({5, 5}, {5}), 0.5);
+  EXPECT_DOUBLE_EQ(vargha_delaney_a12({4, 5, 6}, {1, 2, 3}), 1.0);
+  EXPECT_STREQ(a12_magnitude(0.5), "negligible");
+  EXPECT_STREQ(a12_magnitude(0.6), "small");
+  EXPECT_STREQ(a12_magnitude(0.32), "medium");
+  EXPECT_STREQ(a12_magnitude(2.0 / 9.0), "large");
+  EXPECT_THROW(vargha_delaney_a12({}, {1}), InputError);
+  EXPECT_THROW(vargha_delaney_a12({std::nan("")}, {1}), InputError);
+}
+
+TEST(MultipleComparisons, HolmByHand) {
+  // R: p.adjust(c(0.01, 0.02, 0.03, 0.04, 0.05), "holm") = 0.05 0.08 0.09 0.09 0.09.
+  const auto h = holm_adjust({0.03, 0.01, 0.05, 0.02, 0.04});
+  const std::vector<double> want = {0.09, 0.05, 0.09, 0.08, 0.09};
+  ASSERT_EQ(h.size(), want.size());
+  for (std::size_t i = 0; i < h.size(); ++i) EXPECT_NEAR(h[i], want[i], 1e-15) << i;
+  EXPECT_EQ(holm_adjust({0.6, 0.7}), (std::vector<double>{1.0, 1.0}));  // capped at 1
+  EXPECT_TRUE(holm_adjust({}).empty());
+  EXPECT_THROW(holm_adjust({1.5}), InputError);
+}
+
+TEST(Friedman, HollanderWolfeRoundingFirstBase) {
+  // Hollander & Wolfe (1973) p. 140: 22 players, 3 ways of rounding first base (s); R's
+  // friedman.test(RoundingTimes) gives chi-squared 11.143, df 2, p 0.003805.
+  const std::vector<std::vector<double>> t = {
+      {5.40, 5.50, 5.55}, {5.85, 5.70, 5.75}, {5.20, 5.60, 5.50}, {5.55, 5.50, 5.40},
+      {5.90, 5.85, 5.70}, {5.45, 5.55, 5.60}, {5.40, 5.40, 5.35}, {5.45, 5.50, 5.35},
+      {5.25, 5.15, 5.00}, {5.85, 5.80, 5.70}, {5.25, 5.20, 5.10}, {5.65, 5.55, 5.45},
+      {5.60, 5.35, 5.45}, {5.05, 5.00, 4.95}, {5.50, 5.50, 5.40}, {5.45, 5.55, 5.50},
+      {5.55, 5.55, 5.35}, {5.45, 5.50, 5.55}, {5.50, 5.45, 5.25}, {5.65, 5.60, 5.40},
+      {5.70, 5.65, 5.55}, {6.30, 6.30, 6.25}};
+  const auto r = friedman_test(t);
+  EXPECT_EQ(r.df, 2u);
+  EXPECT_NEAR(r.chi2, 11.143, 5e-4);
+  EXPECT_NEAR(r.p, 0.003805, 5e-7);
+  // The third way is fastest for most players: the best (smallest) average rank.
+  ASSERT_EQ(r.average_rank.size(), 3u);
+  EXPECT_LT(r.average_rank[2], r.average_rank[0]);
+  EXPECT_NEAR(r.average_rank[0] + r.average_rank[1] + r.average_rank[2], 6.0, 1e-12);
+  // Larger-is-better reverses the ranks: k + 1 - rank.
+  const auto up = friedman_test(t, true);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(up.average_rank[i], 4.0 - r.average_rank[i], 1e-12);
+  EXPECT_NEAR(up.chi2, r.chi2, 1e-12);
+  EXPECT_THROW(friedman_test({{1, 2}}), InputError);
+  EXPECT_THROW(friedman_test({{1, 2}, {1}}), InputError);
+}
+
+TEST(Friedman, ChiSquareTailAgainstClosedForms) {
+  // df 2: exp(-x / 2); df 1: erfc(sqrt(x / 2)); df 4: exp(-x / 2) (1 + x / 2).
+  for (double x : {0.0, 0.3, 2.0, 11.143, 40.0}) {
+    EXPECT_NEAR(chi2_upper_tail(x, 2), std::exp(-x / 2), 1e-14) << x;
+    EXPECT_NEAR(chi2_upper_tail(x, 1), std::erfc(std::sqrt(x / 2)), 1e-14) << x;
+    EXPECT_NEAR(chi2_upper_tail(x, 4), std::exp(-x / 2) * (1 + x / 2), 1e-14) << x;
+  }
+  EXPECT_THROW(chi2_upper_tail(1, 0), InputError);
+}
+
 }  // namespace
 }  // namespace gaitlab
