@@ -8,6 +8,7 @@
 
 #include "benchmarks/indicators.hpp"
 #include "core/error.hpp"
+#include "core/reference_directions.hpp"
 
 namespace gaitlab {
 
@@ -310,8 +311,8 @@ class Dtlz final : public BenchmarkProblem {
     std::vector<Vector> front;
     if (v_ <= 4) {
       std::size_t h = 1;
-      while (lattice_size(m_, h + 1) <= static_cast<double>(points)) ++h;
-      front = simplex_lattice(m_, h);
+      while (das_dennis_count(m_, h + 1) <= points) ++h;
+      front = das_dennis(m_, h);
       for (auto& w : front) {
         double scale = 0.5;  // DTLZ1: the plane sum f = 0.5
         if (v_ > 1) {
@@ -368,38 +369,11 @@ class Dtlz final : public BenchmarkProblem {
     }
     return f;
   }
-  static double lattice_size(std::size_t m, std::size_t h) {
-    double c = 1;  // C(h + m - 1, m - 1)
-    for (std::size_t i = 1; i < m; ++i) c = c * static_cast<double>(h + i) / static_cast<double>(i);
-    return c;
-  }
   int v_;
   std::size_t m_, k_;
 };
 
 }  // namespace
-
-std::vector<Vector> simplex_lattice(std::size_t m, std::size_t h) {
-  std::vector<Vector> out;
-  if (m == 0 || h == 0) return out;
-  std::vector<std::size_t> c(m, 0);
-  // Enumerate compositions of h into m parts, recursively on the leading parts.
-  std::function<void(std::size_t, std::size_t)> rec = [&](std::size_t i, std::size_t left) {
-    if (i + 1 == m) {
-      c[i] = left;
-      Vector w(m);
-      for (std::size_t j = 0; j < m; ++j) w[j] = static_cast<double>(c[j]) / static_cast<double>(h);
-      out.push_back(w);
-      return;
-    }
-    for (std::size_t v = 0; v <= left; ++v) {
-      c[i] = v;
-      rec(i + 1, left - v);
-    }
-  };
-  rec(0, h);
-  return out;
-}
 
 std::vector<std::string> benchmark_names() {
   return {"zdt1",  "zdt2",  "zdt3",  "zdt4",  "zdt6",  "dtlz1",

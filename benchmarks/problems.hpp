@@ -35,7 +35,4 @@ std::unique_ptr<BenchmarkProblem> make_benchmark(const std::string& name,
                                                  std::size_t objectives = 0);
 std::vector<std::string> benchmark_names();
 
-// Das-Dennis lattice: every vector of `m` multiples of 1/h summing to 1 (C(h+m-1, m-1) points).
-std::vector<Vector> simplex_lattice(std::size_t m, std::size_t h);
-
 }  // namespace gaitlab

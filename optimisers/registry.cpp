@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "optimisers/ga.hpp"
 #include "optimisers/nsga2.hpp"
+#include "optimisers/nsga3.hpp"
 #include "optimisers/random_search.hpp"
 
 namespace gaitlab {
@@ -33,6 +34,12 @@ std::unique_ptr<Optimiser> make_nsga2(const OptimiserConfig& c) {
   return std::make_unique<Nsga2>(o);
 }
 
+std::unique_ptr<Optimiser> make_nsga3(const OptimiserConfig& c) {
+  Nsga3Options o;
+  if (c.population) o.population = c.population;
+  return std::make_unique<Nsga3>(o);
+}
+
 std::unique_ptr<Optimiser> make_random(const OptimiserConfig& c) {
   RandomSearchOptions o;
   if (c.population) o.population = c.population;
@@ -57,6 +64,7 @@ const std::vector<Entry>& registry() {
     std::vector<Entry> t = {
         {"ga", make_ga},
         {"nsga2", make_nsga2},
+        {"nsga3", make_nsga3},
         {"random", make_random},
     };
     for (const std::string& a : NloptLocal::algorithms())

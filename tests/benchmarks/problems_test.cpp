@@ -222,13 +222,6 @@ TEST(Dtlz, HandComputedPoints) {
 }
 
 TEST(Dtlz, LatticeSizes) {
-  EXPECT_EQ(simplex_lattice(3, 4).size(), 15u);  // C(6, 2)
-  EXPECT_EQ(simplex_lattice(5, 3).size(), 35u);  // C(7, 4)
-  for (auto& w : simplex_lattice(4, 5)) {
-    double s = 0;
-    for (double c : w) s += c;
-    EXPECT_NEAR(s, 1.0, 1e-15);
-  }
   EXPECT_EQ(make_benchmark("dtlz1")->true_front(100).size(), 91u);  // H = 12: C(14, 2) = 91
   EXPECT_EQ(make_benchmark("dtlz2", 2)->true_front(100).size(), 100u);
   EXPECT_EQ(make_benchmark("dtlz2", 4)->true_front(200).size(), 165u);  // H = 9: C(12, 3)

@@ -19,7 +19,7 @@ using ::testing::ElementsAre;
 
 TEST(Registry, Names) {
   EXPECT_THAT(optimiser_names(),
-              ElementsAre("ga", "nsga2", "random", "nlopt:LN_BOBYQA", "nlopt:LN_COBYLA",
+              ElementsAre("ga", "nsga2", "nsga3", "random", "nlopt:LN_BOBYQA", "nlopt:LN_COBYLA",
                           "nlopt:LN_NELDERMEAD", "nlopt:LN_SBPLX"));
   for (const std::string& name : optimiser_names())
     EXPECT_EQ(make_optimiser(name, {})->name(), name);
@@ -27,10 +27,10 @@ TEST(Registry, Names) {
 
 TEST(Registry, UnknownNameListsTheValidOnes) {
   const std::string expected =
-      "unknown optimiser 'nsga3'; valid names: ga, nsga2, random, nlopt:LN_BOBYQA, "
+      "unknown optimiser 'nsga4'; valid names: ga, nsga2, nsga3, random, nlopt:LN_BOBYQA, "
       "nlopt:LN_COBYLA, nlopt:LN_NELDERMEAD, nlopt:LN_SBPLX";
   try {
-    make_optimiser("nsga3", {});
+    make_optimiser("nsga4", {});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.what(), expected);
