@@ -1,6 +1,7 @@
 #include "core/reference_directions.hpp"
 
 #include <cstdint>
+#include <string>
 
 #include "core/error.hpp"
 
@@ -49,6 +50,17 @@ std::vector<Vector> two_layer_directions(std::size_t m, std::size_t p_outer, std
     out.push_back(std::move(w));
   }
   return out;
+}
+
+std::vector<Vector> default_directions(std::size_t m) {
+  if (m < 2)
+    throw InputError("reference directions need at least 2 objectives, got " + std::to_string(m));
+  if (m == 2) return das_dennis(2, 99);
+  if (m == 3) return das_dennis(3, 12);
+  if (m == 4) return das_dennis(4, 8);
+  if (m == 5) return das_dennis(5, 6);
+  if (m <= 10) return two_layer_directions(m, 3, 2);
+  return two_layer_directions(m, 2, 1);
 }
 
 }  // namespace gaitlab

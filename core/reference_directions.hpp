@@ -20,4 +20,9 @@ std::size_t das_dennis_count(std::size_t m, std::size_t p);
 // many objectives get interior directions without a huge p. p_inner = 0: the boundary layer only.
 std::vector<Vector> two_layer_directions(std::size_t m, std::size_t p_outer, std::size_t p_inner);
 
+// The default directions for m >= 2 objectives (Deb & Jain 2014, Table I, where it has the
+// count): m = 2: das_dennis(2, 99) (100); 3: p 12 (91); 4: p 8 (165); 5: p 6 (210); 6-10: two
+// layers p 3 and 2; more: two layers p 2 and 1. InputError for m < 2.
+std::vector<Vector> default_directions(std::size_t m);
+
 }  // namespace gaitlab

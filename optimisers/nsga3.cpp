@@ -52,12 +52,7 @@ std::vector<Vector> Nsga3::reference_points(std::size_t m) const {
                        std::to_string(kLimit) + " reference points");
     return two_layer_directions(m, options_.divisions, options_.inner_divisions);
   }
-  if (m == 2) return das_dennis(2, 99);
-  if (m == 3) return das_dennis(3, 12);
-  if (m == 4) return das_dennis(4, 8);
-  if (m == 5) return das_dennis(5, 6);
-  if (m <= 10) return two_layer_directions(m, 3, 2);
-  return two_layer_directions(m, 2, 1);
+  return default_directions(m);
 }
 
 std::size_t Nsga3::population_for(std::size_t m) const {

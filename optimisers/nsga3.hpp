@@ -38,9 +38,9 @@ namespace gaitlab {
 
 struct Nsga3Options {
   std::size_t population = 0;  // 0: smallest multiple of 4 >= the reference points
-  // Divisions p of the boundary layer and of the inner layer (0: none). divisions = 0 picks by
-  // the number of objectives m: m = 2: 99 (100 points), 3: 12 (91, the paper's), 4: 8 (165),
-  // 5: 6 (210, the paper's), 6-10: 3 and 2 (the paper's for 8 and 10), more: 2 and 1 (its 15).
+  // Divisions p of the boundary layer and of the inner layer (0: none). divisions = 0: the
+  // default_directions for the number of objectives (core/reference_directions.hpp; the
+  // paper's for 3, 5, 8, 10 and 15 objectives).
   std::size_t divisions = 0;
   std::size_t inner_divisions = 0;  // with divisions given; ignored when divisions is 0
   double eta_c = 30.0;              // SBX distribution index, >= 0

@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "optimisers/ga.hpp"
+#include "optimisers/moead.hpp"
 #include "optimisers/nsga2.hpp"
 #include "optimisers/nsga3.hpp"
 #include "optimisers/random_search.hpp"
@@ -40,6 +41,12 @@ std::unique_ptr<Optimiser> make_nsga3(const OptimiserConfig& c) {
   return std::make_unique<Nsga3>(o);
 }
 
+std::unique_ptr<Optimiser> make_moead(const OptimiserConfig& c) {
+  MoeadOptions o;
+  if (c.population) o.population = c.population;
+  return std::make_unique<Moead>(o);
+}
+
 std::unique_ptr<Optimiser> make_random(const OptimiserConfig& c) {
   RandomSearchOptions o;
   if (c.population) o.population = c.population;
@@ -62,10 +69,8 @@ Factory make_nlopt(const std::string& algorithm) {
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> table = [] {
     std::vector<Entry> t = {
-        {"ga", make_ga},
-        {"nsga2", make_nsga2},
-        {"nsga3", make_nsga3},
-        {"random", make_random},
+        {"ga", make_ga},       {"nsga2", make_nsga2},   {"nsga3", make_nsga3},
+        {"moead", make_moead}, {"random", make_random},
     };
     for (const std::string& a : NloptLocal::algorithms())
       t.push_back({"nlopt:" + a, make_nlopt(a)});
