@@ -26,8 +26,9 @@ gaitlab::cli::Register reg{
       app.add_option("--problems", a->problems,
                      "Comma-separated problems: zdt1..zdt6, dtlz1..dtlz7, sum-of-values, "
                      "gait-basic, gait-tripod");
-      app.add_option("--optimisers", a->optimisers,
-                     "Comma-separated optimisers: ga, nsga2, nsga3, moead, random, nlopt:ALGO");
+      app.add_option(
+          "--optimisers", a->optimisers,
+          "Comma-separated optimisers: ga, nsga2, nsga3, moead, smsemoa, random, nlopt:ALGO");
       gaitlab::cli::add_count(app, "--seeds", a->seeds,
                               "Runs per cell; run k uses seed k (k = 1..N)", 1,
                               gaitlab::cli::kMaxSeeds);

@@ -28,7 +28,8 @@ struct Args {
 
 gaitlab::cli::Register reg{
     "optimise",
-    "Run an optimiser (ga, nsga2, nsga3, moead, random, nlopt:ALGO) on a gait or benchmark "
+    "Run an optimiser (ga, nsga2, nsga3, moead, smsemoa, random, nlopt:ALGO) on a gait or "
+    "benchmark "
     "problem; "
     "writes "
     "DIR/front.csv, DIR/history.csv, DIR/checkpoint/ and, for gaits, DIR/best.toml (and "
@@ -36,7 +37,7 @@ gaitlab::cli::Register reg{
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
       app.add_option("--optimiser", a->job.optimiser,
-                     "ga | nsga2 | nsga3 | moead | random | "
+                     "ga | nsga2 | nsga3 | moead | smsemoa | random | "
                      "nlopt:LN_BOBYQA|LN_COBYLA|LN_NELDERMEAD|LN_SBPLX")
           ->capture_default_str();
       app.add_option("--gait", a->gait, "basic | tripod (the problem gait-<gait>)");
@@ -45,17 +46,19 @@ gaitlab::cli::Register reg{
           "Any problem: gait-basic, gait-tripod, sum-of-values, zdt1..zdt6, dtlz1..dtlz7");
       gaitlab::cli::add_input_file(app, "--space", a->job.problem_config.space,
                                    "Parameter space file (TOML; gait problems only)");
-      app.add_option("--objectives", a->objectives,
-                     "Gait objectives by name, each once: speed, lateral, rotation, gyro, fitness "
-                     "(default: fitness for ga and nlopt, all four others for nsga2, nsga3, moead "
-                     "and random)");
+      app.add_option(
+          "--objectives", a->objectives,
+          "Gait objectives by name, each once: speed, lateral, rotation, gyro, fitness "
+          "(default: fitness for ga and nlopt, all four others for nsga2, nsga3, moead, smsemoa "
+          "and random)");
       gaitlab::cli::add_count(app, "--dtlz-objectives", a->job.problem_config.objectives,
                               "Number of objectives of a DTLZ problem", 2,
                               gaitlab::cli::kMaxObjectives);
-      gaitlab::cli::add_count(app, "--population", a->population,
-                              "Population size of ga, nsga2, nsga3, moead and random (default: the "
-                              "optimiser's; nsga3 and moead: from their reference directions)",
-                              1, gaitlab::cli::kMaxPopulation);
+      gaitlab::cli::add_count(
+          app, "--population", a->population,
+          "Population size of ga, nsga2, nsga3, moead, smsemoa and random (default: the "
+          "optimiser's; nsga3 and moead: from their reference directions)",
+          1, gaitlab::cli::kMaxPopulation);
       gaitlab::cli::add_count(
           app, "--generations", a->job.generations,
           "Generations after the initial one (default 10, none with --evaluations)", 1,
@@ -72,7 +75,7 @@ gaitlab::cli::Register reg{
       app.add_option("--constraint", a->constraints,
                      "NAME<=VALUE or NAME>=VALUE on an objective or metric (e.g. gyro<=40, "
                      "slip_ratio<=0.2), in its own unit; points that break one are infeasible "
-                     "(ga, nsga2, nsga3, moead, random, nlopt:LN_COBYLA)");
+                     "(ga, nsga2, nsga3, moead, smsemoa, random, nlopt:LN_COBYLA)");
       app.add_option("--weights", a->weights,
                      "nlopt: minimise the weighted sum of the objectives (maximised ones "
                      "negated), w1,w2,...; with --constraint, subject to the constraints");
@@ -121,7 +124,8 @@ gaitlab::cli::Register reg{
           ignored("--objectives", "gait problems (not '" + job.problem + "')");
         if (job.problem_config.objectives && job.problem.rfind("dtlz", 0) != 0)
           ignored("--dtlz-objectives", "DTLZ problems (not '" + job.problem + "')");
-        if (nlopt && a->population) ignored("--population", "ga, nsga2, nsga3, moead and random");
+        if (nlopt && a->population)
+          ignored("--population", "ga, nsga2, nsga3, moead, smsemoa and random");
         if (!nlopt && !a->weights.empty())
           ignored("--weights", "nlopt:* (not '" + job.optimiser + "')");
         if (job.optimiser != "nsga2" && job.optimiser_config.around_start)

@@ -8,6 +8,7 @@
 #include "optimisers/nsga2.hpp"
 #include "optimisers/nsga3.hpp"
 #include "optimisers/random_search.hpp"
+#include "optimisers/smsemoa.hpp"
 
 namespace gaitlab {
 
@@ -47,6 +48,12 @@ std::unique_ptr<Optimiser> make_moead(const OptimiserConfig& c) {
   return std::make_unique<Moead>(o);
 }
 
+std::unique_ptr<Optimiser> make_smsemoa(const OptimiserConfig& c) {
+  SmsEmoaOptions o;
+  if (c.population) o.population = c.population;
+  return std::make_unique<SmsEmoa>(o);
+}
+
 std::unique_ptr<Optimiser> make_random(const OptimiserConfig& c) {
   RandomSearchOptions o;
   if (c.population) o.population = c.population;
@@ -69,8 +76,14 @@ Factory make_nlopt(const std::string& algorithm) {
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> table = [] {
     std::vector<Entry> t = {
-        {"ga", make_ga},       {"nsga2", make_nsga2},   {"nsga3", make_nsga3},
-        {"moead", make_moead}, {"random", make_random},
+        // clang-format off
+        {"ga", make_ga},
+        {"nsga2", make_nsga2},
+        {"nsga3", make_nsga3},
+        {"moead", make_moead},
+        {"smsemoa", make_smsemoa},
+        {"random", make_random},
+        // clang-format on
     };
     for (const std::string& a : NloptLocal::algorithms())
       t.push_back({"nlopt:" + a, make_nlopt(a)});

@@ -14,8 +14,8 @@ namespace gaitlab {
 // Settings a driver may pass to any optimiser; each takes what applies to it. Constraints are the
 // problem's (core/constrained_problem.hpp), not an optimiser setting.
 struct OptimiserConfig {
-  std::size_t population = 0;    // 0: the optimiser's default (ga 10, nsga2 100, random 100,
-                                 // nsga3 from its reference points)
+  std::size_t population = 0;  // 0: the optimiser's default (ga 10, nsga2 100, smsemoa 100, random
+                               // 100, nsga3 from its reference points)
   std::size_t objective = 0;     // ga, nlopt (Scalarisation::objective): objective optimised
   std::optional<double> target;  // ga: stopping target (see GaOptions::target)
   std::size_t archive = 1000;    // random: archive cap

@@ -19,7 +19,7 @@ using ::testing::ElementsAre;
 
 TEST(Registry, Names) {
   EXPECT_THAT(optimiser_names(),
-              ElementsAre("ga", "nsga2", "nsga3", "moead", "random", "nlopt:LN_BOBYQA",
+              ElementsAre("ga", "nsga2", "nsga3", "moead", "smsemoa", "random", "nlopt:LN_BOBYQA",
                           "nlopt:LN_COBYLA", "nlopt:LN_NELDERMEAD", "nlopt:LN_SBPLX"));
   for (const std::string& name : optimiser_names())
     EXPECT_EQ(make_optimiser(name, {})->name(), name);
@@ -27,7 +27,7 @@ TEST(Registry, Names) {
 
 TEST(Registry, UnknownNameListsTheValidOnes) {
   const std::string expected =
-      "unknown optimiser 'nsga4'; valid names: ga, nsga2, nsga3, moead, random, "
+      "unknown optimiser 'nsga4'; valid names: ga, nsga2, nsga3, moead, smsemoa, random, "
       "nlopt:LN_BOBYQA, "
       "nlopt:LN_COBYLA, nlopt:LN_NELDERMEAD, nlopt:LN_SBPLX";
   try {

@@ -1,0 +1,346 @@
+#include "core/hypervolume.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace gaitlab {
+
+namespace {
+
+// Points stored flat, row-major, `d` coordinates each: the recursion builds many small sets.
+struct Flat {
+  std::size_t d = 0;
+  std::vector<double> v;
+  std::size_t size() const { return d ? v.size() / d : 0; }
+  const double* at(std::size_t i) const { return v.data() + i * d; }
+};
+
+void check_dims(const std::vector<Vector>& points, std::size_t d, const char* what) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].size() != d)
+      throw InputError(std::string(what) + ": point " + std::to_string(i + 1) + " has " +
+                       std::to_string(points[i].size()) + " objectives, expected " +
+                       std::to_string(d));
+}
+
+// Weak dominance a <= b in every coordinate.
+bool weakly_dominates(const double* a, const double* b, std::size_t d) {
+  for (std::size_t c = 0; c < d; ++c)
+    if (a[c] > b[c]) return false;
+  return true;
+}
+
+// Non-dominated filter: after a lexicographic sort a point can only be weakly dominated by one
+// before it, so each point is checked against the kept ones only.
+Flat filter_nondominated(const Flat& in) {
+  const std::size_t n = in.size(), d = in.d;
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::lexicographical_compare(in.at(a), in.at(a) + d, in.at(b), in.at(b) + d);
+  });
+  Flat out{d, {}};
+  for (std::size_t i : order) {
+    const double* p = in.at(i);
+    bool dominated = false;
+    for (std::size_t k = out.size(); k-- > 0;)
+      if (weakly_dominates(out.at(k), p, d)) {
+        dominated = true;
+        break;
+      }
+    if (!dominated) out.v.insert(out.v.end(), p, p + d);
+  }
+  return out;
+}
+
+double hv2(const Flat& s, const double* ref) {
+  std::vector<std::pair<double, double>> p;
+  for (std::size_t i = 0; i < s.size(); ++i) p.push_back({s.at(i)[0], s.at(i)[1]});
+  std::sort(p.begin(), p.end());
+  double area = 0, ymin = ref[1];
+  for (auto [x, y] : p)
+    if (y < ymin) {
+      area += (ref[0] - x) * (ymin - y);
+      ymin = y;
+    }
+  return area;
+}
+
+// 3-D: sweep up in f3; after each point joins, the (f1, f2) staircase of the points seen so far is
+// updated and its area multiplies the slab height up to the next point.
+double hv3(const Flat& s, const double* ref) {
+  std::vector<std::size_t> order(s.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return s.at(a)[2] < s.at(b)[2]; });
+  std::map<double, double> stair;  // x -> y, x increasing, y strictly decreasing
+  double area = 0, volume = 0;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const double* p = s.at(order[k]);
+    const double px = p[0], py = p[1];
+    auto after = stair.upper_bound(px);
+    const bool dominated = after != stair.begin() && std::prev(after)->second <= py;
+    if (!dominated) {
+      auto it = stair.lower_bound(px);  // first x >= px
+      double y_up = it == stair.begin() ? ref[1] : std::prev(it)->second;
+      double x = px;
+      // Area newly covered: integral over x of max(0, old height - py), old height a step function.
+      while (it != stair.end() && it->second >= py) {  // dominated by p: removed
+        area += (it->first - x) * (y_up - py);
+        x = it->first;
+        y_up = it->second;
+        it = stair.erase(it);
+      }
+      area += ((it == stair.end() ? ref[0] : it->first) - x) * (y_up - py);
+      stair.emplace_hint(it, px, py);
+    }
+    const double next_z = k + 1 < order.size() ? s.at(order[k + 1])[2] : ref[2];
+    volume += area * (next_z - p[2]);
+  }
+  return volume;
+}
+
+double hv_rec(const Flat& s, const double* ref, bool use3d);
+
+// Adds the (f1, f2) box [q, ref] to a staircase (x -> y, x increasing, y strictly decreasing) and
+// returns the area it newly covers (0 when a step already covers q): hv3's update.
+double stair_insert(std::map<double, double>& stair, double qx, double qy, const double* ref) {
+  auto after = stair.upper_bound(qx);
+  if (after != stair.begin() && std::prev(after)->second <= qy) return 0;
+  auto it = stair.lower_bound(qx);  // first x >= qx
+  double y_up = it == stair.begin() ? ref[1] : std::prev(it)->second;
+  double x = qx, area = 0;
+  while (it != stair.end() && it->second >= qy) {  // steps q dominates: removed
+    area += (it->first - x) * (y_up - qy);
+    x = it->first;
+    y_up = it->second;
+    it = stair.erase(it);
+  }
+  area += ((it == stair.end() ? ref[0] : it->first) - x) * (y_up - qy);
+  stair.emplace_hint(it, qx, qy);
+  return area;
+}
+
+// WFG with 4 objectives left (the 3-D base case), the points given in f4 order (`by4`) and in f3
+// order (`by3`), ascending, as indices into s: the exclusive 3-D volume of each point p over the
+// points before it in f4 is swept directly (HV4D's scheme, Guerreiro, Fonseca, Emmerich 2012):
+// up in f3 over the earlier points in the one f3 order (max(p3, r3) keeps it), the uncovered part
+// of p's (f1, f2) box times each slab's height, stopping once an earlier point covers p's corner.
+// No limit set is built, filtered or sorted. Dominated points and duplicates add nothing.
+double wfg4_sorted(const Flat& s, const std::vector<std::size_t>& by4,
+                   const std::vector<std::size_t>& by3, const double* ref) {
+  const std::size_t n = by4.size();
+  std::vector<std::size_t> rank4(s.size());
+  for (std::size_t i = 0; i < n; ++i) rank4[by4[i]] = i;
+  std::map<double, double> stair;
+  double volume = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = s.at(by4[i]);
+    const double height = ref[3] - p[3];
+    if (height <= 0) continue;
+    const double box = (ref[0] - p[0]) * (ref[1] - p[1]);
+    stair.clear();
+    double covered = 0, z = p[2], excl = 0;
+    bool full = false;
+    for (std::size_t k = 0; k < n && !full; ++k) {
+      if (rank4[by3[k]] >= i) continue;
+      const double* r = s.at(by3[k]);
+      const double qz = std::max(p[2], r[2]);
+      if (qz >= ref[2]) break;
+      excl += (box - covered) * (qz - z);
+      z = qz;
+      const double qx = std::max(p[0], r[0]), qy = std::max(p[1], r[1]);
+      covered += stair_insert(stair, qx, qy, ref);
+      full = qx == p[0] && qy == p[1];  // r covers p's whole (f1, f2) box from here up
+    }
+    if (!full) excl += (box - covered) * (ref[2] - z);
+    volume += height * excl;
+  }
+  return volume;
+}
+
+std::vector<std::size_t> order_by(const Flat& s, std::size_t c) {
+  std::vector<std::size_t> order(s.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return s.at(a)[c] < s.at(b)[c]; });
+  return order;
+}
+
+double wfg4(const Flat& s, const double* ref) {
+  return wfg4_sorted(s, order_by(s, 3), order_by(s, 2), ref);
+}
+
+// WFG with 5 objectives: slices on f5 as wfg() does; each 4-D limit set is filtered in order of
+// its points' coordinate sums, a key sort instead of a lexicographic one (a point that weakly
+// dominates another has no larger sum, so dominators come first; a dominated point that a tie
+// keeps changes nothing in wfg4). Kept points are tried first to last: the first kept, clamped
+// to p in most coordinates, dominate most of the rest, after the one that dropped the last point.
+double wfg5(const Flat& s, const double* ref) {
+  const std::size_t n = s.size();
+  const std::vector<std::size_t> by5 = order_by(s, 4);
+  Flat limit{4, {}}, kept{4, {}};
+  limit.v.reserve(4 * n);
+  kept.v.reserve(4 * n);
+  std::vector<std::pair<double, std::size_t>> keys;
+  keys.reserve(n);
+  double volume = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = s.at(by5[i]);
+    const double height = ref[4] - p[4];
+    if (height <= 0) continue;
+    double incl = 1;
+    for (std::size_t c = 0; c < 4; ++c) incl *= ref[c] - p[c];
+    limit.v.clear();
+    keys.clear();
+    bool covered = false;
+    for (std::size_t j = 0; j < i && !covered; ++j) {
+      const double* r = s.at(by5[j]);
+      bool same = true;
+      double sum = 0;
+      for (std::size_t c = 0; c < 4; ++c) {
+        const double q = std::max(p[c], r[c]);
+        same = same && q == p[c];
+        sum += q;
+        limit.v.push_back(q);
+      }
+      covered = same;  // an earlier point covers p's whole 4-D box
+      keys.emplace_back(sum, keys.size());
+    }
+    if (covered) continue;
+    double excl = incl;
+    if (!keys.empty()) {
+      // The smallest-sum points first drop what they dominate, a pass each, so the sort is short.
+      std::size_t head = 0;
+      for (; head < 8 && head < keys.size(); ++head) {
+        const auto best = std::min_element(keys.begin() + head, keys.end());
+        std::swap(*best, keys[head]);
+        const double* m = limit.at(keys[head].second);
+        keys.erase(std::remove_if(keys.begin() + head + 1, keys.end(),
+                                  [&](const std::pair<double, std::size_t>& key) {
+                                    const double* q = limit.at(key.second);
+                                    return m[0] <= q[0] && m[1] <= q[1] && m[2] <= q[2] &&
+                                           m[3] <= q[3];
+                                  }),
+                   keys.end());
+      }
+      std::sort(keys.begin() + head, keys.end());
+      kept.v.clear();
+      auto covers = [&](std::size_t t, const double* q) {
+        const double* a = kept.at(t);
+        return a[0] <= q[0] && a[1] <= q[1] && a[2] <= q[2] && a[3] <= q[3];
+      };
+      std::size_t last = 0;  // the kept point that dropped the previous one: often the next's too
+      for (auto [sum, k] : keys) {
+        const double* q = limit.at(k);
+        bool dominated = kept.size() > 0 && covers(last, q);
+        for (std::size_t t = 0; t < kept.size() && !dominated; ++t)
+          if (covers(t, q)) {
+            dominated = true;
+            last = t;
+          }
+        if (!dominated) kept.v.insert(kept.v.end(), q, q + 4);
+      }
+      excl = incl - wfg4(kept, ref);
+    }
+    volume += height * excl;
+  }
+  return volume;
+}
+
+// Slices on the last objective (WFG reference code): sorted by f_d ascending, point i owns the
+// part of its (d-1)-box not covered by the points before it, for a height ref_d - f_d(i). That
+// exclusive part is the inclusive box minus the hypervolume of the limit set
+// {max(p_i, p_j) : j < i} (While et al. 2012, eq. for exclhv).
+double wfg(const Flat& s, const double* ref, bool use3d) {
+  const std::size_t n = s.size(), d = s.d, e = d - 1;
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return s.at(a)[e] < s.at(b)[e]; });
+  double volume = 0;
+  Flat limit{e, {}};
+  std::vector<double> q(e);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = s.at(order[i]);
+    const double height = ref[e] - p[e];
+    if (height <= 0) continue;
+    double incl = 1;
+    for (std::size_t c = 0; c < e; ++c) incl *= ref[c] - p[c];
+    limit.v.clear();
+    bool covered = false;
+    for (std::size_t j = 0; j < i && !covered; ++j) {
+      const double* r = s.at(order[j]);
+      bool same = true;
+      for (std::size_t c = 0; c < e; ++c) {
+        q[c] = std::max(p[c], r[c]);
+        same = same && q[c] == p[c];
+      }
+      covered = same;  // an earlier point covers p's whole (d-1)-box
+      limit.v.insert(limit.v.end(), q.begin(), q.end());
+    }
+    if (covered) continue;
+    const double excl =
+        limit.v.empty() ? incl : incl - hv_rec(filter_nondominated(limit), ref, use3d);
+    volume += height * excl;
+  }
+  return volume;
+}
+
+double hv_rec(const Flat& s, const double* ref, bool use3d) {
+  if (s.size() == 0) return 0;
+  if (s.d == 1) {
+    double best = ref[0];
+    for (std::size_t i = 0; i < s.size(); ++i) best = std::min(best, s.at(i)[0]);
+    return ref[0] - best;
+  }
+  if (s.d == 2) return hv2(s, ref);
+  if (s.d == 3 && use3d) return hv3(s, ref);
+  if (s.d == 4 && use3d) return wfg4(s, ref);
+  if (s.d == 5 && use3d) return wfg5(s, ref);
+  return wfg(s, ref, use3d);
+}
+
+double hypervolume_impl(const std::vector<Vector>& points, const Vector& reference, bool use3d) {
+  const std::size_t d = reference.size();
+  if (d == 0) throw InputError("hypervolume: the reference point has no objectives");
+  check_dims(points, d, "hypervolume");
+  Flat s{d, {}};
+  for (auto& p : points) {
+    bool inside = true;
+    for (std::size_t c = 0; c < d; ++c) inside = inside && p[c] < reference[c];
+    if (inside) s.v.insert(s.v.end(), p.begin(), p.end());
+  }
+  return hv_rec(filter_nondominated(s), reference.data(), use3d);
+}
+
+}  // namespace
+
+std::vector<Vector> nondominated(const std::vector<Vector>& points) {
+  if (points.empty()) return {};
+  const std::size_t d = points[0].size();
+  check_dims(points, d, "nondominated");
+  Flat s{d, {}};
+  for (auto& p : points) s.v.insert(s.v.end(), p.begin(), p.end());
+  const Flat f = filter_nondominated(s);
+  std::vector<Vector> out;
+  for (std::size_t i = 0; i < f.size(); ++i) out.emplace_back(f.at(i), f.at(i) + d);
+  return out;
+}
+
+double hypervolume(const std::vector<Vector>& points, const Vector& reference) {
+  return hypervolume_impl(points, reference, true);
+}
+
+double hypervolume_wfg(const std::vector<Vector>& points, const Vector& reference) {
+  return hypervolume_impl(points, reference, false);
+}
+
+}  // namespace gaitlab
