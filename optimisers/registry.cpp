@@ -4,8 +4,11 @@
 
 #include "core/error.hpp"
 #include "optimisers/ga.hpp"
+#include "optimisers/moead.hpp"
 #include "optimisers/nsga2.hpp"
+#include "optimisers/nsga3.hpp"
 #include "optimisers/random_search.hpp"
+#include "optimisers/smsemoa.hpp"
 
 namespace gaitlab {
 
@@ -33,6 +36,24 @@ std::unique_ptr<Optimiser> make_nsga2(const OptimiserConfig& c) {
   return std::make_unique<Nsga2>(o);
 }
 
+std::unique_ptr<Optimiser> make_nsga3(const OptimiserConfig& c) {
+  Nsga3Options o;
+  if (c.population) o.population = c.population;
+  return std::make_unique<Nsga3>(o);
+}
+
+std::unique_ptr<Optimiser> make_moead(const OptimiserConfig& c) {
+  MoeadOptions o;
+  if (c.population) o.population = c.population;
+  return std::make_unique<Moead>(o);
+}
+
+std::unique_ptr<Optimiser> make_smsemoa(const OptimiserConfig& c) {
+  SmsEmoaOptions o;
+  if (c.population) o.population = c.population;
+  return std::make_unique<SmsEmoa>(o);
+}
+
 std::unique_ptr<Optimiser> make_random(const OptimiserConfig& c) {
   RandomSearchOptions o;
   if (c.population) o.population = c.population;
@@ -55,9 +76,14 @@ Factory make_nlopt(const std::string& algorithm) {
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> table = [] {
     std::vector<Entry> t = {
+        // clang-format off
         {"ga", make_ga},
         {"nsga2", make_nsga2},
+        {"nsga3", make_nsga3},
+        {"moead", make_moead},
+        {"smsemoa", make_smsemoa},
         {"random", make_random},
+        // clang-format on
     };
     for (const std::string& a : NloptLocal::algorithms())
       t.push_back({"nlopt:" + a, make_nlopt(a)});
