@@ -246,7 +246,7 @@ TEST_F(Experiment, BadInputsExitTwo) {
       "unknown problem 'nope' (valid: zdt1");
   expect_input_error(
       "experiment --problems zdt1 --optimisers nsga2,cmaes --seeds 2 --generations 2" + out,
-      "unknown optimiser 'cmaes' (valid: ga, nsga2, random");
+      "unknown optimiser 'cmaes' (valid: ga, nsga2, nsga3, moead, smsemoa, random");
   expect_input_error(
       "experiment --problems zdt1 --optimisers nsga2 --seeds 0 --generations 2" + out,
       "--seeds: must be a whole number in 1..1000");
