@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
+#include "apps/walk_options.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "results/run_folder.hpp"
@@ -13,14 +14,10 @@
 
 namespace {
 struct Args {
-  std::string gait = "basic";
+  gaitlab::cli::WalkOptions walk;
   std::string params;
-  double direction = NAN, speed = NAN, turn = NAN;
-  double seconds = 5.0;
   std::string trace;
-  std::string rotation_path = "circle";
   bool force = false;
-  std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
 };
 
@@ -61,84 +58,26 @@ gaitlab::cli::Register reg{
     "mean little",
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
-      auto* gait_option =
-          app.add_option("--gait", a->gait,
-                         "Gait preset: basic or tripod (robots/steve/gaits/); default: the "
-                         "--params file's gait, else basic");
+      gaitlab::cli::add_walk_options(app, a->walk);
       gaitlab::cli::add_input_file(app, "--params", a->params,
                                    "Walk parameters file (TOML), over the preset");
-      app.add_option("--direction", a->direction, "Walk direction, degrees CCW from forward")
-          ->check(gaitlab::cli::real_in(-360, 360, "deg"));
-      app.add_option("--speed", a->speed, "Commanded speed, m/s")
-          ->check(gaitlab::cli::real_in(0, gaitlab::cli::kMaxWalkSpeed, "m/s"));
-      app.add_option("--turn", a->turn, "Turn rate, deg/s CCW")
-          ->check(gaitlab::cli::real_in(-360, 360, "deg/s"));
-      app.add_option("--rotation-path", a->rotation_path,
-                     "Stance planning of a turning walk: circle (the thesis's eqs. (15)-(18)) or "
-                     "twist (gaitlab's earlier planner, for comparison); no effect when straight")
-          ->capture_default_str();
-      gaitlab::cli::add_sim_seconds(app, a->seconds);
       app.add_option("--trace", a->trace, "Write one CSV row per control step to this file");
       app.add_flag("--force", a->force, "Replace an existing --trace file");
-      gaitlab::cli::add_urdf(app, a->urdf);
       gaitlab::cli::add_json(app, a->json, "Machine-readable output");
-      app.callback([a, gait_option] {
+      app.callback([a] {
         using namespace gaitlab;
-        if (a->rotation_path != "circle" && a->rotation_path != "twist")
-          throw InputError("--rotation-path must be circle or twist, got '" + a->rotation_path +
-                           "'");
+        cli::check_walk_options(a->walk);
         if (!a->trace.empty()) check_output_file(a->trace, "--trace", a->force);
         steve::RobotOptions ro;
-        ro.urdf = a->urdf;
+        ro.urdf = a->walk.urdf;
         const auto robot = steve::Robot::load(ro);
-        steve::WalkParams p = steve::gait_preset(a->gait, robot->kinematics());
-        if (!a->params.empty()) {
-          p = steve::load_walk_params(a->params, &p);
-          if (p.gait != a->gait && (p.gait == "basic" || p.gait == "tripod")) {
-            // A file of another preset would silently walk over the wrong preset's fields.
-            if (gait_option->count() > 0)
-              throw InputError("--params '" + a->params + "' is a " + p.gait +
-                               " walk but --gait is " + a->gait + "; give --gait " + p.gait +
-                               " or leave --gait out");
-            const steve::WalkParams base = steve::gait_preset(p.gait, robot->kinematics());
-            p = steve::load_walk_params(a->params, &base);
-          }
-        }
-        constexpr double deg = M_PI / 180.0;
-        // NaN = not given (the validators refuse NaN from the user).
-        if (!std::isnan(a->direction)) p.direction = a->direction * deg;
-        if (!std::isnan(a->speed)) p.speed = a->speed;
-        if (!std::isnan(a->turn)) p.turn_rate = a->turn * deg;
-        steve::RolloutOptions opt;
-        opt.seconds = a->seconds;
+        const steve::WalkParams p = cli::walk_params(a->walk, *robot, a->params);
+        steve::RolloutOptions opt = cli::rollout_options(a->walk);
         opt.trace = !a->trace.empty();
-        opt.rotation_path =
-            a->rotation_path == "twist" ? steve::RotationPath::twist : steve::RotationPath::circle;
         const auto r = steve::run_walk(*robot, p, opt);
         if (opt.trace) write_trace(a->trace, r);
-        const double fitness =
-            steve::thesis_fitness(r.forward_m, r.lateral_m, r.rotation_deg, r.gyro_deg);
-        nlohmann::ordered_json j{{"forward_m", r.forward_m},
-                                 {"lateral_m", r.lateral_m},
-                                 {"heading_deg", r.heading_deg},
-                                 {"yaw_change_deg", r.yaw_change_deg},
-                                 {"yaw_commanded_deg", r.yaw_commanded_deg},
-                                 {"path_radius_error_m", r.path_radius_error_m},
-                                 {"rotation_deg", r.rotation_deg},
-                                 {"gyro_deg", r.gyro_deg},
-                                 {"speed_mps", r.speed_mps},
-                                 {"fitness", fitness},
-                                 {"unreachable_updates", r.unreachable_updates},
-                                 {"support_ratio", r.support_ratio},
-                                 {"slip_ratio", r.slip_ratio},
-                                 {"leg_contact_steps", r.leg_contact_steps},
-                                 {"contact_legs", r.contact_legs},
-                                 {"max_sector_deg", r.max_sector_deg},
-                                 {"left_sector", r.left_sector},
-                                 {"planned_overlaps", r.planned_overlaps},
-                                 {"overlap_legs", r.overlap_legs},
-                                 {"feasible", r.feasible},
-                                 {"reason", r.reason}};
+        const auto j = cli::walk_report(r);
+        const double fitness = j["fitness"].get<double>();
         if (a->json) {
           std::cout << j.dump() << "\n";
           return;

@@ -338,11 +338,10 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
       if (std::regex_match(f, std::regex("[0-9]+\\.toml"))) folder.remove("front/" + f);
     fs::create_directories(folder.path("front"));
     for (std::size_t r = 0; r < order.size(); ++r) {
-      char name[32];
-      std::snprintf(name, sizeof name, "front/%03zu.toml", r);
-      folder.write(name, problem.point_file(pop[order[r]].x,
-                                            head + "\nfront.csv row " + std::to_string(r) +
-                                                " (individual " + std::to_string(order[r]) + ")"));
+      folder.write(front_point_file(r),
+                   problem.point_file(pop[order[r]].x, head + "\nfront.csv row " +
+                                                           std::to_string(r) + " (individual " +
+                                                           std::to_string(order[r]) + ")"));
     }
   }
   return out;

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numeric>
@@ -340,6 +341,36 @@ Population read_front_csv(const Problem& problem, const std::string& path) {
     pop.push_back(std::move(ind));
   }
   return pop;
+}
+
+std::string front_point_file(std::size_t row) {
+  char name[32];
+  std::snprintf(name, sizeof name, "front/%03zu.toml", row);
+  return name;
+}
+
+FrontMember read_front_member(const std::string& dir, std::size_t row) {
+  const std::string path = (std::filesystem::path(dir) / "front.csv").string();
+  if (!std::filesystem::is_regular_file(path))
+    throw InputError("'" + path + "' is missing: not a finished run folder");
+  const CsvTable t = parse_csv(read_file_bytes(path), path);
+  FrontMember m;
+  m.row = row;
+  m.rows = t.rows.size();
+  if (row >= t.rows.size())
+    throw InputError("'" + path + "' has no row " + std::to_string(row) + " (" +
+                     (t.rows.empty() ? std::string("it has no rows")
+                                     : "rows 0 to " + std::to_string(t.rows.size() - 1)) +
+                     ")");
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    double v;
+    if (parse_number(t.rows[row][c], v)) m.values.emplace_back(t.columns[c], v);
+  }
+  m.point_file = (std::filesystem::path(dir) / front_point_file(row)).string();
+  if (!std::filesystem::is_regular_file(m.point_file))
+    throw InputError("'" + m.point_file + "' is missing: only a multi-objective run writes a " +
+                     "point file per front row (a single-objective run keeps best.toml)");
+  return m;
 }
 
 namespace {

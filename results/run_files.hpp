@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/csv.hpp"
@@ -59,6 +60,20 @@ std::string front_csv(const Problem& problem, const Population& population,
 // Reads a front written by front_csv back into individuals (the added fitness column is
 // checked to equal the first objective and dropped).
 Population read_front_csv(const Problem& problem, const std::string& path);
+
+// "front/007.toml": a run folder's point file of front.csv's row `row` (row 0 = its first data
+// row), written by a multi-objective run of a problem with point files (results/optimise_job).
+std::string front_point_file(std::size_t row);
+// One row of DIR's front, to replay it: front.csv's numeric cells by column, in file order, and
+// the row's point file (DIR/front_point_file(row)). InputError naming the file when DIR/front.csv
+// is missing or damaged, has no row `row` (saying how many it has), or the point file is absent
+// (a single-objective run keeps only best.toml).
+struct FrontMember {
+  std::size_t row = 0, rows = 0;  // the row, and how many front.csv holds
+  std::string point_file;         // path of its point file
+  std::vector<std::pair<std::string, double>> values;
+};
+FrontMember read_front_member(const std::string& dir, std::size_t row);
 
 // The indices front.csv holds, each point once (a repeated decision vector with the same
 // objectives is dropped, the first in population order kept):

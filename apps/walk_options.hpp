@@ -1,0 +1,38 @@
+#pragma once
+// The options that choose and run one walk, declared once for `gaitlab walk` and `gaitlab
+// replay` (and anything else that runs a walk): gait, direction, speed, turn, rotation path,
+// seconds, URDF. --params stays with each command (walk takes one file, replay several).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "robots/steve/robot.hpp"
+#include "robots/steve/rollout.hpp"
+#include "robots/steve/walk.hpp"
+
+namespace gaitlab::cli {
+
+struct WalkOptions {
+  std::string gait = "basic";
+  double direction = NAN, speed = NAN, turn = NAN;  // NaN: not given (validators refuse NaN)
+  double seconds = 5.0;
+  std::string rotation_path = "circle";
+  std::string urdf = steve::default_urdf_path();
+  CLI::Option* gait_option = nullptr;  // set by add_walk_options: was --gait given?
+};
+
+// Adds --gait, --direction, --speed, --turn, --rotation-path, --seconds and --urdf.
+void add_walk_options(CLI::App& app, WalkOptions& o);
+// Checks what the validators cannot (--rotation-path's name); InputError naming the flag.
+void check_walk_options(const WalkOptions& o);
+// The walk's parameters: the gait's preset, then `params_file` over it (when not empty; a file
+// of the other preset walks over that preset, unless --gait names a different one: an
+// InputError naming `flag` and the file), then --direction, --speed and --turn.
+steve::WalkParams walk_params(const WalkOptions& o, const steve::Robot& robot,
+                              const std::string& params_file, const std::string& flag = "--params");
+steve::RolloutOptions rollout_options(const WalkOptions& o);
+// A rollout's figures by name, SI and degrees as the names say: `gaitlab walk --json`'s object.
+nlohmann::ordered_json walk_report(const steve::RolloutResult& r);
+
+}  // namespace gaitlab::cli
