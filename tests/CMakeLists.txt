@@ -25,5 +25,5 @@ foreach(py ${py_tests})
   add_test(NAME tools.${py_name} COMMAND Python3::Interpreter ${py})
   set_tests_properties(tools.${py_name} PROPERTIES ENVIRONMENT
                        "GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>"
-                       TIMEOUT 300)
+                       TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()

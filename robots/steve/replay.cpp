@@ -264,7 +264,7 @@ std::string replay_data_json(const std::string& html) {
   return text;
 }
 
-std::vector<float> decode_float32(const std::string& b64) {
+std::vector<std::uint8_t> decode_base64(const std::string& b64) {
   std::vector<std::uint8_t> bytes;
   std::uint32_t acc = 0;
   int bits = 0;
@@ -279,6 +279,11 @@ std::vector<float> decode_float32(const std::string& b64) {
       bytes.push_back(static_cast<std::uint8_t>(acc >> bits));
     }
   }
+  return bytes;
+}
+
+std::vector<float> decode_float32(const std::string& b64) {
+  const std::vector<std::uint8_t> bytes = decode_base64(b64);
   if (bytes.size() % 4) throw InputError("replay data: float32 array of odd length");
   std::vector<float> out(bytes.size() / 4);
   for (std::size_t i = 0; i < out.size(); ++i) {

@@ -20,6 +20,7 @@
 // The page starts at the first traced step (t = one control period): the trace holds no row
 // for the start pose.
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,7 @@ std::string replay_html(const Robot& robot, const std::vector<ReplayWalk>& walks
 
 // For readers of a page (tests): the data block's JSON text, and base64 decoding.
 std::string replay_data_json(const std::string& html);
+std::vector<std::uint8_t> decode_base64(const std::string& base64);
 std::vector<float> decode_float32(const std::string& base64);
 
 }  // namespace gaitlab::steve

@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""`gaitlab replay` in a real browser: headless Chromium opens the trained tripod's page (the
+README's command) and a two-walk page, fails on any JavaScript error (Chromium's console log and
+the page's own error marker), screenshots t = 0 and t = 5 s, and checks that the picture is not
+blank and that the robot moved between the two. Skips (exit 77) only when no Chromium is
+installed. Also checks that the error detection itself fires on a page with an error."""
+import os
+import subprocess
+import sys
+import tempfile
+
+SRC = os.environ.get("GAITLAB_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+BIN = os.environ.get("GAITLAB_BINARY", os.path.join(SRC, "build", "gaitlab"))
+sys.path.insert(0, os.path.join(SRC, "tools"))
+import replay_shot as shot  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def page_errors(chromium, page, t):
+    dom, console = shot.dump_dom(chromium, page, t)
+    marker = None
+    if 'data-replay-error="' in dom:
+        marker = dom.split('data-replay-error="', 1)[1].split('"', 1)[0]
+    ready = None  # the time the page shows: t, or its first traced step (one control period)
+    if 'data-replay-ready="' in dom:
+        ready = float(dom.split('data-replay-ready="', 1)[1].split('"', 1)[0])
+    return console, marker, ready is not None and abs(ready - max(t, 5 / 720)) < 1e-3
+
+
+def main():
+    chromium = shot.find_chromium()
+    if not chromium:
+        print("SKIP: no Chromium installed (Debian: apt-get install chromium; bash tools/setup.sh "
+              "installs it)")
+        return 77
+    with tempfile.TemporaryDirectory(prefix="gaitlab_replay_browser_") as tmp:
+        # The detector fires: an uncaught error, and a console.error marked by the page's script.
+        bad = os.path.join(tmp, "bad.html")
+        with open(bad, "w") as f:
+            f.write("<html><body><script>undefined_function();</script></body></html>")
+        console, _, _ = page_errors(chromium, bad, 0)
+        check(any("undefined_function" in l for l in console),
+              "an uncaught error is found in the console log")
+
+        trained = os.path.join(SRC, "results", "thesis", "params", "trained_tripod.toml")
+        page = os.path.join(tmp, "trained_tripod.html")
+        subprocess.run([BIN, "replay", "--params", trained, "--out", page], check=True)
+        size = os.path.getsize(page)
+        print(f"page {size / 1e6:.2f} MB")
+        check(size < 3e6, "a 5 s walk's page is under 3 MB")
+        for t in (5,):  # t = 0 is checked by its screenshot's console log below
+            console, marker, ready = page_errors(chromium, page, t)
+            check(not console, f"no console error at t = {t} s: {console}")
+            check(marker is None, f"no error marked by the page at t = {t} s: {marker}")
+            check(ready, f"the page reports ready at t = {t:.3f} s")
+        png0, png5 = os.path.join(tmp, "t0.png"), os.path.join(tmp, "t5.png")
+        check(not shot.screenshot(chromium, page, 0, png0), "no console error (screenshot t = 0)")
+        check(not shot.screenshot(chromium, page, 5, png5), "no console error (screenshot t = 5)")
+        w, h, a = shot.read_png(png0)
+        _, _, b = shot.read_png(png5)
+        check((w, h) == (shot.WIDTH, shot.HEIGHT), f"screenshot is {w}x{h}")
+        # The 3-D view alone (below the panels, above the control bar): scene, not one colour.
+        colours = {p for row in a[400:760:4] for p in row[::4]}
+        check(len(colours) > 50, f"t = 0 is not blank ({len(colours)} colours in the view)")
+        n0, x0, y0 = shot.robot_pixels(a)
+        n5, x5, y5 = shot.robot_pixels(b)
+        print(f"robot pixels: t=0 {n0} at ({x0:.0f}, {y0:.0f}); t=5 {n5} at ({x5:.0f}, {y5:.0f})")
+        check(n0 > 2000 and n5 > 2000, "the robot is drawn at t = 0 and t = 5 s")
+        moved = ((x5 - x0) ** 2 + (y5 - y0) ** 2) ** 0.5
+        # The walk goes 1.06 m forward: far more than 50 px at this camera distance.
+        check(moved > 50, f"the robot moved {moved:.0f} px between t = 0 and t = 5 s")
+        diff = shot.differing_pixels(a, b)
+        check(diff > 0.01 * w * h, f"{diff} pixels differ between t = 0 and t = 5 s")
+
+        # Two walks side by side: the preset against the trained tripod.
+        two = os.path.join(tmp, "two.html")
+        subprocess.run([BIN, "replay", "--preset", "--params", trained, "--out", two],
+                       check=True)
+        console, marker, ready = page_errors(chromium, two, 5)
+        check(not console and marker is None and ready,
+              f"two-walk page: no error, ready at t = 5 s ({console}, {marker})")
+        png = os.path.join(tmp, "two.png")
+        check(not shot.screenshot(chromium, two, 2.5, png), "two-walk page screenshot")
+        n, _, _ = shot.robot_pixels(shot.read_png(png)[2])
+        check(n > 2000, f"two-walk page draws the robots ({n} blue pixels)")
+    print("FAILED: " + "; ".join(failures) if failures else "all passed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
