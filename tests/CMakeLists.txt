@@ -27,3 +27,7 @@ foreach(py ${py_tests})
                        "GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>"
                        TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+# Seven headless-Chromium runs with software GL: about 2 min on the shared 2-core VM.
+if(TEST tools.test_replay_browser)
+  set_tests_properties(tools.test_replay_browser PROPERTIES TIMEOUT 900)
+endif()

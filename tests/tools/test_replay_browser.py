@@ -52,6 +52,15 @@ def main():
         trained = os.path.join(SRC, "results", "thesis", "params", "trained_tripod.toml")
         page = os.path.join(tmp, "trained_tripod.html")
         subprocess.run([BIN, "replay", "--params", trained, "--out", page], check=True)
+        # ... and on a replay page whose player fails while it sets up.
+        with open(page) as f:
+            text = f.read()
+        broken = os.path.join(tmp, "broken.html")
+        with open(broken, "w") as f:
+            f.write(text.replace("new THREE.OrbitControls(", "new THREE.NoSuchControls("))
+        console, marker, ready = page_errors(chromium, broken, 5)
+        check(console and marker and not ready,
+              f"a broken player is caught: console {console}, marker {marker}, ready {ready}")
         size = os.path.getsize(page)
         print(f"page {size / 1e6:.2f} MB")
         check(size < 3e6, "a 5 s walk's page is under 3 MB")
