@@ -44,8 +44,9 @@ gaitlab::cli::Register reg{
     "centre of mass, the commanded direction and path, and the body's path; play/pause, time "
     "scrubber, speed, camera orbit and follow. Walks: the --gait preset when no --params or "
     "--run is given; each --params FILE; each --member K of --run DIR (front.csv row K, from "
-    "DIR/front/K.toml); --preset adds the untrained preset of each gait shown. The walk "
-    "options apply to every walk, as in `gaitlab walk`. Open FILE#t=5 to show t = 5 s, paused",
+    "DIR/front/<row>.toml, e.g. front/003.toml); --preset adds the untrained preset of each gait "
+    "shown. The walk options apply to every walk, as in `gaitlab walk`. Open FILE#t=5 to show "
+    "t = 5 s, paused",
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
       gaitlab::cli::add_walk_options(app, a->walk);

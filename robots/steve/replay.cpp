@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "core/urdf_model.hpp"
 
 namespace gaitlab::steve {
 namespace {
@@ -78,23 +79,21 @@ nlohmann::ordered_json pose_json(const Eigen::Isometry3d& t) {
 
 std::vector<Eigen::Isometry3d> trace_link_poses(const Robot& robot, const TraceRow& row) {
   const MultiBodyModel& m = robot.body();
-  // The trace's joint angles are per leg; the model's revolute links take them in its order.
-  std::vector<double> q(m.joints.size(), 0.0);
+  // The trace's joint angles are per leg; the URDF's tree FK takes them by joint name.
+  JointAngles q;
   for (int l = 0; l < kLegCount; ++l)
-    for (int j = 0; j < 3; ++j) q[robot.joint(l, j)] = row.q[3 * l + j];
-  std::vector<double> link_q(m.links.size(), 0.0);
-  for (std::size_t k = 0; k < m.joints.size(); ++k) link_q[m.joints[k]] = q[k];
-  std::vector<Eigen::Isometry3d> poses(m.links.size());
+    for (int j = 0; j < 3; ++j) {
+      const int k = robot.joint(l, j);
+      q[m.links[m.joints[k]].joint] = row.q[3 * l + j];
+    }
+  const auto in_base = robot.kinematics().urdf().link_poses(q);
   // rpy as the rollout measures it (ZYX): R = Rz(yaw) Ry(pitch) Rx(roll).
-  poses[0] = Eigen::Translation3d(row.base) *
-             Eigen::AngleAxisd(row.rpy.z(), Eigen::Vector3d::UnitZ()) *
-             Eigen::AngleAxisd(row.rpy.y(), Eigen::Vector3d::UnitY()) *
-             Eigen::AngleAxisd(row.rpy.x(), Eigen::Vector3d::UnitX());
-  for (std::size_t i = 1; i < m.links.size(); ++i) {
-    const auto& l = m.links[i];
-    poses[i] = poses[l.parent] * l.parent_to_joint;
-    if (l.revolute) poses[i] = poses[i] * Eigen::AngleAxisd(link_q[i], l.axis);
-  }
+  const Eigen::Isometry3d base = Eigen::Translation3d(row.base) *
+                                 Eigen::AngleAxisd(row.rpy.z(), Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(row.rpy.y(), Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(row.rpy.x(), Eigen::Vector3d::UnitX());
+  std::vector<Eigen::Isometry3d> poses(m.links.size());
+  for (std::size_t i = 0; i < m.links.size(); ++i) poses[i] = base * in_base.at(m.links[i].name);
   return poses;
 }
 

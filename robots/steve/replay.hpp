@@ -13,10 +13,10 @@
 //       per control step, as little-endian float32 in base64: "t" (s), "pose" (per body x y z m
 //       and quaternion x y z w, world <- body), "com" (x y z m), "feet" (per leg x y z m, the
 //       foot link's origin); "contact" one byte per leg and step (1 = foot button pressed).
-// The poses are tree forward kinematics over the Bullet model's joints (MultiBodyModel, built
-// from the URDF) from the traced base pose (position, roll-pitch-yaw) and the measured joint
-// angles: the same chain of transforms Bullet holds, so exact to float32 rounding (<1e-6 m at
-// STEVE's scale; tests/robots/replay_test.cpp checks it against World::link_pose to 1e-9 m).
+// The poses are the URDF's tree forward kinematics (core/urdf_model's link_poses) from the
+// traced base pose (position, roll-pitch-yaw) and the measured joint angles: the same chain of
+// transforms Bullet holds, so exact to float32 rounding (<1e-6 m at STEVE's scale;
+// tests/robots/replay_test.cpp checks them against Bullet's World::link_pose to 1e-9 m).
 // The page starts at the first traced step (t = one control period): the trace holds no row
 // for the start pose.
 #include <Eigen/Geometry>
