@@ -25,7 +25,7 @@ foreach(py ${py_tests})
   add_test(NAME tools.${py_name} COMMAND Python3::Interpreter ${py})
   set_tests_properties(tools.${py_name} PROPERTIES ENVIRONMENT
                        "GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>"
-                       TIMEOUT 300)
+                       TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 
 # Install tests (tests/install/test_install.py): `cmake --install` into a prefix under the build
@@ -37,3 +37,7 @@ foreach(case RelocatedInstall Consumer)
   set_tests_properties(install.${case} PROPERTIES TIMEOUT 600 ENVIRONMENT
     "GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITLAB_BUILD_DIR=${CMAKE_BINARY_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>;CMAKE_COMMAND=${CMAKE_COMMAND};CXX=${CMAKE_CXX_COMPILER};GAITLAB_CXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
 endforeach()
+# Seven headless-Chromium runs with software GL: about 2 min on the shared 2-core VM.
+if(TEST tools.test_replay_browser)
+  set_tests_properties(tools.test_replay_browser PROPERTIES TIMEOUT 900)
+endif()
