@@ -17,13 +17,16 @@ foreach(dir core robots objectives optimisers benchmarks results apps)
   endif()
 endforeach()
 
-# Script tests: tests/tools/test_*.py, run with the system python3.
-find_package(Python3 COMPONENTS Interpreter)
+# Script tests: tests/tools/test_*.py, run with Debian's /usr/bin/python3, the interpreter
+# tools/setup.sh gives matplotlib and numpy (a pyenv or venv python3 first on PATH may have
+# neither, and plot_front.py no longer re-runs itself under another interpreter).
+set(GAITLAB_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH
+    "Python with matplotlib and numpy for tests/tools/test_*.py")
 file(GLOB py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_*.py)
 foreach(py ${py_tests})
   get_filename_component(py_name ${py} NAME_WE)
-  add_test(NAME tools.${py_name} COMMAND Python3::Interpreter ${py})
+  add_test(NAME tools.${py_name} COMMAND ${GAITLAB_TEST_PYTHON} ${py})
   set_tests_properties(tools.${py_name} PROPERTIES ENVIRONMENT
                        "GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>"
-                       TIMEOUT 300)
+                       TIMEOUT 600)
 endforeach()

@@ -1097,9 +1097,8 @@ def cmd_slip(a):
     top = max([p[4] for p in phases] + [1e-6])
     for ax, leg in zip(axes[:, 0], legs):
         mine = [p for p in phases if p[0] == leg]
-        bars = ax.bar([p[1] for p in mine], [p[4] for p in mine], width=[p[2] - p[1] for p in mine],
-                      align="edge", color="0.35", edgecolor="k", linewidth=0.4)
-        bars.set_gid("slip " + leg)
+        ax.bar([p[1] for p in mine], [p[4] for p in mine], width=[p[2] - p[1] for p in mine],
+               align="edge", color="0.35", edgecolor="k", linewidth=0.4)
         ax.set_ylim(0, top * 1.15)
         ax.set_ylabel(leg, rotation=0, ha="right", va="center", fontsize=8)
         ax.tick_params(labelsize=6.5)

@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Tests of tools/plot_front.py: renders each figure kind from small CSVs written here, checks
 the images are valid (PNG signature + IHDR size read from the bytes, SVG parses with an <svg>
-root and carries the expected labels), the convergence summary numbers, determinism, and that
-input errors exit 2 with one line. Standard library only (the tool itself needs matplotlib).
-Run: python3 tests/tools/test_plot_front.py
+root and carries the expected labels, PDF signature), the convergence summary numbers,
+determinism, and that input errors exit 2 with one line. The layout tests (labels that must not
+overlap, axes and bars counted) run the tool in this process and measure the drawn artists, so
+this file needs matplotlib too: run it with the interpreter tools/setup.sh equips,
+/usr/bin/python3 tests/tools/test_plot_front.py (ctest does).
 """
 import math
 import os
@@ -250,7 +252,8 @@ class PlotFrontTest(unittest.TestCase):
         self.assertEqual(plot_front.default_objectives(t), ["speed", "lateral", "rotation",
                                                             "gyro"])
         self.assertEqual(t.numbers("speed"), [0.2, 0.1])  # achieved, not 0.30/0.25 commanded
-        r = run("front2d", "--front", path, "--out", self.out("g.svg"))
+        r = run("front2d", "--front", path, "--objectives", "speed,lateral", "--out",
+                self.out("g.svg"))
         self.assertOk(r)
         # The old layout named gene and objective both "speed"; reading the first of them
         # plotted the commanded speed. It is refused, naming the file and the column.
@@ -274,6 +277,496 @@ class PlotFrontTest(unittest.TestCase):
             r = run(cmd, "--help")
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn(word, r.stdout)
+
+
+def in_process(*args):
+    """Runs the tool in this process; returns (exit code, figures it saved)."""
+    sys.path.insert(0, os.path.join(SOURCE, "tools"))
+    import plot_front
+    del plot_front.FIGURES[:]
+    import contextlib
+    import io
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+        code = plot_front.main(list(args))
+    return code, list(plot_front.FIGURES)
+
+
+def boxes_overlap(a, b):
+    return min(a.x1, b.x1) > max(a.x0, b.x0) and min(a.y1, b.y1) > max(a.y0, b.y0)
+
+
+# Thesis-table-like outcomes: basic, tripod and the honest rows sit almost on one point in most
+# pairs, which is where the committed results/thesis/front.png had its labels on top of each
+# other.
+CLUSTER = [["basic", 0.0513, 0.00045, 4.60, 27.3], ["trained_basic", 0.111, 0.0136, 50.0, 273.2],
+           ["tripod", 0.0465, 0.0004, 1.84, 8.86], ["trained_tripod", 0.212, 0.113, 55.6, 264.9],
+           ["honest_basic", 0.0857, 0.0016, 11.0, 40.5], ["honest_tripod", 0.0838, 0.0004,
+                                                             4.73, 17.3]]
+TABLE_UNITS = "units: speed m/s; lateral m (|drift|); rotation deg; gyro deg; fitness eq. (19)"
+
+
+class FigureFixesTest(unittest.TestCase):
+    """Issue 17's figure fixes; each of these failed on the tool before the fix."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        d = cls.d = cls.tmp.name
+        rows = []
+        for i in range(40):
+            t = i / 39.0
+            rows.append([i % 5 + 1, 0.02 + 0.19 * t, 0.15 * t * t, 65 * t ** 1.5, 320 * t, 0.06])
+        cls.table_front = os.path.join(d, "nsga2_basic_front.csv")
+        write(cls.table_front, ["gaitlab table: NSGA-II fronts on gait basic",
+                                "objectives: speed:max,lateral:min,rotation:min,gyro:min",
+                                TABLE_UNITS], ["seed", "speed", "lateral", "rotation", "gyro",
+                                               "slip_ratio"], rows)
+        cls.outcomes = os.path.join(d, "outcomes.csv")
+        write(cls.outcomes, ["gaitlab table: outcomes", "units: speed m/s; lateral m (|drift|); "
+                             "rotation deg; gyro deg"], ["name", "speed", "lateral", "rotation",
+                                                         "gyro"], CLUSTER)
+        # A run folder's front.csv, as gaitlab optimise writes it (units in 'objective' lines).
+        cls.run_dir = os.path.join(d, "tripod_seed3")
+        os.mkdir(cls.run_dir)
+        cls.run_front = os.path.join(cls.run_dir, "front.csv")
+        write(cls.run_front, ["gaitlab front: the final non-dominated feasible individuals of "
+                              "problem gait-tripod, best first objective first",
+                              "objectives: speed:max,lateral:min,rotation:min,gyro:min",
+                              "objective speed: maximise, unit m/s",
+                              "objective lateral: minimise, unit m",
+                              "objective rotation: minimise, unit deg",
+                              "objective gyro: minimise, unit deg"],
+              ["individual", "x.speed", "speed", "lateral", "rotation", "gyro", "feasible",
+               "violation", "reason"],
+              [[i, 0.05, 0.03 + 0.01 * i, 0.01 * i, 2.0 * i, 10.0 * i, 1, 0, ""]
+               for i in range(12)])
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def out(self, name):
+        return os.path.join(self.d, name)
+
+    def test_axis_labels_carry_units_from_the_headers(self):
+        base = self.out("units.svg")
+        self.assertEqual(run("matrix", "--front", self.table_front, "--out", base).returncode, 0)
+        text = svg_texts(self.out("units_matrix.svg"))
+        for s in ("speed [m/s] (maximise)", "lateral [m] (minimise)", "rotation [deg]",
+                  "gyro [deg]"):
+            self.assertIn(s, text)
+        p = self.out("units_run.svg")
+        r = run("front2d", "--front", self.run_front, "--objectives", "speed,rotation", "--out", p)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        text = svg_texts(p)
+        self.assertIn("speed [m/s] (maximise)", text)
+        self.assertIn("rotation [deg] (minimise)", text)
+
+    def test_legend_names_the_run_not_the_file_stem(self):
+        p = self.out("legend.svg")
+        r = run("front2d", "--front", self.run_front, "--objectives", "speed,gyro", "--out", p)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        text = svg_texts(p)
+        self.assertIn("tripod_seed3 (12 pts)", text)
+        self.assertNotIn("front (12 pts)", text)
+        named = self.out("named_front.csv")
+        write(named, ["optimiser: nsga2", "objectives: f1:min,f2:min"], ["f1", "f2"],
+              [[0.1, 0.9], [0.5, 0.4], [0.9, 0.1]])
+        r = run("front2d", "--front", named, "--out", p)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("nsga2 (3 pts)", svg_texts(p))
+
+    def test_markers_distinct_without_colour(self):
+        code, figs = in_process("matrix", "--front", self.table_front, "--front", self.run_front,
+                                "--mark", self.outcomes, "--out", self.out("grey.png"))
+        self.assertEqual(code, 0)
+        handles = figs[0].legends[0].legend_handles if hasattr(figs[0].legends[0],
+                                                                "legend_handles") \
+            else figs[0].legends[0].legendHandles
+        markers = [h.get_marker() for h in handles]
+        self.assertEqual(len(markers), 2 + len(CLUSTER))
+        self.assertEqual(len(set(markers)), len(markers), markers)
+        # Parallel coordinates: the two fronts' lines differ in style too.
+        styles = [h.get_linestyle() for h in figs[1].axes[0].get_legend().legend_handles[:2]] \
+            if hasattr(figs[1].axes[0].get_legend(), "legend_handles") else \
+            [h.get_linestyle() for h in figs[1].axes[0].get_legend().legendHandles[:2]]
+        self.assertNotEqual(styles[0], styles[1])
+
+    def assertLabelsApart(self, ax, names):
+        renderer = ax.figure.canvas.get_renderer()
+        labels = [t for t in ax.texts if t.get_text() in names]
+        self.assertEqual(sorted(t.get_text() for t in labels), sorted(names))
+        from matplotlib.text import Text
+        # The text's own box (an Annotation's extent also spans its leader line).
+        boxes = [Text.get_window_extent(t, renderer) for t in labels]
+        for i in range(len(boxes)):
+            for j in range(i):
+                self.assertFalse(boxes_overlap(boxes[i], boxes[j]),
+                                 "labels '%s' and '%s' overlap" % (labels[i].get_text(),
+                                                                   labels[j].get_text()))
+        # No label covers a named point's marker (its centre).
+        for t, b in zip(labels, boxes):
+            for c in CLUSTER:
+                if c[0] not in names:
+                    continue
+                px, py = t.axes.transData.transform(t.xy)
+                for other in labels:
+                    ox, oy = other.axes.transData.transform(other.xy)
+                    self.assertFalse(b.contains(ox, oy), "label '%s' covers point '%s'" %
+                                     (t.get_text(), other.get_text()))
+
+    def test_point_labels_do_not_overlap(self):
+        names = [c[0] for c in CLUSTER]
+        code, figs = in_process("matrix", "--front", self.table_front, "--mark", self.outcomes,
+                                "--out", self.out("labels.png"))
+        self.assertEqual(code, 0)
+        k = 4
+        grid = [ax for ax in figs[0].axes[:k * k]]
+        labelled = 0
+        for i in range(k):
+            for j in range(i):
+                self.assertLabelsApart(grid[i * k + j], names)
+                labelled += 1
+        self.assertEqual(labelled, 6)
+        code, figs = in_process("front2d", "--front", self.table_front, "--objectives",
+                                "speed,lateral", "--mark", self.outcomes, "--out",
+                                self.out("labels2d.png"))
+        self.assertEqual(code, 0)
+        self.assertLabelsApart(figs[0].axes[0], names)
+
+    def test_title_and_size(self):
+        p = self.out("sized.png")
+        r = run("front2d", "--front", self.table_front, "--objectives", "speed,gyro", "--title",
+                "Speed against gyro", "--size", "5,3", "--out", p)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(png_size(p), (750, 450))  # 5 x 3 in at 150 dpi
+        s = self.out("sized.svg")
+        self.assertEqual(run("front2d", "--front", self.table_front, "--objectives",
+                             "speed,gyro", "--title", "Speed against gyro", "--out",
+                             s).returncode, 0)
+        self.assertIn("Speed against gyro", svg_texts(s))
+        r = run("front2d", "--front", self.table_front, "--objectives", "speed,gyro", "--size",
+                "big", "--out", self.out("bad_size.png"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--size", r.stderr)
+        self.assertFalse(os.path.exists(self.out("bad_size.png")))
+
+    def test_pdf_output_deterministic(self):
+        a, b = self.out("v_a.pdf"), self.out("v_b.pdf")
+        for p in (a, b):
+            r = run("front2d", "--front", self.table_front, "--objectives", "speed,lateral",
+                    "--mark", self.outcomes, "--out", p)
+            self.assertEqual(r.returncode, 0, r.stderr)
+        with open(a, "rb") as fa, open(b, "rb") as fb:
+            da, db = fa.read(), fb.read()
+        self.assertTrue(da.startswith(b"%PDF-"))
+        self.assertGreater(len(da), 5000)
+        self.assertEqual(da, db)
+
+    def test_front2d_asks_for_a_projection(self):
+        r = run("front2d", "--front", self.table_front, "--out", self.out("proj.png"))
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertEqual(len(r.stderr.strip().splitlines()), 1)
+        self.assertIn("4 objectives", r.stderr)
+        self.assertIn("--objectives", r.stderr)
+        self.assertFalse(os.path.exists(self.out("proj.png")))
+        r = run("front2d", "--front", self.table_front, "--objectives", "speed", "--out",
+                self.out("proj.png"))
+        self.assertEqual(r.returncode, 2)
+        p = self.out("proj.svg")
+        r = run("front2d", "--front", self.table_front, "--objectives", "gyro,speed", "--out", p)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        text = svg_texts(p)
+        self.assertIn("projection of 4 objectives", text)
+        self.assertIn("gyro [deg] (minimise)", text)
+
+    def test_convergence_one_seed_has_no_band_legend(self):
+        one = self.out("one_seed.csv")
+        write(one, ["units: hypervolume:-"], ["optimiser", "seed", "evaluations", "hypervolume"],
+              [["nsga2", 1, e, e / 100.0] for e in range(0, 1001, 100)])
+        p = self.out("one.svg")
+        r = run("convergence", "--history", one, "--out", p)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        text = svg_texts(p)
+        self.assertIn("nsga2 (1 seed)", text)
+        self.assertNotIn("interquartile", text)
+        code, figs = in_process("convergence", "--history", one, "--out", self.out("one.png"))
+        self.assertEqual(code, 0)
+        self.assertEqual(len(figs[0].axes[0].collections), 0)  # no band drawn
+        two = self.out("two_seeds.csv")
+        write(two, [], ["optimiser", "seed", "evaluations", "hypervolume"],
+              [["nsga2", s, e, s * e / 100.0] for s in (1, 2) for e in range(0, 1001, 100)])
+        p2 = self.out("two.svg")
+        self.assertEqual(run("convergence", "--history", two, "--label", "nsga2=NSGA-II",
+                             "--out", p2).returncode, 0)
+        text = svg_texts(p2)
+        self.assertIn("interquartile range over seeds", text)
+        self.assertIn("NSGA-II (median of 2 seeds)", text)
+
+    def test_matrix_histograms_have_a_count_axis(self):
+        code, figs = in_process("matrix", "--front", self.table_front, "--front",
+                                self.run_front, "--out", self.out("counts.png"))
+        self.assertEqual(code, 0)
+        counts = [ax for ax in figs[0].axes if ax.get_ylabel() == "count"]
+        self.assertEqual(len(counts), 4)
+        for ax in counts:
+            ticks = [t for t in ax.get_yticks() if ax.get_ylim()[0] <= t <= ax.get_ylim()[1]]
+            self.assertGreaterEqual(len(ticks), 2)
+            self.assertTrue(all(float(t).is_integer() for t in ticks), ticks)
+            # The tallest bar is a whole count reached by the data (40 rows, 15 bins).
+            self.assertGreaterEqual(ax.get_ylim()[1], 3)
+
+    def test_parallel_value_labels_clear_of_the_axes(self):
+        code, figs = in_process("matrix", "--front", self.table_front, "--mark", self.outcomes,
+                                "--out", self.out("par.png"))
+        self.assertEqual(code, 0)
+        ax = figs[1].axes[0]
+        renderer = figs[1].canvas.get_renderer()
+        verticals = [ln for ln in ax.get_lines()
+                     if len(ln.get_xdata()) == 2 and ln.get_xdata()[0] == ln.get_xdata()[1]]
+        self.assertEqual(len(verticals), 4)
+        values = [t for t in ax.texts if _is_float(t.get_text())]
+        self.assertEqual(len(values), 8)  # top and bottom of four axes
+        for t in values:
+            tb = t.get_window_extent(renderer)
+            for ln in verticals:
+                lb = ln.get_window_extent(renderer)  # zero width: widen to the line's width
+                half = ln.get_linewidth() * figs[1].dpi / 72.0 / 2
+                from matplotlib.transforms import Bbox
+                lb = Bbox.from_extents(lb.x0 - half, lb.y0, lb.x1 + half, lb.y1)
+                self.assertFalse(boxes_overlap(tb, lb), "value '%s' sits on an axis line" %
+                                 t.get_text())
+
+
+def _is_float(s):
+    try:
+        float(s)
+        return True
+    except ValueError:
+        return False
+
+
+LEGS = ["L1", "L2", "L3", "L4", "R1", "R2", "R3", "R4"]
+DT = 5.0 / 720.0
+
+
+def write_trace(path, rows=60, period=None, move=0.001):
+    """A synthetic 'gaitlab walk --trace' file: the base moves `move` m along x per row, the
+    joints stay at 0 (so each foot moves with the base), and leg k is in contact while
+    (row // period[k]) is even; the attitude is constant. Returns the expected stance phases
+    per leg."""
+    period = period or {leg: 6 + k for k, leg in enumerate(LEGS)}
+    cols = ["t_s", "base_x_m", "base_y_m", "base_z_m", "roll_rad", "pitch_rad", "yaw_rad",
+            "gyro_x_radps", "gyro_y_radps", "gyro_z_radps"]
+    cols += ["contact_" + l for l in LEGS]
+    cols += ["q_%s_%s_rad" % (l, j) for l in LEGS for j in ("hip_yaw", "hip_pitch", "knee")]
+    cols += ["tau_%s_%s_Nm" % (l, j) for l in LEGS for j in ("hip_yaw", "hip_pitch", "knee")]
+    data, phases = [], {l: [] for l in LEGS}
+    for r in range(rows):
+        row = [(r + 1) * DT, move * r, 0.0, 0.1 + 0.001 * (r % 3), 0.01, -0.02, 0.3, 0, 0, 0]
+        row += [1 if (r // period[l]) % 2 == 0 else 0 for l in LEGS]
+        row += [0.0] * 24
+        row += [1.0 if r == 5 else 0.2] * 24  # every torque at its limit in one row of 60
+        data.append(row)
+    for l in LEGS:
+        start = None
+        for r in range(rows + 1):
+            on = r < rows and (r // period[l]) % 2 == 0
+            if on and start is None:
+                start = r
+            elif not on and start is not None:
+                phases[l].append((start, r - 1))
+                start = None
+    write(path, ["gaitlab walk trace: one row per control step (5/720 s)",
+                 "units: t_s s; base_* m (world); roll/pitch/yaw rad (yaw unwrapped); gyro_* "
+                 "rad/s (body frame); contact_* 0/1 foot button; q_* rad; tau_* N m"],
+          cols, data)
+    return phases
+
+
+class TraceFiguresTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.trace = os.path.join(cls.tmp.name, "walk.csv")
+        cls.phases = write_trace(cls.trace)
+        cls.trace_b = os.path.join(cls.tmp.name, "other.csv")
+        cls.phases_b = write_trace(cls.trace_b, rows=40,
+                                   period={l: 4 for l in LEGS})
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def out(self, name):
+        return os.path.join(self.tmp.name, name)
+
+    def test_gait_diagram_bars_per_leg(self):
+        code, figs = in_process("gait", "--trace", self.trace, "--out", self.out("gait.png"))
+        self.assertEqual(code, 0)
+        self.assertEqual(len(figs[0].axes), 1)
+        ax = figs[0].axes[0]
+        bars = {c.get_gid(): c for c in ax.collections}
+        self.assertEqual(sorted(bars), sorted("stance " + l for l in LEGS))
+        for l in LEGS:
+            paths = bars["stance " + l].get_paths()
+            self.assertEqual(len(paths), len(self.phases[l]), l)
+            # The first bar starts where the first stance row's step starts (t = 0).
+            x0 = min(v[0] for v in paths[0].vertices)
+            self.assertAlmostEqual(x0, self.phases[l][0][0] * DT, places=9)
+        # First leg on top, as in the thesis's gait figures; duty factor in the tick label.
+        labels = [t.get_text() for t in ax.get_yticklabels()]
+        ys = list(ax.get_yticks())
+        self.assertTrue(labels[ys.index(max(ys))].startswith("L1"), labels)
+        self.assertTrue(all("%" in s for s in labels))
+        self.assertTrue(os.path.getsize(self.out("gait.png")) > 10000)
+
+    def test_gait_diagram_one_panel_per_trace(self):
+        p = self.out("gait2.svg")
+        code, figs = in_process("gait", "--trace", self.trace, "--label", "default tripod",
+                                "--trace", self.trace_b, "--label", "trained tripod",
+                                "--out", p)
+        self.assertEqual(code, 0)
+        self.assertEqual(len(figs[0].axes), 2)
+        text = svg_texts(p)
+        self.assertIn("default tripod", text)
+        self.assertIn("trained tripod", text)
+        second = {c.get_gid(): c for c in figs[0].axes[1].collections}
+        self.assertEqual(len(second["stance R4"].get_paths()), len(self.phases_b["R4"]))
+
+    def test_joints_against_urdf_limits(self):
+        code, figs = in_process("joints", "--trace", self.trace, "--out", self.out("j.png"))
+        self.assertEqual(code, 0)
+        axes = figs[0].axes
+        self.assertEqual(len(axes), 6)
+
+        def limits(ax):
+            return sorted(round(ln.get_ydata()[0], 6) for ln in ax.get_lines()
+                          if ln.get_gid() == "limit")
+        # robots/steve/steve.urdf: hip yaw +-pi/4, hip pitch +-pi/2, knee -2.6..0.5, effort 1.
+        self.assertEqual(limits(axes[0]), [round(-math.pi / 4, 6), round(math.pi / 4, 6)])
+        # Angles on the top row, torques below.
+        self.assertEqual(limits(axes[1]), [round(-math.pi / 2, 6), round(math.pi / 2, 6)])
+        self.assertEqual(limits(axes[2]), [-2.6, 0.5])
+        for ax in axes[3:]:
+            self.assertEqual(limits(ax), [-1.0, 1.0])
+            self.assertIn("at limit 1.7% of steps", ax.get_title())  # 1 row of 60
+            self.assertEqual(len([ln for ln in ax.get_lines() if ln.get_gid() != "limit"]), 8)
+        # The limits come from the URDF given: change one and the line moves.
+        with open(os.path.join(SOURCE, "robots", "steve", "steve.urdf")) as f:
+            urdf = f.read()
+        changed = self.out("changed.urdf")
+        with open(changed, "w") as f:
+            f.write(urdf.replace('lower="-2.6" upper="0.5"', 'lower="-2.0" upper="0.3"'))
+        code, figs = in_process("joints", "--trace", self.trace, "--urdf", changed, "--out",
+                                self.out("j2.png"))
+        self.assertEqual(code, 0)
+        self.assertEqual(limits(figs[0].axes[2]), [-2.0, 0.3])
+
+    def test_body_height_and_attitude(self):
+        p = self.out("body.svg")
+        code, figs = in_process("body", "--trace", self.trace, "--trace", self.trace_b,
+                                "--out", p)
+        self.assertEqual(code, 0)
+        axes = figs[0].axes
+        self.assertEqual(len(axes), 4)
+        self.assertEqual([len(ax.get_lines()) for ax in axes], [2, 2, 2, 2])
+        text = svg_texts(p)
+        for s in ("body height [m]", "roll [rad]", "pitch [rad]", "yaw (unwrapped) [rad]",
+                  "walk", "other"):
+            self.assertIn(s, text)
+
+    def test_slip_per_stance_phase(self):
+        table = self.out("slip.csv")
+        code, figs = in_process("slip", "--trace", self.trace, "--table", table, "--out",
+                                self.out("slip.png"))
+        self.assertEqual(code, 0)
+        self.assertEqual(len(figs[0].axes), 8)
+        with open(table) as f:
+            lines = [l for l in f.read().splitlines() if not l.startswith("#")]
+        self.assertEqual(lines[0], "leg,start_s,end_s,rows,slip_m")
+        rows = [l.split(",") for l in lines[1:]]
+        self.assertEqual(len(rows), sum(len(p) for p in self.phases.values()))
+        for leg, start, end, n, slip in rows:
+            # Joints at 0 and no rotation: the foot moves with the base, 1 mm per row.
+            self.assertAlmostEqual(float(slip), 0.001 * (int(n) - 1), places=12)
+        for ax, leg in zip(figs[0].axes, LEGS):
+            bars = [p for p in ax.patches]
+            self.assertEqual(len(bars), len(self.phases[leg]), leg)
+
+    def test_slip_feet_on_the_ground_in_a_real_walk(self):
+        binary = os.environ.get("GAITLAB_BINARY", os.path.join(SOURCE, "build", "gaitlab"))
+        if not os.path.exists(binary):
+            self.skipTest("no gaitlab binary at %s" % binary)
+        trace = self.out("real.csv")
+        r = subprocess.run([binary, "walk", "--gait", "tripod", "--seconds", "2", "--trace",
+                            trace], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        sys.path.insert(0, os.path.join(SOURCE, "tools"))
+        import plot_front
+        tr = plot_front.Trace(trace)
+        feet, radius = plot_front.foot_positions(tr, plot_front.DEFAULT_URDF, tr.legs)
+        # Forward kinematics from the trace puts every foot in contact on the ground (its
+        # sphere's bottom within 2 mm of z = 0) and every foot in swing above it.
+        touching = 0
+        for leg in tr.legs:
+            for on, p in zip(tr.contact(leg), feet[leg]):
+                if on:
+                    self.assertLess(abs(p[2] - radius[leg]), 0.002, leg)
+                    touching += 1
+        self.assertGreater(touching, 100)
+        self.assertEqual(in_process("slip", "--trace", trace, "--out",
+                                    self.out("real.png"))[0], 0)
+
+    def test_trace_errors_exit_2(self):
+        r = run("gait", "--trace", self.out("none.csv"), "--out", self.out("e.png"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("trace file not found", r.stderr)
+        notrace = self.out("notrace.csv")
+        write(notrace, [], ["t_s", "base_z_m"], [[0.1, 0.1], [0.2, 0.1]])
+        r = run("gait", "--trace", notrace, "--out", self.out("e.png"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("no contact_<leg> columns", r.stderr)
+        r = run("gait", "--trace", self.trace, "--legs", "L1,X9", "--out", self.out("e.png"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("no leg 'X9'", r.stderr)
+        r = run("joints", "--trace", self.trace, "--urdf", self.out("none.urdf"), "--out",
+                self.out("e.png"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--urdf", r.stderr)
+        self.assertFalse(os.path.exists(self.out("e.png")))
+
+
+class InterpreterTest(unittest.TestCase):
+    def test_missing_matplotlib_says_how_to_get_it(self):
+        # -S leaves out site-packages, where Debian's matplotlib lives: an interpreter without it.
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "x.png")
+            r = subprocess.run([sys.executable, "-S", TOOL, "front2d", "--front", TOOL, "--out",
+                                out], capture_output=True, text=True, timeout=60)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            lines = r.stderr.strip().splitlines()
+            self.assertEqual(len(lines), 1, r.stderr)
+            self.assertIn("matplotlib", lines[0])
+            self.assertIn("tools/setup.sh", lines[0])
+            self.assertFalse(os.path.exists(out))
+
+    def test_no_rerun_under_another_interpreter(self):
+        # A python3 on PATH without matplotlib (a pyenv one, say) must fail saying so, not
+        # quietly hand the job to /usr/bin/python3.
+        import shutil
+        other = shutil.which("python3")
+        if not other or os.path.realpath(other) == os.path.realpath(sys.executable):
+            self.skipTest("no second python3 on PATH")
+        probe = subprocess.run([other, "-c", "import matplotlib"], capture_output=True)
+        if probe.returncode == 0:
+            self.skipTest("%s has matplotlib" % other)
+        with tempfile.TemporaryDirectory() as d:
+            r = subprocess.run([other, TOOL, "front2d", "--front", TOOL, "--out",
+                                os.path.join(d, "x.png")], capture_output=True, text=True,
+                               timeout=60)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("tools/setup.sh", r.stderr)
 
 
 if __name__ == "__main__":
