@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
 #include "core/physics.hpp"
+#include "core/progress.hpp"
 #include "optimisers/nsga2.hpp"
 #include "results/optimise_job.hpp"
 #include "robots/steve/gait_problem.hpp"
@@ -39,6 +40,7 @@ struct Args {
   std::string optimiser = "random";
   unsigned job_threads = 2;
   bool json = false;
+  bool quiet = false;
 };
 
 double seconds_since(Clock::time_point t0) {
@@ -159,6 +161,17 @@ nlohmann::ordered_json run_bench(const Args& a) {
   j["seconds_per_case"] = a.seconds_per_case;
   j["rollouts_per_batch"] = a.rollouts;
   const double budget = a.seconds_per_case;
+  ProgressOptions po;
+  po.label = "stage";
+  po.total = a.evaluations > 0 ? 6 : 5;
+  po.quiet = a.quiet;
+  po.show_evaluations = false;
+  Progress progress(po);
+  std::size_t stage = 0;
+  auto stage_done = [&](const std::string& what) {
+    ++stage;
+    progress.report(stage, 0, what, stage == po.total);
+  };
 
   const auto t_load = Clock::now();
   const auto robot = steve::Robot::load();
@@ -181,6 +194,7 @@ nlohmann::ordered_json run_bench(const Args& a) {
                   return s;
                 },
                 std::min(budget, 1.0)));
+  stage_done("world build");
 
   // Rollouts per second through the Evaluator: a batch of identical default points, so every
   // rollout does the same work and the 2-thread figure measures parallel efficiency alone.
@@ -206,6 +220,7 @@ nlohmann::ordered_json run_bench(const Args& a) {
                {"cpu_ms_per_rollout_2_threads", 1e3 * cpu[1] / n},
                {"repeats", t[0].size()},
                {"default_point_feasible", feasible}};
+    stage_done(gait + " rollouts per second");
   }
 
   // One closed-loop rollout (run_walk, World build included) against the bare model stepped for
@@ -238,6 +253,7 @@ nlohmann::ordered_json run_bench(const Args& a) {
                  {"physics_step_us", raw * 1e6}};
     j["closed_loop_over_bare"] = (sim / closed) / (sim / bare);
   }
+  stage_done("closed loop and bare model");
 
   if (a.evaluations > 0) {
     namespace fs = std::filesystem;
@@ -252,6 +268,12 @@ nlohmann::ordered_json run_bench(const Args& a) {
     job.threads = a.job_threads;
     job.out = (dir / "run").string();
     job.quiet = true;
+    job.on_generation = [&](std::size_t g, std::size_t e, const Population&) {
+      progress.report_partial(stage, double(e) / double(a.evaluations), 0,
+                              "in " + a.optimiser + " run: generation " + std::to_string(g) + ", " +
+                                  std::to_string(e) + "/" + std::to_string(a.evaluations) +
+                                  " evaluations");
+    };
     const double rss_before = max_rss_mb();
     const auto t0 = Clock::now();
     const auto out = run_job(job);
@@ -266,8 +288,10 @@ nlohmann::ordered_json run_bench(const Args& a) {
                      {"max_rss_before_mb", rss_before},
                      {"max_rss_mb", max_rss_mb()}};
     fs::remove_all(dir);
+    stage_done(a.optimiser + " run of " + std::to_string(a.evaluations) + " evaluations");
   }
   j["nsga2"] = nsga2_overhead(budget);
+  stage_done("NSGA-II overhead per generation");
   j["max_rss_mb"] = max_rss_mb();
   return j;
 }
@@ -356,6 +380,7 @@ gaitlab::cli::Register reg{
           ->check(gaitlab::cli::count_in(1, gaitlab::cli::kMaxThreads))
           ->capture_default_str();
       app.add_flag("--json", a->json, "Print every figure as one JSON object");
+      gaitlab::cli::add_quiet(app, a->quiet);
       app.callback([a] {
         using namespace gaitlab;
         if (!(a->seconds_per_case > 0) || !std::isfinite(a->seconds_per_case))

@@ -48,6 +48,7 @@ gaitlab::cli::Register reg{
                      "deb2002: NSGA-II, population 100, 250 generations, 10 seeds on ZDT1-4, ZDT6 "
                      "and DTLZ2, compared with Deb et al. 2002 Tables II/III");
       gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");
+      gaitlab::cli::add_quiet(app, a->options.quiet);
       app.callback([a] {
         using namespace gaitlab;
         ExperimentOptions o;
@@ -74,6 +75,7 @@ gaitlab::cli::Register reg{
         o.out = a->options.out;
         o.threads = a->options.threads;
         o.baseline = a->options.baseline;
+        o.quiet = a->options.quiet;
         const auto r = run_experiment(o);
         if (a->json) {
           nlohmann::ordered_json refs = nlohmann::ordered_json::object();

@@ -83,6 +83,7 @@ gaitlab::cli::Register reg{
       app.add_flag("--no-cache", a->no_cache,
                    "Simulate every requested point, repeats too (outputs are the same either way)");
       gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");
+      gaitlab::cli::add_quiet(app, a->job.quiet);
       app.callback([a] {
         using namespace gaitlab;
         auto& job = a->job;

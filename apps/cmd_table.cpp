@@ -46,6 +46,7 @@ gaitlab::cli::Register reg{
       app.add_option("--work", o->work, "Keep the run folders here (default: a temporary folder)");
       app.add_flag("--no-plot", *no_plot, "Skip front.png (no matplotlib needed)");
       gaitlab::cli::add_json(app, *json, "Machine-readable rows on stdout");
+      gaitlab::cli::add_quiet(app, o->quiet);
       app.callback([o, json, no_plot, no_honest] {
         using namespace gaitlab;
         o->plot = !*no_plot;

@@ -108,6 +108,12 @@ CLI::Option* add_json(CLI::App& app, bool& json, const std::string& help) {
   return app.add_flag("--json", json, help);
 }
 
+CLI::Option* add_quiet(CLI::App& app, bool& quiet) {
+  return app.add_flag("--quiet", quiet,
+                      "No progress on stderr (default: one updating line on a terminal, a line "
+                      "per step otherwise)");
+}
+
 CLI::Option* add_sim_seconds(CLI::App& app, double& seconds) {
   return app.add_option("--seconds", seconds, "Simulated time, s")
       ->check(real_in(PhysicsOptions{}.control_period, kMaxSimSeconds, "s"))

@@ -40,6 +40,8 @@ CLI::Option* add_threads(CLI::App& app, unsigned& threads,
                          const std::string& help = "Worker threads (0: all cores)");
 CLI::Option* add_json(CLI::App& app, bool& json,
                       const std::string& help = "Machine-readable output on stdout");
+// --quiet: no progress line (core/progress.hpp), the one name in every long command.
+CLI::Option* add_quiet(CLI::App& app, bool& quiet);
 // --seconds of one rollout: at least one control period, at most kMaxSimSeconds.
 CLI::Option* add_sim_seconds(CLI::App& app, double& seconds);
 // --urdf, a robot description file.

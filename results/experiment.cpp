@@ -480,17 +480,25 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     fs::create_directories(c.dir);
     auto log = std::make_shared<GenerationLog>((c.dir / "generations.csv").string(),
                                                info.at(c.problem).space);
-    job.on_generation = [log](std::size_t g, std::size_t e, const Population& pop) {
+    // Progress inside the run too: a gait run can take minutes between two runs' lines.
+    const std::string what = c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed);
+    const std::size_t gens = job.generations;
+    job.on_generation = [log, &progress, &o, gens, step, what](std::size_t g, std::size_t e,
+                                                               const Population& pop) {
       log->record(g, e, pop);
+      if (!progress) return;
+      const double f = o.generations ? double(g) / double(gens)
+                                     : double(e) / double(std::max<std::size_t>(o.evaluations, 1));
+      progress->report_partial(step, f, e,
+                               "in " + what + ": generation " + std::to_string(g) +
+                                   (o.generations ? "/" + std::to_string(o.generations) : ""));
     };
     const auto outcome = run_job(job);
     executed[i] = true;
     ++result.executed;
     result.resumed += job.resume;
     if (progress)
-      progress->report(++step, outcome.run.evaluations,
-                       c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed) +
-                           (job.resume ? " (resumed)" : ""));
+      progress->report(++step, outcome.run.evaluations, what + (job.resume ? " (resumed)" : ""));
   }
 
   // Every run's generations, from disk (so executed and skipped runs are treated alike).

@@ -372,22 +372,17 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   po.quiet = options.quiet;
   po.out = options.log;
   Progress progress(po);
-  auto report = [&] {
+  // `last`: no generation follows. An optimiser that stops by its own rule (NLopt's tolerances)
+  // ends before the generation limit or budget the ETA counts down to, so its last line must
+  // not still project the steps it will never run.
+  auto report = [&](bool last) {
     if (options.quiet) return;  // the summary (a hypervolume, say) is not free
     std::string summary = options.summary ? options.summary(pop) : default_summary(problem, pop);
     if (by_evaluations) summary = "generation " + std::to_string(generation) + "  " + summary;
-    progress.report(by_evaluations ? evaluator.count() : generation, evaluator.count(), summary);
+    progress.report(by_evaluations ? evaluator.count() : generation, evaluator.count(), summary,
+                    last);
   };
 
-  start_history();
-  if (!options.resume) {
-    evaluator.set_count(0);
-    evaluator.set_limit(options.max_evaluations);
-    pop = optimiser.initialise(problem, start, evaluator, rng);
-    check_population("initialise");
-    end_generation(true);
-    report();
-  }
   auto budget_reached = [&] {
     return options.max_evaluations > 0 && evaluator.count() >= options.max_evaluations;
   };
@@ -397,6 +392,15 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   auto more = [&] {
     return generations_left() && !budget_reached() && !optimiser.done(problem, pop);
   };
+  start_history();
+  if (!options.resume) {
+    evaluator.set_count(0);
+    evaluator.set_limit(options.max_evaluations);
+    pop = optimiser.initialise(problem, start, evaluator, rng);
+    check_population("initialise");
+    end_generation(true);
+    report(!more());
+  }
   for (bool go = more(); go;) {
     pop = optimiser.evolve(problem, pop, evaluator, rng);
     check_population("evolve");
@@ -406,7 +410,7 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
                      (options.checkpoint_seconds > 0 &&
                       now_s() - last_checkpoint_s >= options.checkpoint_seconds);
     end_generation(due);
-    report();
+    report(!go);
   }
   // Dropped history rows (resume) must not linger even when no generation was run.
   if (result.resumed) folder.write(kHistory, history_file->text());

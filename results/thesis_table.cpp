@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -215,6 +216,17 @@ TableResult run_table(const TableOptions& o) {
           : o.work;
   // Locked for the run. The table replaces its own files only: --out must be empty or hold an
   // earlier table (its lock file, or a table.csv this command wrote, as in results/thesis/).
+  // front.png is drawn by tools/plot_front.py under $GAITLAB_PYTHON, else the python3 on PATH
+  // (the script runs under the interpreter it is given; tools/setup.sh equips Debian's
+  // /usr/bin/python3). Checked now, not after the jobs: a missing matplotlib must not cost them.
+  const char* python_env = std::getenv("GAITLAB_PYTHON");
+  const std::string python = python_env && *python_env ? python_env : "python3";
+  if (o.plot &&
+      std::system(("'" + python + "' -c 'import matplotlib, numpy' >/dev/null 2>&1").c_str()) != 0)
+    throw std::runtime_error("the table draws front.png with '" + python +
+                             "', which cannot import matplotlib and numpy: run bash "
+                             "tools/setup.sh and set GAITLAB_PYTHON=/usr/bin/python3, or give "
+                             "--no-plot");
   RunFolder folder(o.out, "table");
   if (folder.previous_command() != "table") {
     std::string first_line;
@@ -234,8 +246,23 @@ TableResult run_table(const TableOptions& o) {
   // A kept --work folder makes the table resumable: a job whose run folder already holds a
   // checkpoint continues from it (results/run: byte-identical to an uninterrupted run, and a
   // finished run costs nothing); a folder of a different configuration is refused.
+  Progress* live = nullptr;  // the table's progress line, once it exists
+  std::size_t jobs_done = 0;
   auto run_in_work = [&](OptimiseJob job) {
     job.resume = !temp_work && fs::exists(job.out + "/checkpoint");
+    if (live) {  // progress inside the job too: an honest job runs 1,240 rollouts
+      const std::size_t g_limit =
+          job.generations ? job.generations : (job.evaluations ? 0 : std::size_t{10});
+      const std::string what =
+          job.optimiser + " " + job.problem + " seed " + std::to_string(job.seed);
+      job.on_generation = [&live, &jobs_done, &result, g_limit, e_limit = job.evaluations, what](
+                              std::size_t g, std::size_t e, const Population&) {
+        const double fg = g_limit ? double(g) / double(g_limit) : 0.0;
+        const double fe = e_limit ? double(e) / double(e_limit) : 0.0;
+        live->report_partial(jobs_done, std::max(fg, fe), result.evaluations + e,
+                             "in " + what + ": generation " + std::to_string(g));
+      };
+    }
     auto out = run_job(job);
     result.resumed_jobs += out.run.resumed;
     result.job_seconds += out.run.elapsed_s;
@@ -266,6 +293,7 @@ TableResult run_table(const TableOptions& o) {
   po.total = gaits.size() * ((o.honest ? 3 : 2) * o.seeds) + 1;
   po.quiet = o.quiet;
   Progress progress(po);
+  live = &progress;
   std::size_t job_count = 0;
 
   std::vector<TableRow> rows, honest_rows;
@@ -299,7 +327,7 @@ TableResult run_table(const TableOptions& o) {
       if (!ga.back().has_best)
         throw std::runtime_error("GA on " + gait + " found no feasible walk");
       result.evaluations += ga.back().run.evaluations;
-      progress.report(++job_count, result.evaluations,
+      progress.report(jobs_done = ++job_count, result.evaluations,
                       "ga " + gait + " seed " + std::to_string(s) + " best fitness " +
                           fmt(ga.back().best_value, 1));
     }
@@ -372,7 +400,7 @@ TableResult run_table(const TableOptions& o) {
       ps.dominating_seeds += dominates;
       ps.fitter_seeds += fitter;
       fronts.push_back(front);
-      progress.report(++job_count, result.evaluations,
+      progress.report(jobs_done = ++job_count, result.evaluations,
                       "nsga2 " + gait + " seed " + std::to_string(s) + " front " +
                           std::to_string(front.size()));
     }
@@ -427,7 +455,7 @@ TableResult run_table(const TableOptions& o) {
         runs.push_back(run_in_work(job));
         result.evaluations += runs.back().run.evaluations;
         progress.report(
-            ++job_count, result.evaluations,
+            jobs_done = ++job_count, result.evaluations,
             "honest " + gait + " seed " + std::to_string(s) +
                 (runs.back().has_best ? " best speed " + fmt(runs.back().best_value, 4) + " m/s"
                                       : std::string(" no walk meets the constraints")));
@@ -492,7 +520,7 @@ TableResult run_table(const TableOptions& o) {
     result.refine_start = median_ga_fitness;
     result.refine_gain = out.best_value - median_ga_fitness;
     result.refine_evaluations = out.run.evaluations;
-    progress.report(++job_count, result.evaluations,
+    progress.report(jobs_done = ++job_count, result.evaluations,
                     "bobyqa refinement gain " + fmt(result.refine_gain, 2));
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -746,7 +774,7 @@ TableResult run_table(const TableOptions& o) {
 
   if (o.plot) {
     const std::string script = source_path("tools/plot_front.py");
-    const std::string cmd = "python3 '" + script + "' matrix --front '" + o.out +
+    const std::string cmd = "'" + python + "' '" + script + "' matrix --front '" + o.out +
                             "/nsga2_basic_front.csv' --label 'NSGA-II basic' --front '" + o.out +
                             "/nsga2_tripod_front.csv' --label 'NSGA-II tripod' --mark '" + o.out +
                             "/outcomes.csv' --out '" + o.out + "/front.png' >/dev/null";

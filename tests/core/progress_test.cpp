@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -81,6 +82,123 @@ TEST(Progress, QuietPrintsNothing) {
   EXPECT_TRUE(out.str().empty());
 }
 
+// The nlopt run's last line said "ETA 22.8 s": NLopt stopped by its own tolerance before the
+// budget the ETA counts down to. The last report of a job has ETA 0 wherever it stops.
+TEST(Progress, LastReportBeforeTotalHasZeroEta) {
+  FakeClock clock;
+  ProgressOptions o;
+  o.total = 100;
+  o.label = "evaluation";
+  o.steps_per_report_vary = true;
+  o.quiet = true;
+  o.clock = clock.fn();
+  Progress p(o);
+  clock.now = 101.0;
+  EXPECT_EQ(p.report(10, 10), "evaluation 10/100  evaluations 10  elapsed 1.0 s  ETA 9.0 s");
+  clock.now = 102.0;
+  EXPECT_EQ(p.report(20, 20, "", true),
+            "evaluation 20/100  evaluations 20  elapsed 2.0 s  ETA 0.0 s");
+}
+
+TEST(Progress, OverwriteModeRedrawsOneLineAndEndsIt) {
+  FakeClock clock;
+  std::ostringstream out;
+  ProgressOptions o;
+  o.total = 3;
+  o.out = &out;
+  o.clock = clock.fn();
+  o.mode = ProgressMode::overwrite;
+  o.width = 200;
+  {
+    Progress p(o);
+    EXPECT_TRUE(p.overwrites());
+    clock.now = 101.0;
+    p.report(0, 4);
+    clock.now = 102.0;
+    p.report(1, 8);
+    EXPECT_EQ(out.str(),
+              "\rgeneration 0/3  evaluations 4  elapsed 1.0 s  ETA 3.0 s\x1b[K"
+              "\rgeneration 1/3  evaluations 8  elapsed 2.0 s  ETA 2.0 s\x1b[K");
+  }  // destroyed with a line pending: it is ended, so later output starts on its own line
+  EXPECT_EQ(out.str().back(), '\n');
+  EXPECT_EQ(std::count(out.str().begin(), out.str().end(), '\n'), 1);
+
+  std::ostringstream out2;
+  o.out = &out2;
+  Progress p(o);
+  p.report(3, 12, "", true);  // the last report ends the line itself
+  EXPECT_EQ(out2.str().back(), '\n');
+  p.finish();  // nothing pending: no second newline
+  EXPECT_EQ(std::count(out2.str().begin(), out2.str().end(), '\n'), 1);
+}
+
+TEST(Progress, OverwriteModeCutsTheLineToTheTerminalWidth) {
+  std::ostringstream out;
+  ProgressOptions o;
+  o.total = 3;
+  o.out = &out;
+  o.mode = ProgressMode::overwrite;
+  o.width = 20;
+  Progress p(o);
+  const std::string line = p.report(1, 1, "a long summary that does not fit");
+  EXPECT_GT(line.size(), 20u);  // the returned line is whole
+  EXPECT_EQ(out.str(), "\r" + line.substr(0, 19) + "\x1b[K");
+}
+
+TEST(Progress, AStreamGetsOneLinePerReport) {
+  std::ostringstream out;
+  ProgressOptions o;
+  o.total = 2;
+  o.out = &out;  // automatic mode: only stderr on a terminal is overwritten
+  Progress p(o);
+  EXPECT_FALSE(p.overwrites());
+  p.report(1, 1);
+  p.report(2, 2);
+  EXPECT_EQ(std::count(out.str().begin(), out.str().end(), '\n'), 2);
+  EXPECT_EQ(out.str().find('\r'), std::string::npos);
+}
+
+TEST(Progress, PartialReportsCountTheirFractionAndAreRateLimitedInLines) {
+  FakeClock clock;
+  std::ostringstream out;
+  ProgressOptions o;
+  o.label = "run";
+  o.total = 4;
+  o.out = &out;
+  o.clock = clock.fn();
+  o.partial_interval_s = 10.0;
+  Progress p(o);
+  clock.now = 110.0;  // half of run 1 in 10 s: 3.5 runs left at 20 s per run
+  EXPECT_EQ(p.report_partial(0, 0.5, 50, "in zdt1"),
+            "run 0/4  evaluations 50  in zdt1  elapsed 10.0 s  ETA 70.0 s");
+  EXPECT_EQ(p.reports(), 0u);
+  clock.now = 115.0;  // 5 s after the last printed partial line: computed, not printed
+  EXPECT_EQ(p.report_partial(0, 0.75, 75), "run 0/4  evaluations 75  elapsed 15.0 s  ETA 65.0 s");
+  clock.now = 120.0;
+  p.report(1, 100);   // a whole step is always printed
+  clock.now = 130.0;  // 1.5 runs in 30 s: 2.5 left
+  EXPECT_EQ(p.report_partial(1, 0.5, 50), "run 1/4  evaluations 50  elapsed 30.0 s  ETA 50.0 s");
+  // A fraction past 1 counts as the whole step.
+  EXPECT_EQ(p.report_partial(1, 7.0, 50), "run 1/4  evaluations 50  elapsed 30.0 s  ETA 30.0 s");
+  EXPECT_EQ(out.str(),
+            "run 0/4  evaluations 50  in zdt1  elapsed 10.0 s  ETA 70.0 s\n"
+            "run 1/4  evaluations 100  elapsed 20.0 s  ETA 60.0 s\n"
+            "run 1/4  evaluations 50  elapsed 30.0 s  ETA 50.0 s\n");
+}
+
+TEST(Progress, EvaluationsFieldCanBeLeftOut) {
+  FakeClock clock;
+  ProgressOptions o;
+  o.label = "stage";
+  o.total = 2;
+  o.quiet = true;
+  o.clock = clock.fn();
+  o.show_evaluations = false;
+  Progress p(o);
+  clock.now = 101.0;
+  EXPECT_EQ(p.report(1, 0, "world build"), "stage 1/2  world build  elapsed 1.0 s  ETA 1.0 s");
+}
+
 TEST(Progress, ValidationNamesTheField) {
   ProgressOptions o;
   o.total = 0;
@@ -100,6 +218,13 @@ TEST(Progress, ValidationNamesTheField) {
   }
   o.start = 3;
   EXPECT_NO_THROW(validate(o));
+  o.partial_interval_s = -1;
+  try {
+    validate(o);
+    FAIL() << "partial_interval_s < 0 accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("partial_interval_s"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(Progress{ProgressOptions{}}, InputError);
 }
 
