@@ -521,7 +521,8 @@ def cmd_matrix(a):
         for j in range(k):
             ax = axes[i][j]
             if i == j:
-                ax.set_yticks([])  # the row's objective is not on this panel's y axis
+                # Counts on a twin axis at the right; the left axis keeps the row's objective,
+                # so the first row's values are read off the first panel as in the others.
                 counts = ax.twinx()
                 for f, vals in enumerate(fronts):
                     counts.hist(vals[i], bins=15, range=ranges[i], histtype="step",
@@ -539,8 +540,7 @@ def cmd_matrix(a):
                                color=COLOURS[(m + 2) % len(COLOURS)], edgecolors="k",
                                linewidths=0.5, zorder=5)
             ax.set_xlim(ranges[j])  # same range down a column, diagonal included
-            if i != j:
-                ax.set_ylim(ranges[i])
+            ax.set_ylim(ranges[i])  # same range along a row
             ax.tick_params(labelsize=6.5)
             if i == k - 1:
                 ax.set_xlabel(axis_label(objs[j], units, senses.get(objs[j])), fontsize=7.5)
@@ -548,7 +548,7 @@ def cmd_matrix(a):
                 ax.set_xticklabels([])
             if j == 0:
                 ax.set_ylabel(axis_label(objs[i], units, senses.get(objs[i])), fontsize=7.5)
-            elif i != j:
+            else:
                 ax.set_yticklabels([])
     handles = [plt.Line2D([], [], ls="", marker=FRONT_MARKS[f % len(FRONT_MARKS)],
                           color=COLOURS[f % len(COLOURS)],
