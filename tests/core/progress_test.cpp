@@ -10,6 +10,10 @@
 namespace gaitlab {
 namespace {
 
+std::ptrdiff_t newlines(const std::string& s) {
+  return std::count(s.begin(), s.end(), '\n');
+}
+
 // A clock the test moves by hand.
 struct FakeClock {
   double now = 100.0;
@@ -121,7 +125,7 @@ TEST(Progress, OverwriteModeRedrawsOneLineAndEndsIt) {
               "\rgeneration 1/3  evaluations 8  elapsed 2.0 s  ETA 2.0 s\x1b[K");
   }  // destroyed with a line pending: it is ended, so later output starts on its own line
   EXPECT_EQ(out.str().back(), '\n');
-  EXPECT_EQ(std::count(out.str().begin(), out.str().end(), '\n'), 1);
+  EXPECT_EQ(newlines(out.str()), 1);
 
   std::ostringstream out2;
   o.out = &out2;
@@ -129,7 +133,7 @@ TEST(Progress, OverwriteModeRedrawsOneLineAndEndsIt) {
   p.report(3, 12, "", true);  // the last report ends the line itself
   EXPECT_EQ(out2.str().back(), '\n');
   p.finish();  // nothing pending: no second newline
-  EXPECT_EQ(std::count(out2.str().begin(), out2.str().end(), '\n'), 1);
+  EXPECT_EQ(newlines(out2.str()), 1);
 }
 
 TEST(Progress, OverwriteModeCutsTheLineToTheTerminalWidth) {
@@ -154,7 +158,7 @@ TEST(Progress, AStreamGetsOneLinePerReport) {
   EXPECT_FALSE(p.overwrites());
   p.report(1, 1);
   p.report(2, 2);
-  EXPECT_EQ(std::count(out.str().begin(), out.str().end(), '\n'), 2);
+  EXPECT_EQ(newlines(out.str()), 2);
   EXPECT_EQ(out.str().find('\r'), std::string::npos);
 }
 
