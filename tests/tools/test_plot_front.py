@@ -291,6 +291,30 @@ def in_process(*args):
     return code, list(plot_front.FIGURES)
 
 
+class Result:
+    def __init__(self, returncode, stdout, stderr):
+        self.returncode, self.stdout, self.stderr = returncode, stdout, stderr
+
+
+def run_here(*args):
+    """Like run(), in this process (no interpreter start-up and matplotlib import per call):
+    exit code, stdout and stderr as the command line would give them."""
+    sys.path.insert(0, os.path.join(SOURCE, "tools"))
+    import plot_front
+    import contextlib
+    import io
+    import matplotlib.pyplot as plt
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = plot_front.main(list(args))
+        except SystemExit as e:  # argparse
+            code = e.code
+    plt.close("all")
+    del plot_front.FIGURES[:]
+    return Result(code, out.getvalue(), err.getvalue())
+
+
 def boxes_overlap(a, b):
     return min(a.x1, b.x1) > max(a.x0, b.x0) and min(a.y1, b.y1) > max(a.y0, b.y0)
 
@@ -350,13 +374,13 @@ class FigureFixesTest(unittest.TestCase):
 
     def test_axis_labels_carry_units_from_the_headers(self):
         base = self.out("units.svg")
-        self.assertEqual(run("matrix", "--front", self.table_front, "--out", base).returncode, 0)
+        self.assertEqual(run_here("matrix", "--front", self.table_front, "--out", base).returncode, 0)
         text = svg_texts(self.out("units_matrix.svg"))
         for s in ("speed [m/s] (maximise)", "lateral [m] (minimise)", "rotation [deg]",
                   "gyro [deg]"):
             self.assertIn(s, text)
         p = self.out("units_run.svg")
-        r = run("front2d", "--front", self.run_front, "--objectives", "speed,rotation", "--out", p)
+        r = run_here("front2d", "--front", self.run_front, "--objectives", "speed,rotation", "--out", p)
         self.assertEqual(r.returncode, 0, r.stderr)
         text = svg_texts(p)
         self.assertIn("speed [m/s] (maximise)", text)
@@ -364,7 +388,7 @@ class FigureFixesTest(unittest.TestCase):
 
     def test_legend_names_the_run_not_the_file_stem(self):
         p = self.out("legend.svg")
-        r = run("front2d", "--front", self.run_front, "--objectives", "speed,gyro", "--out", p)
+        r = run_here("front2d", "--front", self.run_front, "--objectives", "speed,gyro", "--out", p)
         self.assertEqual(r.returncode, 0, r.stderr)
         text = svg_texts(p)
         self.assertIn("tripod_seed3 (12 pts)", text)
@@ -372,7 +396,7 @@ class FigureFixesTest(unittest.TestCase):
         named = self.out("named_front.csv")
         write(named, ["optimiser: nsga2", "objectives: f1:min,f2:min"], ["f1", "f2"],
               [[0.1, 0.9], [0.5, 0.4], [0.9, 0.1]])
-        r = run("front2d", "--front", named, "--out", p)
+        r = run_here("front2d", "--front", named, "--out", p)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("nsga2 (3 pts)", svg_texts(p))
 
@@ -436,16 +460,16 @@ class FigureFixesTest(unittest.TestCase):
 
     def test_title_and_size(self):
         p = self.out("sized.png")
-        r = run("front2d", "--front", self.table_front, "--objectives", "speed,gyro", "--title",
+        r = run_here("front2d", "--front", self.table_front, "--objectives", "speed,gyro", "--title",
                 "Speed against gyro", "--size", "5,3", "--out", p)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(png_size(p), (750, 450))  # 5 x 3 in at 150 dpi
         s = self.out("sized.svg")
-        self.assertEqual(run("front2d", "--front", self.table_front, "--objectives",
+        self.assertEqual(run_here("front2d", "--front", self.table_front, "--objectives",
                              "speed,gyro", "--title", "Speed against gyro", "--out",
                              s).returncode, 0)
         self.assertIn("Speed against gyro", svg_texts(s))
-        r = run("front2d", "--front", self.table_front, "--objectives", "speed,gyro", "--size",
+        r = run_here("front2d", "--front", self.table_front, "--objectives", "speed,gyro", "--size",
                 "big", "--out", self.out("bad_size.png"))
         self.assertEqual(r.returncode, 2)
         self.assertIn("--size", r.stderr)
@@ -454,7 +478,7 @@ class FigureFixesTest(unittest.TestCase):
     def test_pdf_output_deterministic(self):
         a, b = self.out("v_a.pdf"), self.out("v_b.pdf")
         for p in (a, b):
-            r = run("front2d", "--front", self.table_front, "--objectives", "speed,lateral",
+            r = run_here("front2d", "--front", self.table_front, "--objectives", "speed,lateral",
                     "--mark", self.outcomes, "--out", p)
             self.assertEqual(r.returncode, 0, r.stderr)
         with open(a, "rb") as fa, open(b, "rb") as fb:
@@ -464,17 +488,17 @@ class FigureFixesTest(unittest.TestCase):
         self.assertEqual(da, db)
 
     def test_front2d_asks_for_a_projection(self):
-        r = run("front2d", "--front", self.table_front, "--out", self.out("proj.png"))
+        r = run_here("front2d", "--front", self.table_front, "--out", self.out("proj.png"))
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertEqual(len(r.stderr.strip().splitlines()), 1)
         self.assertIn("4 objectives", r.stderr)
         self.assertIn("--objectives", r.stderr)
         self.assertFalse(os.path.exists(self.out("proj.png")))
-        r = run("front2d", "--front", self.table_front, "--objectives", "speed", "--out",
+        r = run_here("front2d", "--front", self.table_front, "--objectives", "speed", "--out",
                 self.out("proj.png"))
         self.assertEqual(r.returncode, 2)
         p = self.out("proj.svg")
-        r = run("front2d", "--front", self.table_front, "--objectives", "gyro,speed", "--out", p)
+        r = run_here("front2d", "--front", self.table_front, "--objectives", "gyro,speed", "--out", p)
         self.assertEqual(r.returncode, 0, r.stderr)
         text = svg_texts(p)
         self.assertIn("projection of 4 objectives", text)
@@ -485,7 +509,7 @@ class FigureFixesTest(unittest.TestCase):
         write(one, ["units: hypervolume:-"], ["optimiser", "seed", "evaluations", "hypervolume"],
               [["nsga2", 1, e, e / 100.0] for e in range(0, 1001, 100)])
         p = self.out("one.svg")
-        r = run("convergence", "--history", one, "--out", p)
+        r = run_here("convergence", "--history", one, "--out", p)
         self.assertEqual(r.returncode, 0, r.stderr)
         text = svg_texts(p)
         self.assertIn("nsga2 (1 seed)", text)
@@ -497,7 +521,7 @@ class FigureFixesTest(unittest.TestCase):
         write(two, [], ["optimiser", "seed", "evaluations", "hypervolume"],
               [["nsga2", s, e, s * e / 100.0] for s in (1, 2) for e in range(0, 1001, 100)])
         p2 = self.out("two.svg")
-        self.assertEqual(run("convergence", "--history", two, "--label", "nsga2=NSGA-II",
+        self.assertEqual(run_here("convergence", "--history", two, "--label", "nsga2=NSGA-II",
                              "--out", p2).returncode, 0)
         text = svg_texts(p2)
         self.assertIn("interquartile range over seeds", text)
@@ -719,18 +743,18 @@ class TraceFiguresTest(unittest.TestCase):
                                     self.out("real.png"))[0], 0)
 
     def test_trace_errors_exit_2(self):
-        r = run("gait", "--trace", self.out("none.csv"), "--out", self.out("e.png"))
+        r = run_here("gait", "--trace", self.out("none.csv"), "--out", self.out("e.png"))
         self.assertEqual(r.returncode, 2)
         self.assertIn("trace file not found", r.stderr)
         notrace = self.out("notrace.csv")
         write(notrace, [], ["t_s", "base_z_m"], [[0.1, 0.1], [0.2, 0.1]])
-        r = run("gait", "--trace", notrace, "--out", self.out("e.png"))
+        r = run_here("gait", "--trace", notrace, "--out", self.out("e.png"))
         self.assertEqual(r.returncode, 2)
         self.assertIn("no contact_<leg> columns", r.stderr)
-        r = run("gait", "--trace", self.trace, "--legs", "L1,X9", "--out", self.out("e.png"))
+        r = run_here("gait", "--trace", self.trace, "--legs", "L1,X9", "--out", self.out("e.png"))
         self.assertEqual(r.returncode, 2)
         self.assertIn("no leg 'X9'", r.stderr)
-        r = run("joints", "--trace", self.trace, "--urdf", self.out("none.urdf"), "--out",
+        r = run_here("joints", "--trace", self.trace, "--urdf", self.out("none.urdf"), "--out",
                 self.out("e.png"))
         self.assertEqual(r.returncode, 2)
         self.assertIn("--urdf", r.stderr)
