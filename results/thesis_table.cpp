@@ -214,19 +214,31 @@ TableResult run_table(const TableOptions& o) {
       temp_work
           ? (fs::temp_directory_path() / ("gaitlab-table-" + std::to_string(getpid()))).string()
           : o.work;
+  // front.png is drawn by tools/plot_front.py, which runs under the interpreter it is given:
+  // $GAITLAB_PYTHON when set, else the python3 on PATH when it has matplotlib, else Debian's
+  // /usr/bin/python3 (the one tools/setup.sh equips). Chosen now, not after the jobs: a missing
+  // matplotlib must not cost them.
+  std::string python;
+  if (o.plot) {
+    auto plots = [](const std::string& py) {
+      return std::system(("'" + py + "' -c 'import matplotlib, numpy' >/dev/null 2>&1").c_str()) ==
+             0;
+    };
+    const char* env = std::getenv("GAITLAB_PYTHON");
+    const std::vector<std::string> candidates =
+        env && *env ? std::vector<std::string>{env}
+                    : std::vector<std::string>{"python3", "/usr/bin/python3"};
+    for (const auto& py : candidates)
+      if (python.empty() && plots(py)) python = py;
+    if (python.empty())
+      throw std::runtime_error(
+          "the table draws front.png with tools/plot_front.py, but " +
+          (env && *env ? "GAITLAB_PYTHON '" + std::string(env) + "'"
+                       : std::string("neither python3 nor /usr/bin/python3")) +
+          " can import matplotlib and numpy: run bash tools/setup.sh, or give --no-plot");
+  }
   // Locked for the run. The table replaces its own files only: --out must be empty or hold an
   // earlier table (its lock file, or a table.csv this command wrote, as in results/thesis/).
-  // front.png is drawn by tools/plot_front.py under $GAITLAB_PYTHON, else the python3 on PATH
-  // (the script runs under the interpreter it is given; tools/setup.sh equips Debian's
-  // /usr/bin/python3). Checked now, not after the jobs: a missing matplotlib must not cost them.
-  const char* python_env = std::getenv("GAITLAB_PYTHON");
-  const std::string python = python_env && *python_env ? python_env : "python3";
-  if (o.plot &&
-      std::system(("'" + python + "' -c 'import matplotlib, numpy' >/dev/null 2>&1").c_str()) != 0)
-    throw std::runtime_error("the table draws front.png with '" + python +
-                             "', which cannot import matplotlib and numpy: run bash "
-                             "tools/setup.sh and set GAITLAB_PYTHON=/usr/bin/python3, or give "
-                             "--no-plot");
   RunFolder folder(o.out, "table");
   if (folder.previous_command() != "table") {
     std::string first_line;

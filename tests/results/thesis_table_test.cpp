@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -145,3 +146,31 @@ TEST(ThesisTable, RejectsBadOptions) {
   o.honest = false;  // no honest rows: their budget is not checked
   EXPECT_TRUE(o.valid(nullptr));
 }
+
+namespace gaitlab {
+namespace {
+
+// plot_front.py no longer re-runs itself under another interpreter, so the table picks one
+// that can plot before its first job (not 40 minutes in), and says which it tried.
+TEST(ThesisTable, RefusesBeforeAnyJobWhenNoInterpreterCanPlot) {
+  const auto out = gaitlab::testing::temp_path("table_no_python").string();
+  std::filesystem::remove_all(out);
+  ::setenv("GAITLAB_PYTHON", "/nonexistent/python3", 1);
+  TableOptions o;
+  o.out = out;
+  o.quiet = true;
+  try {
+    run_table(o);
+    ADD_FAILURE() << "a table without a plotting interpreter ran";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("GAITLAB_PYTHON '/nonexistent/python3'"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("--no-plot"), std::string::npos) << e.what();
+  }
+  ::unsetenv("GAITLAB_PYTHON");
+  EXPECT_FALSE(std::filesystem::exists(out));  // nothing written
+}
+
+}  // namespace
+}  // namespace gaitlab
