@@ -12,6 +12,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 option(GAITLAB_WERROR "Treat warnings as errors" OFF)
 option(GAITLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(GAITLAB_FUZZ "Build only the libFuzzer targets (tests/fuzz; clang, ASan, UBSan)" OFF)
+option(GAITLAB_MPI "MPI ranks behind the Evaluator when MPI is found (core/mpi.hpp)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GAITLAB_WERROR)
@@ -29,6 +30,10 @@ find_package(NLopt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: without it core/mpi.cpp compiles to one rank and `gaitlab optimise --help` says so.
+if(GAITLAB_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 # Debian's Bullet in double precision: foot positions must agree with FK to 1e-6 m.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
@@ -65,6 +70,20 @@ target_include_directories(gaitlab_lib SYSTEM PUBLIC ${BULLET_INCLUDE_DIRS} ${UR
 target_compile_definitions(gaitlab_lib PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Ceres::ceres NLopt::nlopt nlohmann_json::nlohmann_json
                       PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TOMLPP Threads::Threads)
+# Only core/mpi.cpp sees mpi.h (C API only), so nothing else recompiles against it.
+if(MPI_CXX_FOUND)
+  set(mpi_includes)
+  foreach(dir ${MPI_CXX_INCLUDE_DIRS})
+    list(APPEND mpi_includes "-isystem" "${dir}")
+  endforeach()
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/core/mpi.cpp PROPERTIES
+    COMPILE_DEFINITIONS "GAITLAB_HAVE_MPI=1;OMPI_SKIP_MPICXX=1;MPICH_SKIP_MPICXX=1"
+    COMPILE_OPTIONS "${mpi_includes}")
+  target_link_libraries(gaitlab_lib PUBLIC $<LINK_ONLY:MPI::MPI_CXX>)
+  message(STATUS "MPI ${MPI_CXX_VERSION} found: gaitlab runs under mpirun/srun (${MPIEXEC_EXECUTABLE})")
+else()
+  message(STATUS "MPI not found (or GAITLAB_MPI=OFF): one rank, threads only")
+endif()
 
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
 add_executable(gaitlab ${APP_SOURCES})

@@ -6,6 +6,7 @@
 
 #include "apps/command.hpp"
 #include "core/error.hpp"
+#include "core/mpi.hpp"
 #include "objectives/objectives.hpp"
 #include "optimisers/ga.hpp"
 #include "results/optimise_job.hpp"
@@ -30,6 +31,12 @@ gaitlab::cli::Register reg{
     "DIR/front/<row>.toml for every front row of a multi-objective run)",
     [](CLI::App& app) {
       auto a = std::make_shared<Args>();
+      app.footer(gaitlab::mpi::compiled()
+                     ? "MPI: this build has MPI. Under `mpirun -np N` or `srun`, rank 0 runs the "
+                       "optimiser and writes every file; ranks 1..N-1 evaluate (--threads each); "
+                       "results are bit-identical for any rank and thread count."
+                     : "MPI: this build has no MPI (CMake did not find it): one process, "
+                       "--threads only.");
       app.add_option("--optimiser", a->job.optimiser,
                      "ga | nsga2 | random | nlopt:LN_BOBYQA|LN_COBYLA|LN_NELDERMEAD|LN_SBPLX")
           ->capture_default_str();

@@ -7,6 +7,8 @@
 
 #include "apps/command.hpp"
 #include "core/error.hpp"
+#include "core/mpi.hpp"
+#include "results/optimise_job.hpp"
 
 namespace gaitlab::cli {
 
@@ -54,6 +56,10 @@ std::string unknown_argument(const CLI::App& app) {
 int main(int argc, char** argv) {
   // Ceres logs solver warnings through glog; the commands report their own results.
   FLAGS_minloglevel = google::GLOG_FATAL;
+  // Under mpirun/srun: rank 0 runs the command below, the other ranks evaluate its batches until
+  // it returns, by whatever path (the session's destructor stops them), so an exit 2 stays 2.
+  gaitlab::mpi::Session mpi(argc, argv);
+  if (mpi.worker()) return mpi.serve(gaitlab::descriptor_problem);
   CLI::App app{
       "gaitlab: multi-objective optimisation of legged-robot gaits (STEVE, an octopod).\n"
       "Units are SI inside (m, s, rad); degrees only where an option says DEG."};

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/mpi.hpp"
 
 namespace gaitlab {
 
@@ -81,7 +82,8 @@ struct Evaluator::Cache {
 };
 
 Evaluator::Evaluator(unsigned threads)
-    : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())) {}
+    : threads_(threads ? threads : std::max(1u, std::thread::hardware_concurrency())),
+      requested_threads_(threads) {}
 
 Evaluator::~Evaluator() = default;
 
@@ -89,6 +91,11 @@ std::size_t Evaluator::remaining() const {
   if (limit_ == 0) return std::numeric_limits<std::size_t>::max();
   const std::size_t n = count();
   return n < limit_ ? limit_ - n : 0;
+}
+
+void Evaluator::set_remote(const Problem* problem, std::string descriptor) {
+  remote_ = problem;
+  descriptor_ = problem ? std::move(descriptor) : std::string();
 }
 
 void Evaluator::set_cache(bool on) {
@@ -165,7 +172,9 @@ std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
     }
   };
   const unsigned n = std::min<std::size_t>(threads_, std::max<std::size_t>(1, todo.size()));
-  if (n <= 1) {
+  if (remote_ == &problem && mpi::active()) {
+    if (!todo.empty()) mpi::evaluate_remote(descriptor_, requested_threads_, batch, todo, out);
+  } else if (n <= 1) {
     work();
   } else {
     std::vector<std::jthread> pool;

@@ -1,6 +1,7 @@
 #pragma once
-// Batch evaluation: the one place that knows about threads (a later MPI backend goes here too).
-// Results are written by index, so the output never depends on the thread count or scheduling.
+// Batch evaluation: the one place that knows about threads and MPI ranks (core/mpi.hpp, kept out
+// of this header). Results are written by index, so the output never depends on the thread or
+// rank count or on scheduling.
 //
 // Per-run evaluation cache (off by default; results/run.cpp turns it on for one run): while on,
 // a point of a batch that is bitwise equal to one evaluated earlier with the cache on (in an
@@ -12,6 +13,7 @@
 #include <atomic>
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/problem.hpp"
@@ -20,7 +22,7 @@ namespace gaitlab {
 
 class Evaluator {
  public:
-  // threads == 0 means all hardware threads.
+  // threads == 0 means all hardware threads (on an MPI worker: the CPUs that rank may use).
   explicit Evaluator(unsigned threads = 0);
   ~Evaluator();
   Evaluator(const Evaluator&) = delete;
@@ -49,9 +51,18 @@ class Evaluator {
   std::size_t cache_hits() const { return hits_; }
   static constexpr std::size_t cache_capacity = std::size_t{1} << 14;
 
+  // Under MPI (core/mpi.hpp), batches of `problem` run on the worker ranks, each of which builds
+  // it from `descriptor` (with `threads` threads per rank, as given to the constructor); the
+  // cache and the count stay here. Without workers, or for any other problem, batches run on
+  // this process's threads. nullptr clears it.
+  void set_remote(const Problem* problem, std::string descriptor);
+
  private:
   struct Cache;
   unsigned threads_;
+  unsigned requested_threads_;
+  const Problem* remote_ = nullptr;
+  std::string descriptor_;
   mutable std::atomic<std::size_t> count_{0};
   std::size_t limit_ = 0;
   bool cache_on_ = false;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <regex>
 #include <sstream>
+#include <stdexcept>
 
 #include "benchmarks/indicators.hpp"
 #include "core/constrained_problem.hpp"
@@ -251,6 +252,45 @@ std::unique_ptr<Problem> job_problem(const OptimiseJob& job) {
                                               std::move(constraints));
 }
 
+std::string job_descriptor(const OptimiseJob& job, const Problem& problem) {
+  toml::table t;
+  t.insert("problem", job.problem);
+  t.insert("dtlz_objectives", static_cast<std::int64_t>(job.problem_config.objectives));
+  toml::array objectives, constraints;
+  for (const auto& n : job.problem_config.gait_objectives) objectives.push_back(n);
+  for (const auto& c : job.constraints) constraints.push_back(c);
+  t.insert("gait_objectives", objectives);
+  t.insert("space", job.problem_config.space);
+  t.insert("constraints", constraints);
+  toml::table settings;
+  for (const auto& [k, v] : problem.settings()) settings.insert(k, v);
+  t.insert("problem_settings", settings);
+  std::ostringstream o;
+  o << toml::toml_formatter(t, toml::format_flags::none);
+  return o.str();
+}
+
+std::unique_ptr<Problem> descriptor_problem(const std::string& descriptor) {
+  const toml::table t = toml::parse(descriptor);
+  OptimiseJob job;
+  job.problem = t["problem"].value_or(std::string());
+  job.problem_config.objectives =
+      static_cast<std::size_t>(t["dtlz_objectives"].value_or(std::int64_t{0}));
+  job.problem_config.gait_objectives.clear();
+  if (const auto* a = t["gait_objectives"].as_array())
+    for (const auto& n : *a)
+      job.problem_config.gait_objectives.push_back(n.value_or(std::string()));
+  job.problem_config.space = t["space"].value_or(std::string());
+  if (const auto* a = t["constraints"].as_array())
+    for (const auto& c : *a) job.constraints.push_back(c.value_or(std::string()));
+  std::unique_ptr<Problem> problem = job_problem(job);
+  if (job_descriptor(job, *problem) != descriptor)
+    throw std::runtime_error(
+        "problem '" + job.problem + "' built on this rank has other settings than rank 0's: " +
+        first_difference(descriptor, job_descriptor(job, *problem), "on rank 0", "here"));
+  return problem;
+}
+
 Vector start_point(const Problem& problem, const std::string& path, std::string* source) {
   if (!fs::exists(path)) throw InputError("start file '" + path + "' does not exist");
   if (path.size() > 5 && path.substr(path.size() - 5) == ".toml") {
@@ -279,6 +319,7 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
   Vector start;
   if (!job.start.empty()) start = start_point(problem, job.start, &out.start_source);
   Evaluator evaluator(job.threads);
+  evaluator.set_remote(&problem, job_descriptor(job, problem));
   // Opened here so the lock also covers best.toml, written after the run.
   if (job.resume && !std::filesystem::exists(job.out))
     throw InputError("cannot resume '" + job.out + "': no such folder");

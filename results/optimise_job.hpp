@@ -92,6 +92,12 @@ struct OptimiseOutcome {
 std::string job_config(const OptimiseJob& job, const Problem& problem);
 // The problem `job` runs: the catalogue's, wrapped in its constraints when it has any.
 std::unique_ptr<Problem> job_problem(const OptimiseJob& job);
+// Under MPI run_job's batches go to the worker ranks (core/mpi.hpp), which build the problem
+// from this descriptor: the fields of `job` that shape `problem` and its settings, as TOML.
+std::string job_descriptor(const OptimiseJob& job, const Problem& problem);
+// The problem a job_descriptor names, built as job_problem builds it; std::runtime_error when
+// the problem built here does not give back the same descriptor (another space file, say).
+std::unique_ptr<Problem> descriptor_problem(const std::string& descriptor);
 OptimiseOutcome run_job(const OptimiseJob& job);
 // The start point a file gives for `problem` (see OptimiseJob::start); `source`, when given,
 // says which of how many rows of the file it is (or the .toml path).

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config git clang-format ccache clang-14 libclang-rt-14-dev
   libeigen3-dev libbullet-dev libnlopt-cxx-dev libceres-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  python3 python3-matplotlib python3-numpy)
+  python3 python3-matplotlib python3-numpy
+  libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
