@@ -4,9 +4,18 @@ include(GoogleTest)
 # includes it), not a definition on every test object.
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/gaitlab_binary_path.hpp
      CONTENT "#pragma once\n#define GAITLAB_BINARY \"$<TARGET_FILE:gaitlab>\"\n")
+# mpirun for tests/core/mpi_test.cpp (empty without MPI: those tests skip). OpenMPI refuses to
+# run as root (CI, these machines) unless told; tests_core's tests are told, the user is not.
+set(mpiexec "")
+if(MPI_CXX_FOUND)
+  set(mpiexec "${MPIEXEC_EXECUTABLE}")
+endif()
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/mpiexec_path.hpp
+     CONTENT "#pragma once\n#define GAITLAB_MPIEXEC \"${mpiexec}\"\n")
 # One test binary per folder; tests/<folder>/<name>_test.cpp mirrors <folder>/<name>.cpp.
 foreach(dir core robots objectives optimisers benchmarks results apps)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  list(FILTER test_sources EXCLUDE REGEX ".*/core/mpi_test\\.cpp$")  # tests_mpi, below
   if(test_sources)
     set(target tests_${dir})
     add_executable(${target} ${test_sources})
@@ -15,6 +24,23 @@ foreach(dir core robots objectives optimisers benchmarks results apps)
     gtest_discover_tests(${target} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 900)
   endif()
+endforeach()
+
+# tests/core/mpi_test.cpp as its own binary: its tests need OpenMPI's allow-as-root variables
+# (a list, which gtest_discover_tests's PROPERTIES cannot pass), so each is added by name.
+add_executable(tests_mpi ${CMAKE_CURRENT_SOURCE_DIR}/core/mpi_test.cpp)
+target_link_libraries(tests_mpi PRIVATE gaitlab_lib GTest::gtest_main)
+add_dependencies(tests_mpi gaitlab)
+foreach(t MpiWire.EvaluationRoundTripsBitExact MpiWire.TruncatedMessageThrows
+          MpiRanks.WorkerRolloutThatThrowsIsInfeasibleWithItsReason
+          MpiCli.Zdt1ByteIdenticalOnTwoAndThreeRanks
+          MpiCli.GaitByteIdenticalOnTwoAndThreeRanksAndAnyThreads
+          MpiCli.KillNineOfAWorkerThenResumeOnThreeRanks
+          MpiCli.KillNineOfRankZeroThenResumeOnTwoRanks
+          MpiCli.InputErrorExitsTwoUnderMpirunWithoutHanging)
+  add_test(NAME ${t} COMMAND tests_mpi --gtest_filter=${t} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(${t} PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
 
 # Script tests: tests/tools/test_*.py, run with the system python3.
