@@ -15,7 +15,24 @@ struct Args {
   std::size_t evaluations = 0, generations = 0, population = 0;
   gaitlab::ExperimentOptions options;
   bool json = false;
+  std::string shard;
 };
+
+// "K/N" with 1 <= K <= N.
+void parse_shard(const std::string& text, gaitlab::ExperimentOptions& o) {
+  const auto slash = text.find('/');
+  const auto whole = [](const std::string& s, std::size_t& v) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    v = std::stoul(s);
+    return true;
+  };
+  if (slash == std::string::npos || !whole(text.substr(0, slash), o.shard_index) ||
+      !whole(text.substr(slash + 1), o.shard_count) || o.shard_index < 1 ||
+      o.shard_index > o.shard_count)
+    throw gaitlab::InputError("--shard: expected K/N with 1 <= K <= N (e.g. 2/8), got '" + text +
+                              "'");
+}
 
 gaitlab::cli::Register reg{
     "experiment",
@@ -47,6 +64,13 @@ gaitlab::cli::Register reg{
       app.add_option("--preset", a->preset,
                      "deb2002: NSGA-II, population 100, 250 generations, 10 seeds on ZDT1-4, ZDT6 "
                      "and DTLZ2, compared with Deb et al. 2002 Tables II/III");
+      app.add_option("--shard", a->shard,
+                     "K/N: run only the K-th of N slices of the grid (every N-th run) into the "
+                     "same folder, for job arrays; shards may run at once. Then --merge (or a run "
+                     "without --shard) writes the summary files");
+      app.add_flag("--merge", a->options.merge,
+                   "Write runs.csv, summary.md, ... from the shards' runs; refuse if one is not "
+                   "done");
       gaitlab::cli::add_json(app, a->json, "Machine-readable summary on stdout");
       app.callback([a] {
         using namespace gaitlab;
@@ -74,7 +98,12 @@ gaitlab::cli::Register reg{
         o.out = a->options.out;
         o.threads = a->options.threads;
         o.baseline = a->options.baseline;
+        o.merge = a->options.merge;
+        if (!a->shard.empty()) parse_shard(a->shard, o);
         const auto r = run_experiment(o);
+        const std::string shard =
+            o.shard_count ? std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count)
+                          : "";
         if (a->json) {
           nlohmann::ordered_json refs = nlohmann::ordered_json::object();
           for (auto& [name, point] : r.references) refs[name] = point;
@@ -82,7 +111,17 @@ gaitlab::cli::Register reg{
                                    {"executed", r.executed}, {"resumed", r.resumed},
                                    {"skipped", r.skipped},   {"references", refs},
                                    {"files", r.files}};
+          if (!shard.empty()) {
+            j["shard"] = shard;
+            j["runs"] = r.shard_runs;
+          }
           std::cout << j.dump() << "\n";
+        } else if (!shard.empty()) {
+          std::cout << "done: shard " << shard << ", " << r.shard_runs << " runs (" << r.executed
+                    << " run now, " << r.resumed << " of them resumed, " << r.skipped
+                    << " already complete); when every shard is done, `gaitlab experiment ... "
+                       "--merge` writes "
+                    << o.out << "/summary.md\n";
         } else {
           std::cout << "done: " << r.runs.size() << " runs (" << r.executed << " run now, "
                     << r.resumed << " of them resumed, " << r.skipped

@@ -1,6 +1,9 @@
 #include "results/experiment.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <toml++/toml.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -271,6 +274,29 @@ std::string vector_text(const Vector& v) {
   return join(t, " ");
 }
 
+// A shard's hold on DIR: a shared flock on DIR/gaitlab.lock, so shards run side by side while a
+// run without a shard (RunFolder's exclusive flock) cannot start, nor a shard during one.
+class SharedLock {
+ public:
+  explicit SharedLock(const fs::path& dir) {
+    const std::string lock = (dir / "gaitlab.lock").string();
+    fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd_ < 0) throw InputError("--out '" + dir.string() + "': cannot open " + lock);
+    if (::flock(fd_, LOCK_SH | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError("--out '" + dir.string() +
+                       "' is in use by another gaitlab command (not a --shard of this "
+                       "experiment); wait for it to finish");
+    }
+  }
+  ~SharedLock() { ::close(fd_); }
+  SharedLock(const SharedLock&) = delete;
+  SharedLock& operator=(const SharedLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 void write(ExperimentResult& r, const fs::path& path, const std::string& text) {
   write_file_atomic(path.string(), text);
   r.files.push_back(path.string());
@@ -335,6 +361,10 @@ void validate(const ExperimentOptions& o) {
   if ((o.evaluations > 0) == (o.generations > 0))
     throw InputError("give exactly one budget: evaluations or generations (got " +
                      std::string(o.evaluations ? "both" : "neither") + ")");
+  if (o.shard_count > 0 && (o.shard_index < 1 || o.shard_index > o.shard_count))
+    throw InputError("--shard " + std::to_string(o.shard_index) + "/" +
+                     std::to_string(o.shard_count) + ": need 1 <= K <= N");
+  if (o.shard_count > 0 && o.merge) throw InputError("give --shard or --merge, not both");
   if (!o.baseline.empty() &&
       std::find(o.optimisers.begin(), o.optimisers.end(), o.baseline) == o.optimisers.end())
     throw InputError("baseline '" + o.baseline + "' is not among the optimisers (" +
@@ -383,9 +413,24 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   validate(o);
   const fs::path out(o.out);
   const std::string config = experiment_config(o);
-  // Locked for the whole experiment; its files are only ever written into a folder that is
-  // empty or already this experiment's (experiment.toml equal to the requested grid).
-  RunFolder folder(o.out, "experiment");
+  // Locked for the whole experiment (shared by the shards); its files are only ever written into
+  // a folder that is empty or already this experiment's (experiment.toml equal to the grid).
+  const bool sharded = o.shard_count > 0;
+  std::unique_ptr<RunFolder> folder;
+  std::unique_ptr<SharedLock> shard_lock;
+  std::vector<std::string> entries;
+  if (sharded) {
+    fs::create_directories(out);
+    shard_lock = std::make_unique<SharedLock>(out);
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string name = e.path().filename().string();
+      if (name != "gaitlab.lock") entries.push_back(name + (e.is_directory() ? "/" : ""));
+    }
+    std::sort(entries.begin(), entries.end());
+  } else {
+    folder = std::make_unique<RunFolder>(o.out, "experiment");
+    entries = folder->entries();
+  }
   const fs::path config_path = out / "experiment.toml";
   if (fs::exists(config_path)) {
     const std::string stored = read_file_bytes(config_path.string());
@@ -394,13 +439,16 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
                        first_difference(config, stored, "requested", "stored") +
                        " in experiment.toml); use another --out");
   } else {
-    for (auto& e : folder.entries())
+    const std::string why =
+        "it holds no gaitlab experiment (no experiment.toml) and nothing in it is overwritten; "
+        "use another --out";
+    for (auto& e : entries)
       if (!is_temporary_name(e))
-        throw InputError(folder.refusal(
-            "it holds no gaitlab experiment (no experiment.toml) and nothing in it is "
-            "overwritten; use another --out"));
+        throw InputError(folder
+                             ? folder->refusal(why)
+                             : "--out '" + o.out + "' holds " + list_entries(entries) + ": " + why);
   }
-  folder.claim();
+  if (folder) folder->claim();
   ExperimentResult result;
   write(result, config_path, config);
 
@@ -442,9 +490,20 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
                        "to run it again");
     return true;
   };
+  // A shard's slice: every shard_count-th cell, so each slice mixes problems and optimisers.
+  auto mine = [&](std::size_t i) { return !sharded || i % o.shard_count == o.shard_index - 1; };
   std::vector<bool> done(cells.size());
   std::size_t todo = 0;
-  for (std::size_t i = 0; i < cells.size(); ++i) todo += !(done[i] = complete(cells[i]));
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    done[i] = !mine(i) || complete(cells[i]);
+    if (mine(i)) todo += !done[i];
+  }
+  if (o.merge && todo > 0) {
+    const auto first = std::find(done.begin(), done.end(), false) - done.begin();
+    throw InputError("--merge: " + std::to_string(todo) + " of " + std::to_string(cells.size()) +
+                     " runs are not done (the first: '" + cells[first].dir.string() +
+                     "'); finish their shards (--shard K/N), or drop --merge to run them here");
+  }
 
   std::unique_ptr<Progress> progress;
   if (todo > 0) {
@@ -459,6 +518,8 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   std::size_t step = 0;
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const Cell& c = cells[i];
+    if (!mine(i)) continue;
+    ++result.shard_runs;
     if (done[i]) {
       ++result.skipped;
       continue;
@@ -492,6 +553,8 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
                        c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed) +
                            (job.resume ? " (resumed)" : ""));
   }
+
+  if (sharded) return result;  // the summary needs every run: a run without --shard merges
 
   // Every run's generations, from disk (so executed and skipped runs are treated alike).
   std::vector<std::vector<Block>> logs(cells.size());

@@ -51,7 +51,17 @@ struct ExperimentOptions {
   std::size_t truth_points = 500;  // default 500 (Deb 2002): true-front sample size, >= 2
   unsigned threads = 0;  // default 0 (all cores): Evaluator threads; results never depend on it
   std::string out;       // experiment folder, created if absent; must not be empty
-  bool quiet = false;    // default false: true prints no progress
+  // default 0 / 0 (no shard): run only the shard_index-th (1-based) of shard_count slices of the
+  // grid (cells i with i % shard_count == shard_index - 1, grid order), for job arrays without
+  // MPI. A shard writes its run folders and experiment.toml only; the summary files come from
+  // a run without a shard over the same folder (merge). Shards may run at once: each holds a
+  // shared lock on DIR/gaitlab.lock, a run without a shard an exclusive one.
+  std::size_t shard_index = 0;
+  std::size_t shard_count = 0;
+  // default false: true writes the summary files from runs that are all complete, and refuses
+  // (InputError naming the first missing run) to run any itself.
+  bool merge = false;
+  bool quiet = false;           // default false: true prints no progress
   std::ostream* log = nullptr;  // default nullptr: progress goes to std::cerr
 };
 
@@ -100,11 +110,13 @@ struct ExperimentResult {
   std::size_t executed = 0;                  // runs this call ran (fresh or resumed)
   std::size_t resumed = 0;                   // of which continued from a checkpoint
   std::size_t skipped = 0;                   // runs already complete, not run again
+  std::size_t shard_runs = 0;                // a shard: the runs of its slice (runs stays empty)
   std::map<std::string, Vector> references;  // hypervolume reference per problem
   std::vector<std::string> files;            // files written into out
 };
 
-// Runs (or resumes) the grid into options.out and writes the files above.
+// Runs (or resumes) the grid into options.out and writes the files above (a shard: its slice of
+// the runs and experiment.toml only).
 ExperimentResult run_experiment(const ExperimentOptions& options);
 
 }  // namespace gaitlab

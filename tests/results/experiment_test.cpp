@@ -315,5 +315,69 @@ TEST(ExperimentOptions, Deb2002PresetIsTheirSetup) {
   EXPECT_EQ(o.truth_points, 500u);
 }
 
+// Job arrays: N shards (two at once) into one folder, then --merge, give the unsharded files.
+TEST_F(Experiment, ShardsThenMergeGiveTheFilesOfOneUnshardedRun) {
+  const std::string grid =
+      "experiment --problems zdt1,dtlz2 --optimisers nsga2,random --seeds 3 --evaluations 200 "
+      "--population 20 --threads 1";
+  run_json(grid + " --out " + path("ref"));
+  const std::string shard = grid + " --out " + path("e") + " --shard ";
+  // Shards 1 and 2 side by side (the shared lock lets them), as a job array would run them.
+  const std::string both = std::string(GAITLAB_BINARY) + " " + shard + "1/3 --json >" +
+                           path("s1.json") + " 2>/dev/null & " + GAITLAB_BINARY + " " + shard +
+                           "2/3 --json >" + path("s2.json") + " 2>/dev/null; wait";
+  ASSERT_EQ(std::system(both.c_str()), 0);
+  for (const char* f : {"s1.json", "s2.json"}) {
+    const auto j = nlohmann::json::parse(read(f));
+    EXPECT_EQ(j["runs"], 4) << f;
+    EXPECT_EQ(j["executed"], 4) << f;
+  }
+  EXPECT_FALSE(fs::exists(path("e/summary.md")));  // a shard writes no summary
+  // A merge with shard 3 missing is refused, and writes nothing.
+  expect_input_error(grid + " --out " + path("e") + " --merge",
+                     "--merge: 4 of 12 runs are not done");
+  EXPECT_FALSE(fs::exists(path("e/runs.csv")));
+  const auto j3 = run_json(shard + "3/3");
+  EXPECT_EQ(j3["runs"], 4);
+  EXPECT_EQ(j3["executed"], 4);
+  EXPECT_EQ(j3["shard"], "3/3");
+  const auto merged = run_json(grid + " --out " + path("e") + " --merge");
+  EXPECT_EQ(merged["executed"], 0);
+  EXPECT_EQ(merged["skipped"], 12);
+  const std::string a = slurp(path("ref/runs.csv"));
+  EXPECT_NE(a, without_seconds(a));
+  EXPECT_EQ(without_seconds(a), without_seconds(slurp(path("e/runs.csv"))));
+  for (const char* f :
+       {"history.csv", "summary.csv", "summary.md", "references.csv", "experiment.toml"})
+    EXPECT_EQ(slurp(path(std::string("ref/") + f)), slurp(path(std::string("e/") + f))) << f;
+  for (const char* run : {"zdt1/nsga2/seed1", "dtlz2/random/seed3"})
+    EXPECT_EQ(slurp(path("ref/runs/" + std::string(run) + "/front.csv")),
+              slurp(path("e/runs/" + std::string(run) + "/front.csv")))
+        << run;
+  // A shard again: its runs are all complete.
+  EXPECT_EQ(run_json(shard + "2/3")["skipped"], 4);
+}
+
+TEST_F(Experiment, BadShardsExitTwo) {
+  const std::string grid =
+      "experiment --problems zdt1 --optimisers random --seeds 2 "
+      "--generations 1 --out " +
+      path("bad");
+  for (const char* s : {"0/2", "3/2", "2", "a/b", "1/0", "-1/2", "1/2/3"})
+    expect_input_error(grid + " --shard " + s, "--shard: expected K/N with 1 <= K <= N");
+  expect_input_error(grid + " --shard 1/2 --merge", "give --shard or --merge, not both");
+  EXPECT_FALSE(fs::exists(path("bad")));
+  // A shard cannot start while a command without --shard holds the folder.
+  {
+    RunFolder held(path("held"), "experiment");
+    expect_input_error(
+        "experiment --problems zdt1 --optimisers random --seeds 2 --generations 1 "
+        "--shard 1/2 --out " +
+            path("held"),
+        "is in use by another gaitlab command");
+  }
+  EXPECT_FALSE(fs::exists(path("held/experiment.toml")));
+}
+
 }  // namespace
 }  // namespace gaitlab
