@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -20,6 +21,7 @@
 #include "benchmarks/problems.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
+#include "core/mpi.hpp"
 #include "core/physics.hpp"
 #include "optimisers/nsga2.hpp"
 #include "results/optimise_job.hpp"
@@ -39,6 +41,7 @@ struct Args {
   std::string optimiser = "random";
   unsigned job_threads = 2;
   bool json = false;
+  bool mpi = false;
 };
 
 double seconds_since(Clock::time_point t0) {
@@ -150,6 +153,82 @@ nlohmann::ordered_json nsga2_overhead(double budget_s) {
   return j;
 }
 
+// The master's own work per generation against population size: NSGA-II on ZDT1 (evaluations
+// of microseconds) through the run driver, one thread, checkpoint every generation: sorting,
+// crowding, variation, history and checkpoint writes, what rank 0 does while workers wait.
+nlohmann::ordered_json master_scaling(double budget_s) {
+  using namespace gaitlab;
+  namespace fs = std::filesystem;
+  constexpr std::size_t kGenerations = 20;
+  const auto zdt1 = make_benchmark("zdt1");
+  std::string tmpl = (fs::temp_directory_path() / "gaitlab-bench-XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw InputError("cannot create a temporary folder in /tmp");
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (std::size_t population : {40u, 100u, 400u, 1000u, 2000u}) {
+    Nsga2Options o;
+    o.population = population;
+    const Nsga2 nsga2(o);
+    const auto t = time_own(
+        [&] {
+          fs::remove_all(fs::path(tmpl) / "run");
+          Evaluator evaluator(1);
+          RunOptions ro;
+          ro.generations = kGenerations;
+          ro.out_dir = (fs::path(tmpl) / "run").string();
+          ro.quiet = true;
+          const auto t0 = Clock::now();
+          (void)run_optimisation(nsga2, *zdt1, evaluator, ro);
+          return seconds_since(t0);
+        },
+        budget_s);
+    rows.push_back({{"population", population},
+                    {"ms_per_generation", 1e3 * median(t) / double(kGenerations + 1)}});
+  }
+  fs::remove_all(tmpl);
+  return {{"problem", "zdt1"}, {"generations", kGenerations}, {"rows", rows}};
+}
+
+// Under mpirun -np N (N >= 2): rollouts/s of one rank (1 thread) against N ranks (N - 1 workers
+// of 1 thread each), interleaved; and the layer's own cost per point, from ZDT1 batches (whose
+// evaluations take microseconds), remote against local: message, polling and scheduling time.
+nlohmann::ordered_json mpi_figures(const Args& a, double budget_s) {
+  using namespace gaitlab;
+  nlohmann::ordered_json j{{"ranks", mpi::size()}};
+  auto timed = [&](const std::string& name, const std::vector<Vector>& batch, double budget) {
+    OptimiseJob job;
+    job.problem = name;
+    const auto problem = job_problem(job);
+    Evaluator local(1), remote(1);
+    remote.set_remote(problem.get(), job_descriptor(job, *problem));
+    const auto s0 = mpi::stats();
+    const auto t = time_interleaved({[&] { (void)local.evaluate(*problem, batch); },
+                                     [&] { (void)remote.evaluate(*problem, batch); }},
+                                    budget);
+    const auto s1 = mpi::stats();
+    const double master = (s1.message_s - s0.message_s) / double(s1.points - s0.points);
+    return std::array<double, 3>{median(t[0]) / double(batch.size()),
+                                 median(t[1]) / double(batch.size()), master};
+  };
+  OptimiseJob gait;
+  gait.problem = "gait-basic";
+  const auto gp = job_problem(gait);
+  const auto g =
+      timed("gait-basic", std::vector<Vector>(a.rollouts, gp->default_point()), 2 * budget_s);
+  std::vector<Vector> points;
+  for (int k = 0; k < 2000; ++k) points.push_back(Vector(30, (k % 97) / 96.0));
+  const auto z = timed("zdt1", points, budget_s);
+  const double per_point = z[1] - z[0];  // remote minus local: what the layer adds per point
+  j["rollout_ms_1_rank"] = 1e3 * g[0];
+  j["rollouts_per_s_1_rank"] = 1.0 / g[0];
+  j["rollouts_per_s_all_ranks"] = 1.0 / g[1];
+  j["speedup"] = g[0] / g[1];
+  j["layer_ms_per_point"] = 1e3 * per_point;
+  j["master_message_ms_per_point"] = 1e3 * z[2];
+  j["layer_percent_of_rollout"] = 100.0 * per_point / g[0];
+  j["gait_batch_overhead_percent"] = 100.0 * (g[1] * (mpi::size() - 1) - g[0]) / g[0];
+  return j;
+}
+
 nlohmann::ordered_json run_bench(const Args& a) {
   using namespace gaitlab;
   nlohmann::ordered_json j;
@@ -159,6 +238,12 @@ nlohmann::ordered_json run_bench(const Args& a) {
   j["seconds_per_case"] = a.seconds_per_case;
   j["rollouts_per_batch"] = a.rollouts;
   const double budget = a.seconds_per_case;
+  if (a.mpi) {
+    j["mpi_compiled"] = mpi::compiled();
+    if (mpi::active()) j["mpi"] = mpi_figures(a, budget);
+    j["master"] = master_scaling(budget);
+    return j;
+  }
 
   const auto t_load = Clock::now();
   const auto robot = steve::Robot::load();
@@ -276,6 +361,35 @@ void print_text(const nlohmann::ordered_json& j) {
   auto d = [&](const nlohmann::ordered_json& o, const char* k) { return o.at(k).get<double>(); };
   std::printf("gaitlab bench (median of >= %d repeats after a warm-up; load average %.2f)\n",
               kMinRepeats, d(j, "load_average_1min"));
+  if (j.contains("master")) {
+    if (j.contains("mpi")) {
+      const auto& m = j.at("mpi");
+      const int ranks = m.at("ranks").get<int>();
+      std::printf(
+          "  basic rollouts/s    %8.2f (1 rank, 1 thread) %8.2f (%d ranks: %d workers of "
+          "1 thread)  speed-up %.2fx\n",
+          d(m, "rollouts_per_s_1_rank"), d(m, "rollouts_per_s_all_ranks"), ranks, ranks - 1,
+          d(m, "speedup"));
+      std::printf(
+          "  MPI layer           %8.4f ms per point (message + scheduling, ZDT1 remote - "
+          "local), %.2f%% of a %.1f ms rollout; rank 0 packing/sending %.4f ms\n",
+          d(m, "layer_ms_per_point"), d(m, "layer_percent_of_rollout"), d(m, "rollout_ms_1_rank"),
+          d(m, "master_message_ms_per_point"));
+      std::printf("  gait batch          %+8.2f%% wall per rollout-worker against 1 rank\n",
+                  d(m, "gait_batch_overhead_percent"));
+    } else {
+      std::printf(
+          "  MPI                 %s; run `mpirun -np 2 gaitlab bench --mpi` for the rank "
+          "figures\n",
+          j.at("mpi_compiled").get<bool>() ? "not under mpirun" : "not in this build");
+    }
+    for (const auto& r : j.at("master").at("rows"))
+      std::printf(
+          "  master, population %5zu: %8.3f ms per generation (NSGA-II on ZDT1, "
+          "checkpoint every generation)\n",
+          r.at("population").get<std::size_t>(), d(r, "ms_per_generation"));
+    return;
+  }
   std::printf("  robot load          %8.1f ms (once, cold)\n", d(j, "robot_load_ms"));
   std::printf("  world build         %8.3f ms\n", d(j, "world_build_ms"));
   for (const char* gait : {"basic", "tripod"}) {
@@ -355,6 +469,10 @@ gaitlab::cli::Register reg{
       app.add_option("--threads", a->job_threads, "Threads of the --evaluations run")
           ->check(gaitlab::cli::count_in(1, gaitlab::cli::kMaxThreads))
           ->capture_default_str();
+      app.add_flag("--mpi", a->mpi,
+                   "Only the MPI figures: under `mpirun -np N`, rollouts/s on 1 rank and on N, "
+                   "the layer's cost per point; and rank 0's work per generation against "
+                   "population size");
       app.add_flag("--json", a->json, "Print every figure as one JSON object");
       app.callback([a] {
         using namespace gaitlab;

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <map>
 #include <stdexcept>
 #include <thread>
 
@@ -120,10 +121,10 @@ bool launched() {
 }
 
 // Polling, not a blocking receive: OpenMPI's blocking calls spin, and an idle rank spinning takes
-// a core from the ranks that simulate. The sleep grows while nothing arrives (at most 0.5 ms
+// a core from the ranks that simulate. The sleep grows while nothing arrives (at most 0.32 ms
 // late against rollouts of ~100 ms) and restarts at 10 us after each message.
 void idle(unsigned& rounds) {
-  const auto us = std::chrono::microseconds(10 << std::min(rounds, 6u));
+  const auto us = std::chrono::microseconds(10 << std::min(rounds, 5u));
   ++rounds;
   std::this_thread::sleep_for(us);
 }
@@ -236,53 +237,65 @@ void evaluate_remote(const std::string& descriptor, unsigned threads,
                      std::vector<Evaluation>& out) {
   const int workers = g_size - 1;
   // A worker's chunk is its thread count, learnt from its first reply (one point until then).
+  // Each worker holds two chunks, so its next one is there when it finishes one: the round trip
+  // through rank 0 is hidden behind the rollouts rather than added to each.
+  constexpr int kDepth = 2;
   std::vector<std::size_t> chunk_size(g_size, 1);
-  std::vector<std::size_t> first(g_size, 0), count(g_size, 0);  // its outstanding todo[] range
-  std::size_t next = 0, outstanding = 0;
+  std::map<std::uint64_t, std::pair<std::size_t, std::size_t>> in_flight;  // todo[] range
+  // Sends do not block (a worker may be sending its results at the same time); each buffer
+  // lives until its send completes, at the latest when the batch is done.
+  std::vector<std::unique_ptr<std::string>> buffers;
+  std::vector<MPI_Request> requests;
+  std::size_t next = 0;
   std::uint64_t serial = 0;
   std::string failure;
   auto dispatch = [&](int w) {
     const double t0 = now_s();
     const std::size_t n = std::min(chunk_size[w], todo.size() - next);
-    std::string msg;
-    put_u64(msg, serial++);
-    put_u64(msg, threads);
-    put_str(msg, descriptor);
-    put_u64(msg, n);
-    for (std::size_t k = next; k < next + n; ++k) put_doubles(msg, batch[todo[k]]);
-    send(msg, w, kWork);
-    first[w] = next;
-    count[w] = n;
+    auto msg = std::make_unique<std::string>();
+    put_u64(*msg, serial);
+    put_u64(*msg, threads);
+    put_str(*msg, descriptor);
+    put_u64(*msg, n);
+    for (std::size_t k = next; k < next + n; ++k) put_doubles(*msg, batch[todo[k]]);
+    requests.emplace_back();
+    MPI_Isend(msg->data(), static_cast<int>(msg->size()), MPI_BYTE, w, kWork, MPI_COMM_WORLD,
+              &requests.back());
+    buffers.push_back(std::move(msg));
+    in_flight[serial++] = {next, n};
     next += n;
-    ++outstanding;
     ++g_stats.chunks;
     g_stats.points += n;
     g_stats.message_s += now_s() - t0;
   };
-  for (int w = 1; w <= workers && next < todo.size(); ++w) dispatch(w);
+  for (int d = 0; d < kDepth; ++d)
+    for (int w = 1; w <= workers && next < todo.size(); ++w) dispatch(w);
   // Every chunk sent is received, even after a failure, so no reply is left for a later batch.
-  while (outstanding) {
+  while (!in_flight.empty()) {
     int w = 0, tag = 0;
     const std::string msg = receive(MPI_ANY_SOURCE, kResult, w, tag);
     const double t0 = now_s();
-    --outstanding;
     try {
       std::size_t pos = 0;
-      (void)get_u64(msg, pos);
+      const auto it = in_flight.find(get_u64(msg, pos));
+      if (it == in_flight.end()) throw std::runtime_error("a reply to no chunk of this batch");
+      const auto [first, count] = it->second;
+      in_flight.erase(it);
       chunk_size[w] = std::max<std::uint64_t>(1, get_u64(msg, pos));
       if (get_u64(msg, pos) == 0) {
         if (failure.empty()) failure = get_str(msg, pos);
       } else {
-        for (std::size_t k = first[w]; k < first[w] + count[w]; ++k)
-          out[todo[k]] = unpack(msg, pos);
+        for (std::size_t k = first; k < first + count; ++k) out[todo[k]] = unpack(msg, pos);
       }
     } catch (const std::exception& e) {
-      if (failure.empty()) failure = "rank " + std::to_string(w) + ": " + e.what();
+      // Unreadable: the chunk cannot be matched, so stop waiting for the rest (internal error).
+      MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+      throw std::runtime_error("rank " + std::to_string(w) + ": " + e.what());
     }
-    count[w] = 0;
     g_stats.message_s += now_s() - t0;
     if (failure.empty() && next < todo.size()) dispatch(w);
   }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
   if (!failure.empty()) throw std::runtime_error(failure);
 }
 
