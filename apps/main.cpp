@@ -8,6 +8,7 @@
 #include "apps/command.hpp"
 #include "core/error.hpp"
 #include "core/mpi.hpp"
+#include "results/experiment.hpp"
 #include "results/optimise_job.hpp"
 
 namespace gaitlab::cli {
@@ -59,7 +60,7 @@ int main(int argc, char** argv) {
   // Under mpirun/srun: rank 0 runs the command below, the other ranks evaluate its batches until
   // it returns, by whatever path (the session's destructor stops them), so an exit 2 stays 2.
   gaitlab::mpi::Session mpi(argc, argv);
-  if (mpi.worker()) return mpi.serve(gaitlab::descriptor_problem);
+  if (mpi.worker()) return mpi.serve(gaitlab::descriptor_problem, gaitlab::experiment_task);
   CLI::App app{
       "gaitlab: multi-objective optimisation of legged-robot gaits (STEVE, an octopod).\n"
       "Units are SI inside (m, s, rad); degrees only where an option says DEG."};

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/error.hpp"
 #include "core/evaluator.hpp"
 
 #ifndef GAITLAB_HAVE_MPI
@@ -110,7 +111,9 @@ Stats stats() {
 
 namespace {
 
-enum Tag : int { kWork = 1, kResult = 2, kStop = 3 };
+enum Tag : int { kWork = 1, kResult = 2, kStop = 3, kTask = 4, kTaskResult = 5 };
+// A task reply's status.
+enum TaskStatus : std::uint64_t { kTaskOk = 0, kTaskInputError = 1, kTaskFailed = 2 };
 
 // A launcher's rank variables: mpirun (OpenMPI), srun (PMI-2, PMIx). Without one, MPI_Init would
 // start a singleton run, slower to start and of no use.
@@ -184,7 +187,7 @@ Session::~Session() {
   MPI_Finalize();
 }
 
-int Session::serve(const Factory& factory) {
+int Session::serve(const Factory& factory, const TaskHandler& tasks) {
   std::string held;  // the descriptor of `problem`
   std::unique_ptr<Problem> problem;
   try {
@@ -193,6 +196,25 @@ int Session::serve(const Factory& factory) {
       const std::string msg = receive(0, MPI_ANY_TAG, from, tag);
       if (tag == kStop) return 0;
       std::size_t pos = 0;
+      if (tag == kTask) {
+        std::string reply;
+        put_u64(reply, get_u64(msg, pos));
+        const std::string task = get_str(msg, pos);
+        try {
+          if (!tasks) throw std::runtime_error("this program runs no tasks");
+          const std::string text = tasks(task);
+          put_u64(reply, kTaskOk);
+          put_str(reply, text);
+        } catch (const InputError& e) {
+          put_u64(reply, kTaskInputError);
+          put_str(reply, e.what());
+        } catch (const std::exception& e) {
+          put_u64(reply, kTaskFailed);
+          put_str(reply, "rank " + std::to_string(g_rank) + ": " + e.what());
+        }
+        send(reply, 0, kTaskResult);
+        continue;
+      }
       const std::uint64_t chunk = get_u64(msg, pos);
       const auto threads = static_cast<unsigned>(get_u64(msg, pos));
       const std::string descriptor = get_str(msg, pos);
@@ -299,12 +321,56 @@ void evaluate_remote(const std::string& descriptor, unsigned threads,
   if (!failure.empty()) throw std::runtime_error(failure);
 }
 
+std::vector<std::string> run_tasks(
+    const std::vector<std::string>& tasks,
+    const std::function<void(std::size_t, const std::string&)>& done) {
+  std::vector<std::string> replies(tasks.size());
+  std::size_t next = 0, outstanding = 0;
+  std::uint64_t status = kTaskOk;
+  std::string failure;
+  auto dispatch = [&](int w) {
+    std::string msg;
+    put_u64(msg, next);
+    put_str(msg, tasks[next++]);
+    send(msg, w, kTask);  // a worker takes a task only when idle: nothing can block both ways
+    ++outstanding;
+  };
+  for (int w = 1; w < g_size && next < tasks.size(); ++w) dispatch(w);
+  while (outstanding) {
+    int w = 0, tag = 0;
+    const std::string msg = receive(MPI_ANY_SOURCE, kTaskResult, w, tag);
+    --outstanding;
+    std::size_t pos = 0;
+    const std::uint64_t k = get_u64(msg, pos);
+    const std::uint64_t st = get_u64(msg, pos);
+    std::string text = get_str(msg, pos);
+    if (k >= tasks.size()) throw std::runtime_error("MPI: a reply to no task");
+    if (st != kTaskOk) {
+      if (failure.empty()) {
+        status = st;
+        failure = text;
+      }
+      continue;
+    }
+    replies[k] = std::move(text);
+    if (done) done(k, replies[k]);
+    if (failure.empty() && next < tasks.size()) dispatch(w);
+  }
+  if (status == kTaskInputError) throw InputError(failure);
+  if (!failure.empty()) throw std::runtime_error(failure);
+  return replies;
+}
+
 #else  // no MPI in this build: one rank, nothing to start
 
 Session::Session(int&, char**&) {}
 Session::~Session() = default;
-int Session::serve(const Factory&) {
+int Session::serve(const Factory&, const TaskHandler&) {
   return 0;
+}
+std::vector<std::string> run_tasks(const std::vector<std::string>&,
+                                   const std::function<void(std::size_t, const std::string&)>&) {
+  throw std::logic_error("run_tasks: this build has no MPI");
 }
 void evaluate_remote(const std::string&, unsigned, const std::vector<Vector>&,
                      const std::vector<std::size_t>&, std::vector<Evaluation>&) {

@@ -30,6 +30,9 @@ bool active();
 
 // The problem a descriptor names; the worker side of Evaluator::set_remote.
 using Factory = std::function<std::unique_ptr<Problem>(const std::string& descriptor)>;
+// Whole tasks (an experiment's runs, run_tasks below): the text of a task in, its reply out. An
+// InputError it throws reaches rank 0 as an InputError, anything else as std::runtime_error.
+using TaskHandler = std::function<std::string(const std::string& task)>;
 
 // One per process, first thing in main. Starts MPI when launched by mpirun or srun (size > 1
 // gives workers); the destructor on rank 0 tells every worker to stop, then finalises.
@@ -42,7 +45,7 @@ class Session {
   bool worker() const { return rank() > 0; }
   // Worker ranks: evaluate requests with problems built by `factory` until rank 0 says stop;
   // the exit code (0, or 1 after an internal failure).
-  int serve(const Factory& factory);
+  int serve(const Factory& factory, const TaskHandler& tasks = {});
 
  private:
   bool started_ = false;
@@ -55,6 +58,15 @@ class Session {
 void evaluate_remote(const std::string& descriptor, unsigned threads,
                      const std::vector<Vector>& batch, const std::vector<std::size_t>& todo,
                      std::vector<Evaluation>& out);
+
+// Rank 0 with workers: runs every task on a worker with the workers' TaskHandler, one task per
+// worker at a time, the next to whichever worker is free; the replies by index. `done(k, reply)`
+// is called on rank 0 as each reply arrives. When a task fails, no further task is handed out,
+// those under way are waited for, and the first failure is thrown (InputError or
+// std::runtime_error, as the worker's handler threw it).
+std::vector<std::string> run_tasks(
+    const std::vector<std::string>& tasks,
+    const std::function<void(std::size_t, const std::string&)>& done = {});
 
 // The wire format of evaluations (exposed for its round-trip test): bit-exact doubles.
 void pack(const Evaluation& e, std::string& buf);

@@ -23,6 +23,7 @@
 #include "benchmarks/stats.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/mpi.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "optimisers/registry.hpp"
@@ -302,6 +303,70 @@ void write(ExperimentResult& r, const fs::path& path, const std::string& text) {
   r.files.push_back(path.string());
 }
 
+std::vector<Cell> grid_cells(const ExperimentOptions& o) {
+  std::vector<Cell> cells;
+  for (auto& p : o.problems)
+    for (auto& opt : o.optimisers)
+      for (std::size_t k = 1; k <= o.seeds; ++k)
+        cells.push_back({p, opt, k, run_dir(o, p, opt, k)});
+  return cells;
+}
+
+// One run of the grid, fresh or resumed, appending its generations.csv; true when it resumed.
+bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
+              std::size_t& evaluations) {
+  OptimiseJob job;
+  job.optimiser = c.optimiser;
+  job.problem = c.problem;
+  job.problem_config = problem_config(c.problem, c.optimiser);
+  job.optimiser_config.population = o.population;  // objective 0 for ga / nlopt (default)
+  job.generations = o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
+  job.evaluations = o.evaluations;
+  job.seed = c.seed;
+  job.threads = o.threads;
+  job.out = c.dir.string();
+  job.quiet = true;
+  job.resume = fs::exists(c.dir / "checkpoint" / "state.toml");
+  // No committed generation: whatever a killed first generation left is discarded.
+  if (!job.resume && fs::exists(c.dir)) fs::remove_all(c.dir);
+  fs::create_directories(c.dir);
+  auto log = std::make_shared<GenerationLog>((c.dir / "generations.csv").string(), space);
+  job.on_generation = [log](std::size_t g, std::size_t e, const Population& pop) {
+    log->record(g, e, pop);
+  };
+  evaluations = run_job(job).run.evaluations;
+  return job.resume;
+}
+
+// The indicator space of `name` as run_experiment sets it up (problem config of the first
+// optimiser).
+Space problem_space(const ExperimentOptions& o, const std::string& name) {
+  auto problem = make_problem(name, problem_config(name, o.optimisers.front()));
+  return space_of(name, *problem);
+}
+
+// An MPI task (run_experiment under mpirun): the grid, the folder, the threads and the cell.
+std::string task_text(const ExperimentOptions& o, std::size_t cell) {
+  toml::table t;
+  toml::array problems, optimisers;
+  for (auto& p : o.problems) problems.push_back(p);
+  for (auto& p : o.optimisers) optimisers.push_back(p);
+  t.insert("problems", problems);
+  t.insert("optimisers", optimisers);
+  t.insert("seeds", static_cast<int64_t>(o.seeds));
+  t.insert("evaluations", static_cast<int64_t>(o.evaluations));
+  t.insert("generations", static_cast<int64_t>(o.generations));
+  t.insert("population", static_cast<int64_t>(o.population));
+  t.insert("preset", o.preset);
+  t.insert("truth_points", static_cast<int64_t>(o.truth_points));
+  t.insert("threads", static_cast<int64_t>(o.threads));
+  t.insert("out", o.out);
+  t.insert("cell", static_cast<int64_t>(cell));
+  std::ostringstream s;
+  s << toml::toml_formatter(t, toml::format_flags::none);
+  return s.str();
+}
+
 }  // namespace
 
 // ---- public -----------------------------------------------------------------------------------
@@ -467,11 +532,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     info[name] = std::move(pi);
   }
 
-  std::vector<Cell> cells;
-  for (auto& p : o.problems)
-    for (auto& opt : o.optimisers)
-      for (std::size_t k = 1; k <= o.seeds; ++k)
-        cells.push_back({p, opt, k, run_dir(o, p, opt, k)});
+  const std::vector<Cell> cells = grid_cells(o);
 
   // Which runs are complete: front.csv written and generations.csv holding every generation up to
   // the checkpoint's.
@@ -515,43 +576,42 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     progress = std::make_unique<Progress>(po);
   }
   std::vector<bool> executed(cells.size());
-  std::size_t step = 0;
+  std::vector<std::size_t> to_run;
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    const Cell& c = cells[i];
     if (!mine(i)) continue;
     ++result.shard_runs;
-    if (done[i]) {
+    if (done[i])
       ++result.skipped;
-      continue;
-    }
-    OptimiseJob job;
-    job.optimiser = c.optimiser;
-    job.problem = c.problem;
-    job.problem_config = problem_config(c.problem, c.optimiser);
-    job.optimiser_config.population = o.population;  // objective 0 for ga / nlopt (default)
-    job.generations = o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
-    job.evaluations = o.evaluations;
-    job.seed = c.seed;
-    job.threads = o.threads;
-    job.out = c.dir.string();
-    job.quiet = true;
-    job.resume = fs::exists(c.dir / "checkpoint" / "state.toml");
-    // No committed generation: whatever a killed first generation left is discarded.
-    if (!job.resume && fs::exists(c.dir)) fs::remove_all(c.dir);
-    fs::create_directories(c.dir);
-    auto log = std::make_shared<GenerationLog>((c.dir / "generations.csv").string(),
-                                               info.at(c.problem).space);
-    job.on_generation = [log](std::size_t g, std::size_t e, const Population& pop) {
-      log->record(g, e, pop);
-    };
-    const auto outcome = run_job(job);
+    else
+      to_run.push_back(i);
+  }
+  std::size_t step = 0;
+  auto finished = [&](std::size_t i, bool resumed, std::size_t evaluations) {
+    const Cell& c = cells[i];
     executed[i] = true;
     ++result.executed;
-    result.resumed += job.resume;
+    result.resumed += resumed;
     if (progress)
-      progress->report(++step, outcome.run.evaluations,
+      progress->report(++step, evaluations,
                        c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed) +
-                           (job.resume ? " (resumed)" : ""));
+                           (resumed ? " (resumed)" : ""));
+  };
+  if (mpi::active() && to_run.size() > 1) {
+    // Under mpirun: whole runs to the worker ranks (experiment_task), each into its own folder;
+    // rank 0 keeps the lock on DIR and writes the summary from disk below, as after a resume.
+    std::vector<std::string> tasks;
+    for (std::size_t i : to_run) tasks.push_back(task_text(o, i));
+    mpi::run_tasks(tasks, [&](std::size_t k, const std::string& reply) {
+      const toml::table r = toml::parse(reply);
+      finished(to_run[k], r["resumed"].value_or(false),
+               static_cast<std::size_t>(r["evaluations"].value_or(int64_t{0})));
+    });
+  } else {
+    for (std::size_t i : to_run) {
+      std::size_t evaluations = 0;
+      const bool resumed = run_cell(o, cells[i], info.at(cells[i].problem).space, evaluations);
+      finished(i, resumed, evaluations);
+    }
   }
 
   if (sharded) return result;  // the summary needs every run: a run without --shard merges
@@ -798,6 +858,42 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   write(result, out / "summary.csv", csv.str());
   write(result, out / "summary.md", md.str());
   return result;
+}
+
+std::string experiment_task(const std::string& task) {
+  const toml::table t = toml::parse(task);
+  ExperimentOptions o;
+  auto names = [&](const char* key) {
+    std::vector<std::string> v;
+    if (const auto* a = t[key].as_array())
+      for (const auto& n : *a) v.push_back(n.value_or(std::string()));
+    return v;
+  };
+  auto count = [&](const char* key) {
+    return static_cast<std::size_t>(t[key].value_or(int64_t{0}));
+  };
+  o.problems = names("problems");
+  o.optimisers = names("optimisers");
+  o.seeds = count("seeds");
+  o.evaluations = count("evaluations");
+  o.generations = count("generations");
+  o.population = count("population");
+  o.preset = t["preset"].value_or(std::string());
+  o.truth_points = count("truth_points");
+  o.threads = static_cast<unsigned>(count("threads"));
+  o.out = t["out"].value_or(std::string());
+  o.quiet = true;
+  validate(o);
+  const std::vector<Cell> cells = grid_cells(o);
+  const Cell& c = cells.at(count("cell"));
+  std::size_t evaluations = 0;
+  const bool resumed = run_cell(o, c, problem_space(o, c.problem), evaluations);
+  toml::table r;
+  r.insert("resumed", resumed);
+  r.insert("evaluations", static_cast<int64_t>(evaluations));
+  std::ostringstream s;
+  s << toml::toml_formatter(r, toml::format_flags::none);
+  return s.str();
 }
 
 }  // namespace gaitlab

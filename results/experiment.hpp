@@ -1,5 +1,6 @@
 #pragma once
-// Experiments: the grid problem x optimiser x seed, each cell one resumable run_job folder
+// Experiments: the grid problem x optimiser x seed, each cell one resumable run_job folder (under
+// mpirun, whole runs go to the worker ranks, each run on one rank; core/mpi.hpp)
 //   DIR/runs/<problem>/<optimiser>/seed<k>/   (run k uses seed k, k = 1..seeds)
 // followed by quality indicators per run and per generation and summary statistics (median,
 // IQR, Wilcoxon rank-sum against a baseline optimiser). Files written into DIR:
@@ -118,5 +119,10 @@ struct ExperimentResult {
 // Runs (or resumes) the grid into options.out and writes the files above (a shard: its slice of
 // the runs and experiment.toml only).
 ExperimentResult run_experiment(const ExperimentOptions& options);
+
+// Under mpirun, run_experiment hands whole runs to the worker ranks; this is a worker's side:
+// one run of the grid named by the task text (into its folder, with its generations.csv), and
+// the reply rank 0 reads.
+std::string experiment_task(const std::string& task);
 
 }  // namespace gaitlab

@@ -37,7 +37,9 @@ foreach(t MpiWire.EvaluationRoundTripsBitExact MpiWire.TruncatedMessageThrows
           MpiCli.GaitByteIdenticalOnTwoAndThreeRanksAndAnyThreads
           MpiCli.KillNineOfAWorkerThenResumeOnThreeRanks
           MpiCli.KillNineOfRankZeroThenResumeOnTwoRanks
-          MpiCli.InputErrorExitsTwoUnderMpirunWithoutHanging)
+          MpiCli.InputErrorExitsTwoUnderMpirunWithoutHanging
+          MpiCli.ExperimentRunsWholeRunsOnTheWorkersWithTheThreadsOnlyFiles
+          MpiCli.ExperimentRunRefusedOnAWorkerIsAnExitTwo)
   add_test(NAME ${t} COMMAND tests_mpi --gtest_filter=${t} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(${t} PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

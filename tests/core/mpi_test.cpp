@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -26,6 +27,7 @@
 #include "core/evaluator.hpp"
 #include "mpiexec_path.hpp"
 #include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 #include "tests/gaitlab_binary.hpp"
 #include "tests/temp_path.hpp"
 
@@ -137,6 +139,24 @@ std::size_t checkpointed_generation(const fs::path& dir) {
   const std::string s = bytes(dir / "checkpoint/state.toml");
   const auto at = s.find("\ngeneration = ");  // not evaluations_per_generation in config
   return at == std::string::npos ? 0 : std::stoul(s.substr(at + 14));
+}
+
+// The pid in a folder's gaitlab.lock ("gaitlab <command>\npid <N>\n").
+std::string lock_pid(const fs::path& dir) {
+  const std::string s = bytes(dir / "gaitlab.lock");
+  const auto at = s.find("pid ");
+  return at == std::string::npos ? "" : s.substr(at + 4, s.find('\n', at) - at - 4);
+}
+
+// runs.csv without its last column (seconds).
+std::string without_seconds(const std::string& text) {
+  std::istringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != '#') line = line.substr(0, line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
 }
 
 // The pid of MPI rank `rank` among the children of mpirun `parent`; 0 when not found.
@@ -360,4 +380,57 @@ TEST(MpiCli, InputErrorExitsTwoUnderMpirunWithoutHanging) {
   fs::create_directories(out);
   EXPECT_EQ(shell(mpirun(2) + GAITLAB_BINARY + " " + kZdt1 + out.string() + " --resume", &err), 2);
   EXPECT_NE(err.find("gaitlab: error:"), std::string::npos) << err;
+}
+
+TEST(MpiCli, ExperimentRunsWholeRunsOnTheWorkersWithTheThreadsOnlyFiles) {
+  SKIP_WITHOUT_MPI();
+  const std::string grid =
+      std::string(GAITLAB_BINARY) +
+      " experiment --problems zdt1,dtlz2 --optimisers nsga2,random --seeds 3 --evaluations 200 "
+      "--population 20 --threads 1 --out ";
+  const fs::path t = fresh("threads"), r = fresh("ranks3");
+  std::string err;
+  ASSERT_EQ(shell(grid + t.string(), &err), 0) << err;
+  ASSERT_EQ(shell(mpirun(3) + grid + r.string(), &err), 0) << err;
+  const std::string a = bytes(t / "runs.csv");
+  EXPECT_NE(a, without_seconds(a));
+  EXPECT_EQ(without_seconds(a), without_seconds(bytes(r / "runs.csv")));
+  for (const char* f : {"history.csv", "summary.csv", "summary.md", "references.csv"})
+    EXPECT_EQ(bytes(t / f), bytes(r / f)) << f;
+  // Each run's lock names the rank that ran it: the two workers, never rank 0 (the folder's).
+  std::set<std::string> pids;
+  for (const char* p : {"zdt1", "dtlz2"})
+    for (const char* o : {"nsga2", "random"})
+      for (int k = 1; k <= 3; ++k) {
+        const fs::path run = r / "runs" / p / o / ("seed" + std::to_string(k));
+        EXPECT_EQ(bytes(run / "front.csv"),
+                  bytes(t / "runs" / p / o / run.filename() / "front.csv"))
+            << run;
+        pids.insert(lock_pid(run));
+      }
+  EXPECT_EQ(pids.size(), 2u);
+  EXPECT_EQ(pids.count(lock_pid(r)), 0u);
+  EXPECT_EQ(pids.count(""), 0u);
+}
+
+TEST(MpiCli, ExperimentRunRefusedOnAWorkerIsAnExitTwo) {
+  SKIP_WITHOUT_MPI();
+  const fs::path r = fresh("damaged");
+  const std::string grid = std::string(GAITLAB_BINARY) +
+                           " experiment --problems zdt1 --optimisers random --seeds 3 "
+                           "--generations 2 --threads 1 --out " +
+                           r.string();
+  std::string err;
+  ASSERT_EQ(shell(grid, &err), 0) << err;
+  // Two runs to do: seed 3 from scratch, seed 2 from a checkpoint that is damaged, which the
+  // worker that gets it refuses (an InputError there, an exit 2 here).
+  fs::remove_all(r / "runs/zdt1/random/seed3");
+  const fs::path seed2 = r / "runs/zdt1/random/seed2";
+  fs::remove(seed2 / "front.csv");
+  std::ofstream(seed2 / "checkpoint/state.toml", std::ios::trunc) << "generation = 1\n";
+  fs::remove(r / "summary.md");
+  EXPECT_EQ(shell(mpirun(3) + grid, &err), 2);
+  EXPECT_NE(err.find("gaitlab: error: "), std::string::npos) << err;
+  EXPECT_NE(err.find("state.toml"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(r / "summary.md"));
 }
