@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   // Under mpirun/srun: rank 0 runs the command below, the other ranks evaluate its batches until
   // it returns, by whatever path (the session's destructor stops them), so an exit 2 stays 2.
   gaitlab::mpi::Session mpi(argc, argv);
+  if (!mpi.error().empty()) return mpi.silent() ? 2 : fail(2, "error", mpi.error());
   if (mpi.worker()) return mpi.serve(gaitlab::descriptor_problem, gaitlab::experiment_task);
   CLI::App app{
       "gaitlab: multi-objective optimisation of legged-robot gaits (STEVE, an octopod).\n"

@@ -363,7 +363,21 @@ std::vector<std::string> run_tasks(
 
 #else  // no MPI in this build: one rank, nothing to start
 
-Session::Session(int&, char**&) {}
+Session::Session(int&, char**&) {
+  auto number = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v ? std::atol(v) : -1L;
+  };
+  const long size = std::max(number("OMPI_COMM_WORLD_SIZE"), number("PMI_SIZE"));
+  if (size <= 1) return;
+  const long rank =
+      std::max({number("OMPI_COMM_WORLD_RANK"), number("PMI_RANK"), number("PMIX_RANK"), 0L});
+  silent_ = rank > 0;
+  error_ = "this build has no MPI (CMake did not find it) but was started as " +
+           std::to_string(size) +
+           " ranks, each of which would run the whole command; start one process (--threads), or "
+           "rebuild with MPI (libopenmpi-dev)";
+}
 Session::~Session() = default;
 int Session::serve(const Factory&, const TaskHandler&) {
   return 0;

@@ -43,12 +43,19 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
   bool worker() const { return rank() > 0; }
+  // Non-empty when this process cannot take part: a build without MPI started as one of several
+  // ranks (each would run the whole command into the same files). main exits 2, rank 0 saying
+  // this; `silent` on the other ranks, so the message appears once.
+  const std::string& error() const { return error_; }
+  bool silent() const { return silent_; }
   // Worker ranks: evaluate requests with problems built by `factory` until rank 0 says stop;
   // the exit code (0, or 1 after an internal failure).
   int serve(const Factory& factory, const TaskHandler& tasks = {});
 
  private:
   bool started_ = false;
+  std::string error_;
+  bool silent_ = false;
 };
 
 // Rank 0 with workers: evaluates batch[todo[k]] into out[todo[k]] on the workers (each point

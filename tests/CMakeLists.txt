@@ -39,7 +39,8 @@ foreach(t MpiWire.EvaluationRoundTripsBitExact MpiWire.TruncatedMessageThrows
           MpiCli.KillNineOfRankZeroThenResumeOnTwoRanks
           MpiCli.InputErrorExitsTwoUnderMpirunWithoutHanging
           MpiCli.ExperimentRunsWholeRunsOnTheWorkersWithTheThreadsOnlyFiles
-          MpiCli.ExperimentRunRefusedOnAWorkerIsAnExitTwo)
+          MpiCli.ExperimentRunRefusedOnAWorkerIsAnExitTwo
+          MpiNone.StartedAsSeveralRanksWithoutMpiExitsTwoAndWritesNothing)
   add_test(NAME ${t} COMMAND tests_mpi --gtest_filter=${t} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(${t} PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -433,4 +434,27 @@ TEST(MpiCli, ExperimentRunRefusedOnAWorkerIsAnExitTwo) {
   EXPECT_NE(err.find("gaitlab: error: "), std::string::npos) << err;
   EXPECT_NE(err.find("state.toml"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(r / "summary.md"));
+}
+
+// The one test of a build without MPI (it skips with MPI, where these variables would start a
+// real MPI_Init): started as one of several ranks, every rank would run the whole command.
+TEST(MpiNone, StartedAsSeveralRanksWithoutMpiExitsTwoAndWritesNothing) {
+  if (mpi::compiled()) GTEST_SKIP() << "this build has MPI: the MpiCli tests cover mpirun";
+  const fs::path out = fresh("nompi");
+  std::string err;
+  EXPECT_EQ(shell("env OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=0 " +
+                      std::string(GAITLAB_BINARY) + " " + kZdt1 + out.string(),
+                  &err),
+            2);
+  EXPECT_NE(err.find("gaitlab: error: this build has no MPI"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  err.clear();
+  EXPECT_EQ(shell("env OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=1 " +
+                      std::string(GAITLAB_BINARY) + " " + kZdt1 + out.string(),
+                  &err),
+            2);
+  EXPECT_EQ(err, "");  // the other ranks are silent: the message appears once
+  EXPECT_FALSE(fs::exists(out));
+  // One process, as the message says: it runs.
+  EXPECT_EQ(shell(std::string(GAITLAB_BINARY) + " " + kZdt1 + out.string(), &err), 0) << err;
 }
