@@ -49,6 +49,23 @@ void expect_same(const std::vector<Evaluation>& a, const std::vector<Evaluation>
   }
 }
 
+// Without MPI workers (no mpirun: tests/core/mpi_test.cpp has the ranks), a registered problem
+// runs on this process's threads, cache and errors as ever.
+TEST(Evaluator, RemoteProblemWithoutWorkersRunsHere) {
+  Counted p;
+  Evaluator remote(2), local(2);
+  remote.set_remote(&p, "counted");
+  remote.set_cache(true);
+  const std::vector<Vector> batch{{1, 2}, {10, 0}, {1, 2}, {3, -0.0}};
+  const auto got = remote.evaluate(p, batch);
+  EXPECT_EQ(p.calls, 3);  // the repeat from the cache
+  EXPECT_EQ(remote.cache_hits(), 1u);
+  expect_same(got, local.evaluate(p, batch));
+  EXPECT_EQ(got[1].reason, "a above 9");
+  remote.set_remote(nullptr, "ignored");
+  EXPECT_EQ(remote.evaluate(p, {{1, 2}}).size(), 1u);
+}
+
 TEST(Evaluator, CacheIsOffByDefault) {
   Counted p;
   Evaluator ev(1);
