@@ -7,6 +7,9 @@
 
 #include "apps/command.hpp"
 #include "core/error.hpp"
+#include "core/mpi.hpp"
+#include "results/experiment.hpp"
+#include "results/optimise_job.hpp"
 
 namespace gaitlab::cli {
 
@@ -54,6 +57,11 @@ std::string unknown_argument(const CLI::App& app) {
 int main(int argc, char** argv) {
   // Ceres logs solver warnings through glog; the commands report their own results.
   FLAGS_minloglevel = google::GLOG_FATAL;
+  // Under mpirun/srun: rank 0 runs the command below, the other ranks evaluate its batches until
+  // it returns, by whatever path (the session's destructor stops them), so an exit 2 stays 2.
+  gaitlab::mpi::Session mpi(argc, argv);
+  if (!mpi.error().empty()) return mpi.silent() ? 2 : fail(2, "error", mpi.error());
+  if (mpi.worker()) return mpi.serve(gaitlab::descriptor_problem, gaitlab::experiment_task);
   CLI::App app{
       "gaitlab: multi-objective optimisation of legged-robot gaits (STEVE, an octopod).\n"
       "Units are SI inside (m, s, rad); degrees only where an option says DEG."};

@@ -1,6 +1,9 @@
 #include "results/experiment.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <toml++/toml.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -8,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <set>
@@ -20,6 +24,7 @@
 #include "benchmarks/stats.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/mpi.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "optimisers/registry.hpp"
@@ -271,9 +276,99 @@ std::string vector_text(const Vector& v) {
   return join(t, " ");
 }
 
+// A shard's hold on DIR: a shared flock on DIR/gaitlab.lock, so shards run side by side while a
+// run without a shard (RunFolder's exclusive flock) cannot start, nor a shard during one.
+class SharedLock {
+ public:
+  explicit SharedLock(const fs::path& dir) {
+    const std::string lock = (dir / "gaitlab.lock").string();
+    fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (fd_ < 0) throw InputError("--out '" + dir.string() + "': cannot open " + lock);
+    if (::flock(fd_, LOCK_SH | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError("--out '" + dir.string() +
+                       "' is in use by another gaitlab command (not a --shard of this "
+                       "experiment); wait for it to finish");
+    }
+  }
+  ~SharedLock() { ::close(fd_); }
+  SharedLock(const SharedLock&) = delete;
+  SharedLock& operator=(const SharedLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 void write(ExperimentResult& r, const fs::path& path, const std::string& text) {
   write_file_atomic(path.string(), text);
   r.files.push_back(path.string());
+}
+
+std::vector<Cell> grid_cells(const ExperimentOptions& o) {
+  std::vector<Cell> cells;
+  for (auto& p : o.problems)
+    for (auto& opt : o.optimisers)
+      for (std::size_t k = 1; k <= o.seeds; ++k)
+        cells.push_back({p, opt, k, run_dir(o, p, opt, k)});
+  return cells;
+}
+
+// One run of the grid, fresh or resumed, appending its generations.csv; true when it resumed.
+// on_generation (optional): called after each generation with (generation, evaluations).
+bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
+              std::size_t& evaluations,
+              const std::function<void(std::size_t, std::size_t)>& on_generation = {}) {
+  OptimiseJob job;
+  job.optimiser = c.optimiser;
+  job.problem = c.problem;
+  job.problem_config = problem_config(c.problem, c.optimiser);
+  job.optimiser_config.population = o.population;  // objective 0 for ga / nlopt (default)
+  job.generations = o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
+  job.evaluations = o.evaluations;
+  job.seed = c.seed;
+  job.threads = o.threads;
+  job.out = c.dir.string();
+  job.quiet = true;
+  job.resume = fs::exists(c.dir / "checkpoint" / "state.toml");
+  // No committed generation: whatever a killed first generation left is discarded.
+  if (!job.resume && fs::exists(c.dir)) fs::remove_all(c.dir);
+  fs::create_directories(c.dir);
+  auto log = std::make_shared<GenerationLog>((c.dir / "generations.csv").string(), space);
+  job.on_generation = [log, on_generation](std::size_t g, std::size_t e, const Population& pop) {
+    log->record(g, e, pop);
+    if (on_generation) on_generation(g, e);
+  };
+  evaluations = run_job(job).run.evaluations;
+  return job.resume;
+}
+
+// The indicator space of `name` as run_experiment sets it up (problem config of the first
+// optimiser).
+Space problem_space(const ExperimentOptions& o, const std::string& name) {
+  auto problem = make_problem(name, problem_config(name, o.optimisers.front()));
+  return space_of(name, *problem);
+}
+
+// An MPI task (run_experiment under mpirun): the grid, the folder, the threads and the cell.
+std::string task_text(const ExperimentOptions& o, std::size_t cell) {
+  toml::table t;
+  toml::array problems, optimisers;
+  for (auto& p : o.problems) problems.push_back(p);
+  for (auto& p : o.optimisers) optimisers.push_back(p);
+  t.insert("problems", problems);
+  t.insert("optimisers", optimisers);
+  t.insert("seeds", static_cast<int64_t>(o.seeds));
+  t.insert("evaluations", static_cast<int64_t>(o.evaluations));
+  t.insert("generations", static_cast<int64_t>(o.generations));
+  t.insert("population", static_cast<int64_t>(o.population));
+  t.insert("preset", o.preset);
+  t.insert("truth_points", static_cast<int64_t>(o.truth_points));
+  t.insert("threads", static_cast<int64_t>(o.threads));
+  t.insert("out", o.out);
+  t.insert("cell", static_cast<int64_t>(cell));
+  std::ostringstream s;
+  s << toml::toml_formatter(t, toml::format_flags::none);
+  return s.str();
 }
 
 }  // namespace
@@ -335,6 +430,10 @@ void validate(const ExperimentOptions& o) {
   if ((o.evaluations > 0) == (o.generations > 0))
     throw InputError("give exactly one budget: evaluations or generations (got " +
                      std::string(o.evaluations ? "both" : "neither") + ")");
+  if (o.shard_count > 0 && (o.shard_index < 1 || o.shard_index > o.shard_count))
+    throw InputError("--shard " + std::to_string(o.shard_index) + "/" +
+                     std::to_string(o.shard_count) + ": need 1 <= K <= N");
+  if (o.shard_count > 0 && o.merge) throw InputError("give --shard or --merge, not both");
   if (!o.baseline.empty() &&
       std::find(o.optimisers.begin(), o.optimisers.end(), o.baseline) == o.optimisers.end())
     throw InputError("baseline '" + o.baseline + "' is not among the optimisers (" +
@@ -383,9 +482,24 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   validate(o);
   const fs::path out(o.out);
   const std::string config = experiment_config(o);
-  // Locked for the whole experiment; its files are only ever written into a folder that is
-  // empty or already this experiment's (experiment.toml equal to the requested grid).
-  RunFolder folder(o.out, "experiment");
+  // Locked for the whole experiment (shared by the shards); its files are only ever written into
+  // a folder that is empty or already this experiment's (experiment.toml equal to the grid).
+  const bool sharded = o.shard_count > 0;
+  std::unique_ptr<RunFolder> folder;
+  std::unique_ptr<SharedLock> shard_lock;
+  std::vector<std::string> entries;
+  if (sharded) {
+    fs::create_directories(out);
+    shard_lock = std::make_unique<SharedLock>(out);
+    for (const auto& e : fs::directory_iterator(out)) {
+      const std::string name = e.path().filename().string();
+      if (name != "gaitlab.lock") entries.push_back(name + (e.is_directory() ? "/" : ""));
+    }
+    std::sort(entries.begin(), entries.end());
+  } else {
+    folder = std::make_unique<RunFolder>(o.out, "experiment");
+    entries = folder->entries();
+  }
   const fs::path config_path = out / "experiment.toml";
   if (fs::exists(config_path)) {
     const std::string stored = read_file_bytes(config_path.string());
@@ -394,13 +508,16 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
                        first_difference(config, stored, "requested", "stored") +
                        " in experiment.toml); use another --out");
   } else {
-    for (auto& e : folder.entries())
+    const std::string why =
+        "it holds no gaitlab experiment (no experiment.toml) and nothing in it is overwritten; "
+        "use another --out";
+    for (auto& e : entries)
       if (!is_temporary_name(e))
-        throw InputError(folder.refusal(
-            "it holds no gaitlab experiment (no experiment.toml) and nothing in it is "
-            "overwritten; use another --out"));
+        throw InputError(folder
+                             ? folder->refusal(why)
+                             : "--out '" + o.out + "' holds " + list_entries(entries) + ": " + why);
   }
-  folder.claim();
+  if (folder) folder->claim();
   ExperimentResult result;
   write(result, config_path, config);
 
@@ -419,11 +536,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     info[name] = std::move(pi);
   }
 
-  std::vector<Cell> cells;
-  for (auto& p : o.problems)
-    for (auto& opt : o.optimisers)
-      for (std::size_t k = 1; k <= o.seeds; ++k)
-        cells.push_back({p, opt, k, run_dir(o, p, opt, k)});
+  const std::vector<Cell> cells = grid_cells(o);
 
   // Which runs are complete: front.csv written and generations.csv holding every generation up to
   // the checkpoint's.
@@ -442,9 +555,20 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
                        "to run it again");
     return true;
   };
+  // A shard's slice: every shard_count-th cell, so each slice mixes problems and optimisers.
+  auto mine = [&](std::size_t i) { return !sharded || i % o.shard_count == o.shard_index - 1; };
   std::vector<bool> done(cells.size());
   std::size_t todo = 0;
-  for (std::size_t i = 0; i < cells.size(); ++i) todo += !(done[i] = complete(cells[i]));
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    done[i] = !mine(i) || complete(cells[i]);
+    if (mine(i)) todo += !done[i];
+  }
+  if (o.merge && todo > 0) {
+    const auto first = std::find(done.begin(), done.end(), false) - done.begin();
+    throw InputError("--merge: " + std::to_string(todo) + " of " + std::to_string(cells.size()) +
+                     " runs are not done (the first: '" + cells[first].dir.string() +
+                     "'); finish their shards (--shard K/N), or drop --merge to run them here");
+  }
 
   std::unique_ptr<Progress> progress;
   if (todo > 0) {
@@ -456,50 +580,59 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
     progress = std::make_unique<Progress>(po);
   }
   std::vector<bool> executed(cells.size());
-  std::size_t step = 0;
+  std::vector<std::size_t> to_run;
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    const Cell& c = cells[i];
-    if (done[i]) {
+    if (!mine(i)) continue;
+    ++result.shard_runs;
+    if (done[i])
       ++result.skipped;
-      continue;
-    }
-    OptimiseJob job;
-    job.optimiser = c.optimiser;
-    job.problem = c.problem;
-    job.problem_config = problem_config(c.problem, c.optimiser);
-    job.optimiser_config.population = o.population;  // objective 0 for ga / nlopt (default)
-    job.generations = o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
-    job.evaluations = o.evaluations;
-    job.seed = c.seed;
-    job.threads = o.threads;
-    job.out = c.dir.string();
-    job.quiet = true;
-    job.resume = fs::exists(c.dir / "checkpoint" / "state.toml");
-    // No committed generation: whatever a killed first generation left is discarded.
-    if (!job.resume && fs::exists(c.dir)) fs::remove_all(c.dir);
-    fs::create_directories(c.dir);
-    auto log = std::make_shared<GenerationLog>((c.dir / "generations.csv").string(),
-                                               info.at(c.problem).space);
-    // Progress inside the run too: a gait run can take minutes between two runs' lines.
-    const std::string what = c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed);
-    const std::size_t gens = job.generations;
-    job.on_generation = [log, &progress, &o, gens, step, what](std::size_t g, std::size_t e,
-                                                               const Population& pop) {
-      log->record(g, e, pop);
-      if (!progress) return;
-      const double f = o.generations ? double(g) / double(gens)
-                                     : double(e) / double(std::max<std::size_t>(o.evaluations, 1));
-      progress->report_partial(step, f, e,
-                               "in " + what + ": generation " + std::to_string(g) +
-                                   (o.generations ? "/" + std::to_string(o.generations) : ""));
-    };
-    const auto outcome = run_job(job);
+    else
+      to_run.push_back(i);
+  }
+  std::size_t step = 0;
+  auto finished = [&](std::size_t i, bool resumed, std::size_t evaluations) {
+    const Cell& c = cells[i];
     executed[i] = true;
     ++result.executed;
-    result.resumed += job.resume;
+    result.resumed += resumed;
     if (progress)
-      progress->report(++step, outcome.run.evaluations, what + (job.resume ? " (resumed)" : ""));
+      progress->report(++step, evaluations,
+                       c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed) +
+                           (resumed ? " (resumed)" : ""));
+  };
+  if (mpi::active() && to_run.size() > 1) {
+    // Under mpirun: whole runs to the worker ranks (experiment_task), each into its own folder;
+    // rank 0 keeps the lock on DIR and writes the summary from disk below, as after a resume.
+    std::vector<std::string> tasks;
+    for (std::size_t i : to_run) tasks.push_back(task_text(o, i));
+    mpi::run_tasks(tasks, [&](std::size_t k, const std::string& reply) {
+      const toml::table r = toml::parse(reply);
+      finished(to_run[k], r["resumed"].value_or(false),
+               static_cast<std::size_t>(r["evaluations"].value_or(int64_t{0})));
+    });
+  } else {
+    for (std::size_t i : to_run) {
+      const Cell& c = cells[i];
+      // Progress inside the run too: a gait run can take minutes between two runs' lines.
+      const std::string what = c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed);
+      const std::size_t gens =
+          o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
+      auto in_run = [&](std::size_t g, std::size_t e) {
+        if (!progress) return;
+        const double f = o.generations
+                             ? double(g) / double(gens)
+                             : double(e) / double(std::max<std::size_t>(o.evaluations, 1));
+        progress->report_partial(step, f, e,
+                                 "in " + what + ": generation " + std::to_string(g) +
+                                     (o.generations ? "/" + std::to_string(o.generations) : ""));
+      };
+      std::size_t evaluations = 0;
+      const bool resumed = run_cell(o, c, info.at(c.problem).space, evaluations, in_run);
+      finished(i, resumed, evaluations);
+    }
   }
+
+  if (sharded) return result;  // the summary needs every run: a run without --shard merges
 
   // Every run's generations, from disk (so executed and skipped runs are treated alike).
   std::vector<std::vector<Block>> logs(cells.size());
@@ -743,6 +876,42 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   write(result, out / "summary.csv", csv.str());
   write(result, out / "summary.md", md.str());
   return result;
+}
+
+std::string experiment_task(const std::string& task) {
+  const toml::table t = toml::parse(task);
+  ExperimentOptions o;
+  auto names = [&](const char* key) {
+    std::vector<std::string> v;
+    if (const auto* a = t[key].as_array())
+      for (const auto& n : *a) v.push_back(n.value_or(std::string()));
+    return v;
+  };
+  auto count = [&](const char* key) {
+    return static_cast<std::size_t>(t[key].value_or(int64_t{0}));
+  };
+  o.problems = names("problems");
+  o.optimisers = names("optimisers");
+  o.seeds = count("seeds");
+  o.evaluations = count("evaluations");
+  o.generations = count("generations");
+  o.population = count("population");
+  o.preset = t["preset"].value_or(std::string());
+  o.truth_points = count("truth_points");
+  o.threads = static_cast<unsigned>(count("threads"));
+  o.out = t["out"].value_or(std::string());
+  o.quiet = true;
+  validate(o);
+  const std::vector<Cell> cells = grid_cells(o);
+  const Cell& c = cells.at(count("cell"));
+  std::size_t evaluations = 0;
+  const bool resumed = run_cell(o, c, problem_space(o, c.problem), evaluations);
+  toml::table r;
+  r.insert("resumed", resumed);
+  r.insert("evaluations", static_cast<int64_t>(evaluations));
+  std::ostringstream s;
+  s << toml::toml_formatter(r, toml::format_flags::none);
+  return s.str();
 }
 
 }  // namespace gaitlab

@@ -1,5 +1,6 @@
 #pragma once
-// Experiments: the grid problem x optimiser x seed, each cell one resumable run_job folder
+// Experiments: the grid problem x optimiser x seed, each cell one resumable run_job folder (under
+// mpirun, whole runs go to the worker ranks, each run on one rank; core/mpi.hpp)
 //   DIR/runs/<problem>/<optimiser>/seed<k>/   (run k uses seed k, k = 1..seeds)
 // followed by quality indicators per run and per generation and summary statistics (median,
 // IQR, Wilcoxon rank-sum against a baseline optimiser). Files written into DIR:
@@ -51,7 +52,17 @@ struct ExperimentOptions {
   std::size_t truth_points = 500;  // default 500 (Deb 2002): true-front sample size, >= 2
   unsigned threads = 0;  // default 0 (all cores): Evaluator threads; results never depend on it
   std::string out;       // experiment folder, created if absent; must not be empty
-  bool quiet = false;    // default false: true prints no progress
+  // default 0 / 0 (no shard): run only the shard_index-th (1-based) of shard_count slices of the
+  // grid (cells i with i % shard_count == shard_index - 1, grid order), for job arrays without
+  // MPI. A shard writes its run folders and experiment.toml only; the summary files come from
+  // a run without a shard over the same folder (merge). Shards may run at once: each holds a
+  // shared lock on DIR/gaitlab.lock, a run without a shard an exclusive one.
+  std::size_t shard_index = 0;
+  std::size_t shard_count = 0;
+  // default false: true writes the summary files from runs that are all complete, and refuses
+  // (InputError naming the first missing run) to run any itself.
+  bool merge = false;
+  bool quiet = false;           // default false: true prints no progress
   std::ostream* log = nullptr;  // default nullptr: progress goes to std::cerr
 };
 
@@ -100,11 +111,18 @@ struct ExperimentResult {
   std::size_t executed = 0;                  // runs this call ran (fresh or resumed)
   std::size_t resumed = 0;                   // of which continued from a checkpoint
   std::size_t skipped = 0;                   // runs already complete, not run again
+  std::size_t shard_runs = 0;                // a shard: the runs of its slice (runs stays empty)
   std::map<std::string, Vector> references;  // hypervolume reference per problem
   std::vector<std::string> files;            // files written into out
 };
 
-// Runs (or resumes) the grid into options.out and writes the files above.
+// Runs (or resumes) the grid into options.out and writes the files above (a shard: its slice of
+// the runs and experiment.toml only).
 ExperimentResult run_experiment(const ExperimentOptions& options);
+
+// Under mpirun, run_experiment hands whole runs to the worker ranks; this is a worker's side:
+// one run of the grid named by the task text (into its folder, with its generations.csv), and
+// the reply rank 0 reads.
+std::string experiment_task(const std::string& task);
 
 }  // namespace gaitlab
