@@ -91,3 +91,4 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(python)

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "results/run_folder.hpp"
 #include "robots/steve/rollout.hpp"
+#include "robots/steve/walk_record.hpp"
 
 namespace {
 struct Args {
@@ -91,54 +92,22 @@ gaitlab::cli::Register reg{
         steve::RobotOptions ro;
         ro.urdf = a->urdf;
         const auto robot = steve::Robot::load(ro);
-        steve::WalkParams p = steve::gait_preset(a->gait, robot->kinematics());
-        if (!a->params.empty()) {
-          p = steve::load_walk_params(a->params, &p);
-          if (p.gait != a->gait && (p.gait == "basic" || p.gait == "tripod")) {
-            // A file of another preset would silently walk over the wrong preset's fields.
-            if (gait_option->count() > 0)
-              throw InputError("--params '" + a->params + "' is a " + p.gait +
-                               " walk but --gait is " + a->gait + "; give --gait " + p.gait +
-                               " or leave --gait out");
-            const steve::WalkParams base = steve::gait_preset(p.gait, robot->kinematics());
-            p = steve::load_walk_params(a->params, &base);
-          }
-        }
-        constexpr double deg = M_PI / 180.0;
-        // NaN = not given (the validators refuse NaN from the user).
-        if (!std::isnan(a->direction)) p.direction = a->direction * deg;
-        if (!std::isnan(a->speed)) p.speed = a->speed;
-        if (!std::isnan(a->turn)) p.turn_rate = a->turn * deg;
-        steve::RolloutOptions opt;
-        opt.seconds = a->seconds;
-        opt.trace = !a->trace.empty();
-        opt.rotation_path =
+        steve::WalkRequest req;
+        req.gait = a->gait;
+        req.gait_given = gait_option->count() > 0;
+        req.params = a->params;
+        req.direction_deg = a->direction;  // NaN = not given (the validators refuse NaN)
+        req.speed_mps = a->speed;
+        req.turn_degps = a->turn;
+        req.seconds = a->seconds;
+        req.trace = !a->trace.empty();
+        req.rotation_path =
             a->rotation_path == "twist" ? steve::RotationPath::twist : steve::RotationPath::circle;
-        const auto r = steve::run_walk(*robot, p, opt);
-        if (opt.trace) write_trace(a->trace, r);
-        const double fitness =
-            steve::thesis_fitness(r.forward_m, r.lateral_m, r.rotation_deg, r.gyro_deg);
-        nlohmann::ordered_json j{{"forward_m", r.forward_m},
-                                 {"lateral_m", r.lateral_m},
-                                 {"heading_deg", r.heading_deg},
-                                 {"yaw_change_deg", r.yaw_change_deg},
-                                 {"yaw_commanded_deg", r.yaw_commanded_deg},
-                                 {"path_radius_error_m", r.path_radius_error_m},
-                                 {"rotation_deg", r.rotation_deg},
-                                 {"gyro_deg", r.gyro_deg},
-                                 {"speed_mps", r.speed_mps},
-                                 {"fitness", fitness},
-                                 {"unreachable_updates", r.unreachable_updates},
-                                 {"support_ratio", r.support_ratio},
-                                 {"slip_ratio", r.slip_ratio},
-                                 {"leg_contact_steps", r.leg_contact_steps},
-                                 {"contact_legs", r.contact_legs},
-                                 {"max_sector_deg", r.max_sector_deg},
-                                 {"left_sector", r.left_sector},
-                                 {"planned_overlaps", r.planned_overlaps},
-                                 {"overlap_legs", r.overlap_legs},
-                                 {"feasible", r.feasible},
-                                 {"reason", r.reason}};
+        steve::WalkParams p;
+        const auto r = steve::run_request(*robot, req, &p);
+        if (req.trace) write_trace(a->trace, r);
+        const nlohmann::ordered_json j = steve::walk_record(r);
+        const double fitness = j["fitness"];
         if (a->json) {
           std::cout << j.dump() << "\n";
           return;

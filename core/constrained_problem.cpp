@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <utility>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
@@ -98,6 +99,17 @@ Evaluation ConstrainedProblem::evaluate(const Vector& x) const {
     e.violation = failed + 1.0;
     return e;
   }
+  return judge(std::move(e));
+}
+
+std::vector<Evaluation> ConstrainedProblem::evaluate_batch(const std::vector<Vector>& batch) const {
+  std::vector<Evaluation> out = inner_->evaluate_batch(batch);
+  for (Evaluation& e : out) e = judge(std::move(e));
+  return out;
+}
+
+Evaluation ConstrainedProblem::judge(Evaluation e) const {
+  const double failed = static_cast<double>(constraints_.size());
   if (!e.feasible) {
     e.violation = failed + (std::isfinite(e.violation) && e.violation > 0 ? e.violation : 0.0);
     return e;

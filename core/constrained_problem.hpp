@@ -58,10 +58,14 @@ class ConstrainedProblem : public Problem {
   }
   bool deterministic() const override { return inner_->deterministic(); }
   Evaluation evaluate(const Vector& x) const override;
+  bool batched() const override { return inner_->batched(); }
+  std::vector<Evaluation> evaluate_batch(const std::vector<Vector>& batch) const override;
 
   const Problem& inner() const { return *inner_; }
 
  private:
+  // The inner problem's evaluation judged by the constraints.
+  Evaluation judge(Evaluation e) const;
   std::shared_ptr<const Problem> inner_;
   std::vector<Constraint> constraints_;
 };

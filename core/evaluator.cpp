@@ -165,7 +165,27 @@ std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
     }
   };
   const unsigned n = std::min<std::size_t>(threads_, std::max<std::size_t>(1, todo.size()));
-  if (n <= 1) {
+  // A batched problem: the points to evaluate in one call, on this thread.
+  auto run_batch = [&] {
+    std::vector<Vector> points;
+    points.reserve(todo.size());
+    for (std::size_t i : todo) points.push_back(batch[i]);
+    std::vector<Evaluation> evals;
+    try {
+      evals = problem.evaluate_batch(points);
+      if (evals.size() != points.size())
+        throw InputError("problem '" + problem.name() + "': evaluate_batch gave " +
+                         std::to_string(evals.size()) + " evaluations for " +
+                         std::to_string(points.size()) + " points");
+    } catch (...) {
+      if (cached) cache_->clear();  // its pending entries would never be filled
+      throw;
+    }
+    for (std::size_t k = 0; k < todo.size(); ++k) out[todo[k]] = std::move(evals[k]);
+  };
+  if (problem.batched()) {
+    if (!todo.empty()) run_batch();
+  } else if (n <= 1) {
     work();
   } else {
     std::vector<std::jthread> pool;

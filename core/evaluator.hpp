@@ -27,7 +27,9 @@ class Evaluator {
   Evaluator& operator=(const Evaluator&) = delete;
   unsigned threads() const { return threads_; }
   // Evaluate a batch in parallel; a problem that throws marks that point infeasible with the
-  // exception's message as the reason, and the batch goes on.
+  // exception's message as the reason, and the batch goes on. A Problem::batched() problem gets
+  // the points to evaluate (the cache's misses) in one evaluate_batch call on this thread; what
+  // it throws propagates.
   std::vector<Evaluation> evaluate(const Problem& problem, const std::vector<Vector>& batch) const;
   // Total number of single evaluations requested through this evaluator (cache hits included).
   std::size_t count() const { return count_.load(); }

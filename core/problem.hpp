@@ -87,6 +87,18 @@ class Problem {
   virtual bool deterministic() const { return true; }
   // Thread-safe single evaluation.
   virtual Evaluation evaluate(const Vector& x) const = 0;
+  // True for a problem that evaluates a whole batch in one call and must not be called from
+  // several threads (a Python problem: one call per batch, holding the GIL). The Evaluator then
+  // calls evaluate_batch once per batch, on its caller's thread, and never evaluate().
+  virtual bool batched() const { return false; }
+  // One Evaluation per point of `batch`, in order. A batched problem that throws fails the
+  // whole batch: the exception reaches the Evaluator's caller. Default: evaluate() per point.
+  virtual std::vector<Evaluation> evaluate_batch(const std::vector<Vector>& batch) const {
+    std::vector<Evaluation> out;
+    out.reserve(batch.size());
+    for (const Vector& x : batch) out.push_back(evaluate(x));
+    return out;
+  }
 };
 
 // Objective vector turned into "smaller is better" in every component (maximised ones negated).

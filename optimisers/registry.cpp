@@ -16,6 +16,7 @@ using Factory = std::function<std::unique_ptr<Optimiser>(const OptimiserConfig&)
 struct Entry {
   std::string name;
   Factory make;
+  std::vector<std::string> options;  // the OptimiserConfig fields `make` reads
 };
 
 std::unique_ptr<Optimiser> make_ga(const OptimiserConfig& c) {
@@ -55,12 +56,13 @@ Factory make_nlopt(const std::string& algorithm) {
 const std::vector<Entry>& registry() {
   static const std::vector<Entry> table = [] {
     std::vector<Entry> t = {
-        {"ga", make_ga},
-        {"nsga2", make_nsga2},
-        {"random", make_random},
+        {"ga", make_ga, {"population", "objective", "target"}},
+        {"nsga2", make_nsga2, {"population", "around_start"}},
+        {"random", make_random, {"population", "archive"}},
     };
     for (const std::string& a : NloptLocal::algorithms())
-      t.push_back({"nlopt:" + a, make_nlopt(a)});
+      t.push_back(
+          {"nlopt:" + a, make_nlopt(a), {"evaluations_per_generation", "objective", "weights"}});
     return t;
   }();
   return table;
@@ -74,12 +76,22 @@ std::vector<std::string> optimiser_names() {
   return names;
 }
 
-std::unique_ptr<Optimiser> make_optimiser(const std::string& name, const OptimiserConfig& config) {
+namespace {
+const Entry& entry(const std::string& name) {
   for (const Entry& e : registry())
-    if (e.name == name) return e.make(config);
+    if (e.name == name) return e;
   std::string valid;
   for (const std::string& n : optimiser_names()) valid += (valid.empty() ? "" : ", ") + n;
   throw InputError("unknown optimiser '" + name + "'; valid names: " + valid);
+}
+}  // namespace
+
+std::unique_ptr<Optimiser> make_optimiser(const std::string& name, const OptimiserConfig& config) {
+  return entry(name).make(config);
+}
+
+std::vector<std::string> optimiser_options(const std::string& name) {
+  return entry(name).options;
 }
 
 }  // namespace gaitlab

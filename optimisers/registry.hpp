@@ -31,4 +31,10 @@ std::unique_ptr<Optimiser> make_optimiser(const std::string& name, const Optimis
 // Every valid name, in registry order.
 std::vector<std::string> optimiser_names();
 
+// The OptimiserConfig fields optimiser `name` reads ("population", "objective", "target",
+// "archive", "evaluations_per_generation", "weights", "around_start"; weights sets the
+// weighted_sum scalarisation): a driver refuses the others, which would do nothing.
+// InputError for an unknown name.
+std::vector<std::string> optimiser_options(const std::string& name);
+
 }  // namespace gaitlab

@@ -243,12 +243,16 @@ std::string job_config(const OptimiseJob& job, const Problem& problem) {
 }
 
 std::unique_ptr<Problem> job_problem(const OptimiseJob& job) {
-  std::unique_ptr<Problem> inner = make_problem(job.problem, job.problem_config);
-  if (job.constraints.empty()) return inner;
+  std::shared_ptr<const Problem> shared = job.problem_object;
+  if (!shared) {
+    std::unique_ptr<Problem> inner = make_problem(job.problem, job.problem_config);
+    if (job.constraints.empty()) return inner;
+    shared = std::move(inner);
+  }
   std::vector<Constraint> constraints;
-  for (const auto& text : job.constraints) constraints.push_back(parse_constraint(*inner, text));
-  return std::make_unique<ConstrainedProblem>(std::shared_ptr<const Problem>(std::move(inner)),
-                                              std::move(constraints));
+  for (const auto& text : job.constraints) constraints.push_back(parse_constraint(*shared, text));
+  // Without constraints the wrapper only forwards (the caller keeps its own object).
+  return std::make_unique<ConstrainedProblem>(std::move(shared), std::move(constraints));
 }
 
 Vector start_point(const Problem& problem, const std::string& path, std::string* source) {

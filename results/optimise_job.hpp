@@ -28,7 +28,10 @@ namespace gaitlab {
 
 struct OptimiseJob {
   std::string optimiser = "ga";        // registry name
-  std::string problem = "gait-basic";  // catalogue name
+  std::string problem = "gait-basic";  // catalogue name; with problem_object, that one's name
+  // default null: the catalogue's `problem`; else this problem object (a user's, e.g. from
+  // Python), run like any catalogue problem and named `problem` in the stored configuration.
+  std::shared_ptr<const Problem> problem_object;
   ProblemConfig problem_config;
   OptimiserConfig optimiser_config;
   // "NAME<=VALUE" / "NAME>=VALUE" on an objective or a metric (core/constrained_problem.hpp).

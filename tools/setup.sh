@@ -3,11 +3,13 @@
 # Idempotent: when every package is present it skips apt entirely.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# clang-14 and libclang-rt-14-dev (libFuzzer, ASan and UBSan runtimes) are for tools/fuzz.sh.
+# clang-14 and libclang-rt-14-dev (libFuzzer, ASan and UBSan runtimes) are for tools/fuzz.sh;
+# python3-dev, python3-pytest and pybind11-dev for the Python module (python/) and its tests.
 packages=(build-essential cmake pkg-config git clang-format ccache clang-14 libclang-rt-14-dev
   libeigen3-dev libbullet-dev libnlopt-cxx-dev libceres-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  python3 python3-matplotlib python3-numpy)
+  python3 python3-matplotlib python3-numpy
+  python3-dev python3-pytest pybind11-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -98,3 +98,42 @@ TEST(ConstrainedProblem, ViolationIsTheSumOfNormalisedGapsAndFailuresRankLast) {
 
 }  // namespace
 }  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// Plane as a batched problem, counting its batch calls.
+class BatchedPlane : public Plane {
+ public:
+  bool batched() const override { return true; }
+  std::vector<Evaluation> evaluate_batch(const std::vector<Vector>& batch) const override {
+    ++calls;
+    return Plane::evaluate_batch(batch);
+  }
+  mutable int calls = 0;
+};
+
+TEST(ConstrainedProblem, ABatchedInnerProblemStaysBatchedAndEachPointIsJudged) {
+  auto inner = std::make_shared<BatchedPlane>();
+  Plane plain;
+  ConstrainedProblem batched(inner, {parse_constraint(plain, "m<=1")});
+  ConstrainedProblem single(std::make_shared<Plane>(), {parse_constraint(plain, "m<=1")});
+  EXPECT_TRUE(batched.batched());
+  EXPECT_FALSE(single.batched());
+  const std::vector<Vector> xs = {{0.2, 0.3}, {0.8, 0.7}, {0.95, 0}};
+  const auto got = batched.evaluate_batch(xs);
+  EXPECT_EQ(inner->calls, 1);
+  ASSERT_EQ(got.size(), 3u);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const Evaluation want = single.evaluate(xs[i]);
+    EXPECT_EQ(got[i].feasible, want.feasible) << i;
+    EXPECT_EQ(got[i].violation, want.violation) << i;
+    EXPECT_EQ(got[i].reason, want.reason) << i;
+  }
+  EXPECT_TRUE(got[0].feasible);
+  EXPECT_FALSE(got[1].feasible);     // m = 1.5 breaks m<=1
+  EXPECT_GE(got[2].violation, 1.0);  // the inner rejection ranks behind
+}
+
+}  // namespace
+}  // namespace gaitlab

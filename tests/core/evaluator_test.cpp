@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -144,6 +146,61 @@ TEST(Evaluator, ABudgetTooSmallForTheBatchIsRefusedWithTheCacheOn) {
   ev.set_limit(2);
   EXPECT_THROW(ev.evaluate(p, {{1, 2}, {1, 2}, {1, 2}}), InputError);
   EXPECT_EQ(p.calls, 0);
+}
+
+}  // namespace
+}  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// Counted as a batched problem: records each evaluate_batch call (size, thread).
+class Batched : public Counted {
+ public:
+  bool batched() const override { return true; }
+  std::vector<Evaluation> evaluate_batch(const std::vector<Vector>& batch) const override {
+    sizes.push_back(batch.size());
+    threads.push_back(std::this_thread::get_id());
+    if (fail) throw std::runtime_error("batch failed");
+    return Counted::evaluate_batch(batch);
+  }
+  mutable std::vector<std::size_t> sizes;
+  mutable std::vector<std::thread::id> threads;
+  bool fail = false;
+};
+
+TEST(Evaluator, ABatchedProblemGetsTheCacheMissesInOneCallOnTheCallersThread) {
+  Batched p;
+  Counted plain;
+  Evaluator ev(4), reference(4);
+  ev.set_cache(true);
+  const std::vector<Vector> first = {{1, 2}, {3, 4}, {1, 2}};
+  expect_same(ev.evaluate(p, first), reference.evaluate(plain, first));
+  EXPECT_EQ(p.sizes, (std::vector<std::size_t>{2}));  // (1,2) once
+  ev.evaluate(p, {{3, 4}, {1, 2}});                   // all cached: no call
+  EXPECT_EQ(p.sizes.size(), 1u);
+  expect_same(ev.evaluate(p, {{5, 6}, {3, 4}}), reference.evaluate(plain, {{5, 6}, {3, 4}}));
+  EXPECT_EQ(p.sizes, (std::vector<std::size_t>{2, 1}));
+  for (auto id : p.threads) EXPECT_EQ(id, std::this_thread::get_id());
+  EXPECT_EQ(ev.count(), 7u);
+  EXPECT_EQ(ev.cache_hits(), 4u);
+}
+
+TEST(Evaluator, ABatchedProblemsExceptionPropagatesAndLeavesNoHalfFilledCacheEntry) {
+  Batched p;
+  Evaluator ev(2);
+  ev.set_cache(true);
+  p.fail = true;
+  EXPECT_THROW(ev.evaluate(p, {{7, 8}, {1, 1}}), std::runtime_error);
+  p.fail = false;
+  // Had the failed batch's entries stayed, (7,8) would be answered by an empty Evaluation.
+  const auto out = ev.evaluate(p, {{7, 8}});
+  EXPECT_EQ(out[0].objectives, (Vector{23, 56}));
+  EXPECT_EQ(p.sizes, (std::vector<std::size_t>{2, 1}));
+  // Without the cache, too: the exception reaches the caller (no point marked infeasible).
+  Evaluator plain(2);
+  p.fail = true;
+  EXPECT_THROW(plain.evaluate(p, {{7, 8}}), std::runtime_error);
 }
 
 }  // namespace

@@ -89,5 +89,15 @@ TEST(Registry, InvalidOptionsAreInputErrorsWithTheOptimisersMessage) {
   }
 }
 
+TEST(Registry, EveryOptimiserNamesTheOptionsItReads) {
+  for (const auto& name : optimiser_names()) EXPECT_FALSE(optimiser_options(name).empty()) << name;
+  EXPECT_THAT(optimiser_options("ga"), ElementsAre("population", "objective", "target"));
+  EXPECT_THAT(optimiser_options("nsga2"), ElementsAre("population", "around_start"));
+  EXPECT_THAT(optimiser_options("random"), ElementsAre("population", "archive"));
+  EXPECT_THAT(optimiser_options("nlopt:LN_COBYLA"),
+              ElementsAre("evaluations_per_generation", "objective", "weights"));
+  EXPECT_THROW(optimiser_options("nsga3"), InputError);
+}
+
 }  // namespace
 }  // namespace gaitlab
