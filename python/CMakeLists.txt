@@ -47,12 +47,15 @@ add_test(NAME python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cach
 set_tests_properties(
   python.pytest
   PROPERTIES ENVIRONMENT
-             "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>;GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+             "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GAITLAB_BINARY=$<TARGET_FILE:gaitlab>;GAITLAB_SOURCE_DIR=${CMAKE_SOURCE_DIR};GAITLAB_BUILD_DIR=${CMAKE_BINARY_DIR}"
              TIMEOUT 900)
 
 # Installed the Debian way: PREFIX/lib/python3/dist-packages/gaitlab (override with
 # GAITLAB_PYTHON_INSTALL_DIR).
 set(GAITLAB_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
                                                              "Install folder of the gaitlab package, under the prefix")
-install(TARGETS gaitlab_python LIBRARY DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab)
-install(FILES ${GAITLAB_PY_SOURCES} DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab)
+# Component "python": `cmake --install build --component python` installs the package alone.
+install(TARGETS gaitlab_python LIBRARY DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab
+        COMPONENT python)
+install(FILES ${GAITLAB_PY_SOURCES} DESTINATION ${GAITLAB_PYTHON_INSTALL_DIR}/gaitlab
+        COMPONENT python)

@@ -168,12 +168,8 @@ std::vector<std::pair<std::string, std::string>> PyProblem::settings() const {
                   (o.sense == Sense::maximise ? "max" : "min") + ":" + o.unit;
   for (bool b : integer_) integer += b ? '1' : '0';
   for (const auto& m : metrics_) metrics += (metrics.empty() ? "" : ",") + m;
-  return {{"python_class", class_},
-          {"lower", list(lower_)},
-          {"upper", list(upper_)},
-          {"integer", integer},
-          {"objective_senses", objectives},
-          {"metrics", metrics}};
+  return {{"python_class", class_}, {"lower", list(lower_)},          {"upper", list(upper_)},
+          {"integer", integer},     {"objective_senses", objectives}, {"metrics", metrics}};
 }
 
 Evaluation PyProblem::evaluate(const Vector& x) const {

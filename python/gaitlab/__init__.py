@@ -96,7 +96,8 @@ def optimise(problem, optimiser="nsga2", *, population=None, generations=None, e
     The budget is `gaitlab optimise`'s: generations alone (default 10), evaluations alone (run
     to exactly that many), or both (whichever comes first). `out` is the run folder (the CLI's
     --out: front.csv, history.csv, best.toml for gaits, checkpoint/); resume=True continues it.
-    out=None runs in a temporary folder that is removed afterwards. constraints: "NAME<=V" or
+    out=None runs in a temporary folder that is removed afterwards (checkpointing only the
+    first and last generations). constraints: "NAME<=V" or
     "NAME>=V" on an objective or metric. threads: evaluator threads (0 = all cores), results
     never depend on it. Options of the optimiser (see optimiser_options(name)): objective,
     target, archive, evaluations_per_generation, weights, around_start. Returns a Result.
@@ -115,6 +116,9 @@ def optimise(problem, optimiser="nsga2", *, population=None, generations=None, e
     if out is None:
         if resume:
             raise InputError("resume=True needs out= (the run folder to continue)")
+        # Nobody resumes a folder removed afterwards: checkpoint only the first and last
+        # generations (the results do not depend on the cadence).
+        args["checkpoint_every"] = 2 ** 62
         with tempfile.TemporaryDirectory(prefix="gaitlab-run-") as tmp:
             record = _gaitlab._optimise(problem, optimiser, out=os.path.join(tmp, "run"), **args)
         return Result(record, None)

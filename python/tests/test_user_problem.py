@@ -1,6 +1,9 @@
 """A problem written in Python under every optimiser: batches handed over whole, on one thread,
 results equal to the same problem in C++, constraints, metrics, errors and resume."""
 import filecmp
+import signal
+import subprocess
+import sys
 import threading
 import time
 
@@ -192,3 +195,34 @@ def test_gil_released_during_gaitlab_work():
     assert t1 - t0 > 0.2
     middle = [s for s in stamps if t0 + 0.25 * (t1 - t0) < s < t0 + 0.75 * (t1 - t0)]
     assert len(middle) > 20
+
+
+def test_ctrl_c_stops_a_run_that_then_resumes_to_the_same_end(tmp_path):
+    # A C++ problem: the signal is seen after a checkpointed generation (no Python runs inside).
+    script = f"""
+import sys, gaitlab
+print("started", flush=True)
+try:
+    gaitlab.optimise("zdt1", "nsga2", population=40, generations=1000, seed=2, threads=1,
+                     out={str(tmp_path / 'a')!r})
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+    sys.exit(0)
+print("finished", flush=True)
+"""
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+    assert child.stdout.readline().strip() == "started"
+    history = tmp_path / "a/history.csv"
+    while child.poll() is None and (not history.exists() or
+                                    history.read_text().count("\n") < 20):
+        time.sleep(0.01)
+    child.send_signal(signal.SIGINT)  # some 20 generations in
+    rest, _ = child.communicate(timeout=120)
+    assert child.returncode == 0 and rest.strip() == "interrupted"
+    r = gaitlab.optimise("zdt1", "nsga2", population=40, generations=1000, seed=2, threads=1,
+                         out=tmp_path / "a", resume=True)
+    assert r.resumed and 0 < r.session_evaluations < r.evaluations
+    gaitlab.optimise("zdt1", "nsga2", population=40, generations=1000, seed=2, threads=1,
+                     out=tmp_path / "b", checkpoint_every=500)
+    for f in ("front.csv", "checkpoint/population.csv"):
+        assert filecmp.cmp(tmp_path / "a" / f, tmp_path / "b" / f, shallow=False), f
