@@ -41,8 +41,11 @@ endforeach()
 add_custom_target(gaitlab_python_files ALL DEPENDS ${GAITLAB_PY_COPIES})
 add_dependencies(gaitlab_python gaitlab_python_files)
 
-# pytest tests (python/tests), run by ctest with the build tree's package and CLI.
-add_test(NAME python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+# pytest tests (python/tests), run by ctest with the build tree's package and CLI. Their own
+# temporary folder: pytest prunes old /tmp/pytest-of-<user>/ folders at start, so concurrent
+# sessions of one user there could delete each other's.
+add_test(NAME python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -rfE -p no:cacheprovider
+                                    --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-tmp
                                     ${CMAKE_CURRENT_SOURCE_DIR}/tests)
 set_tests_properties(
   python.pytest

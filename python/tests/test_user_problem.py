@@ -180,7 +180,7 @@ def test_gil_released_during_gaitlab_work():
 
     def run():
         t0 = time.perf_counter()
-        gaitlab.optimise("zdt1", "nsga2", population=100, generations=300, seed=1, threads=1)
+        gaitlab.optimise("zdt1", "nsga2", population=100, generations=600, seed=1, threads=1)
         span.extend([t0, time.perf_counter()])
         done.set()
 
@@ -192,9 +192,9 @@ def test_gil_released_during_gaitlab_work():
         time.sleep(0.001)
     t.join()
     t0, t1 = span
-    assert t1 - t0 > 0.2
+    assert t1 - t0 > 0.3
     middle = [s for s in stamps if t0 + 0.25 * (t1 - t0) < s < t0 + 0.75 * (t1 - t0)]
-    assert len(middle) > 20
+    assert len(middle) >= 3  # a few, however loaded the machine: holding the GIL gives none
 
 
 def test_ctrl_c_stops_a_run_that_then_resumes_to_the_same_end(tmp_path):
