@@ -4,7 +4,6 @@ import subprocess
 import sys
 
 
-
 def run(script, *args):
     env = dict(os.environ)
     return subprocess.run([sys.executable, str(script), *map(str, args)], capture_output=True,
