@@ -2,7 +2,8 @@
 // The problem interface every optimiser searches: a box-bounded decision vector (with integer
 // flags) mapped to objective values. Problems evaluate one vector at a time and must be safe to
 // call from several threads at once (const, no shared mutable state); core/evaluator.hpp is the
-// only place that runs them in parallel.
+// only place that runs them in parallel. A batched() problem (a Python one) is the exception:
+// it gets whole batches, on one thread.
 #include <cstddef>
 #include <string>
 #include <utility>
