@@ -14,6 +14,7 @@
 #include "results/run_files.hpp"
 #include "results/run_folder.hpp"
 #include "robots/steve/replay.hpp"
+#include "robots/steve/walk_record.hpp"
 
 namespace {
 struct Args {
@@ -134,7 +135,7 @@ gaitlab::cli::Register reg{
           w.fields = steve::replay_fields(w.result);
           nlohmann::ordered_json j{{"label", w.label}, {"gait", w.params.gait}};
           if (!sources[i].params_file.empty()) j["params"] = sources[i].params_file;
-          j.update(cli::walk_report(w.result));
+          j.update(steve::walk_record(w.result));
           if (sources[i].member) {
             nlohmann::ordered_json row;
             for (auto& [name, v] : sources[i].member->values) row[name] = v;

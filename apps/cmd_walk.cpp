@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "results/run_folder.hpp"
 #include "robots/steve/rollout.hpp"
+#include "robots/steve/walk_record.hpp"
 
 namespace {
 struct Args {
@@ -76,7 +77,7 @@ gaitlab::cli::Register reg{
         opt.trace = !a->trace.empty();
         const auto r = steve::run_walk(*robot, p, opt);
         if (opt.trace) write_trace(a->trace, r);
-        const auto j = cli::walk_report(r);
+        const auto j = steve::walk_record(r);
         const double fitness = j["fitness"].get<double>();
         if (a->json) {
           std::cout << j.dump() << "\n";

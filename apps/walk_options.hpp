@@ -4,7 +4,6 @@
 // seconds, URDF. --params stays with each command (walk takes one file, replay several).
 #include <CLI/CLI.hpp>
 #include <cmath>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "robots/steve/robot.hpp"
@@ -32,7 +31,7 @@ void check_walk_options(const WalkOptions& o);
 steve::WalkParams walk_params(const WalkOptions& o, const steve::Robot& robot,
                               const std::string& params_file, const std::string& flag = "--params");
 steve::RolloutOptions rollout_options(const WalkOptions& o);
-// A rollout's figures by name, SI and degrees as the names say: `gaitlab walk --json`'s object.
-nlohmann::ordered_json walk_report(const steve::RolloutResult& r);
+// A rollout's record (`gaitlab walk --json`'s object) is steve::walk_record
+// (robots/steve/walk_record.hpp), shared with the Python module.
 
 }  // namespace gaitlab::cli

@@ -172,7 +172,28 @@ std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
     }
   };
   const unsigned n = std::min<std::size_t>(threads_, std::max<std::size_t>(1, todo.size()));
-  if (remote_ == &problem && mpi::active()) {
+  // A batched problem: the points to evaluate in one call, on this thread.
+  auto run_batch = [&] {
+    std::vector<Vector> points;
+    points.reserve(todo.size());
+    for (std::size_t i : todo) points.push_back(batch[i]);
+    std::vector<Evaluation> evals;
+    try {
+      evals = problem.evaluate_batch(points);
+      if (evals.size() != points.size())
+        throw InputError("problem '" + problem.name() + "': evaluate_batch gave " +
+                         std::to_string(evals.size()) + " evaluations for " +
+                         std::to_string(points.size()) + " points");
+    } catch (...) {
+      if (cached) cache_->clear();  // its pending entries would never be filled
+      throw;
+    }
+    for (std::size_t k = 0; k < todo.size(); ++k) out[todo[k]] = std::move(evals[k]);
+  };
+  // A batched (e.g. Python) problem stays on this rank: its workers could not rebuild it.
+  if (problem.batched()) {
+    if (!todo.empty()) run_batch();
+  } else if (remote_ == &problem && mpi::active()) {
     if (!todo.empty()) mpi::evaluate_remote(descriptor_, requested_threads_, batch, todo, out);
   } else if (n <= 1) {
     work();
