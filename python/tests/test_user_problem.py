@@ -131,8 +131,8 @@ def test_errors_reach_python():
         gaitlab.optimise(NoBounds(), "nsga2")
     with pytest.raises(gaitlab.InputError, match="'archive' does nothing for optimiser 'nsga2'"):
         gaitlab.optimise(Zdt1(), "nsga2", archive=10)
-    with pytest.raises(gaitlab.InputError, match="unknown optimiser 'nsga3'"):
-        gaitlab.optimise(Zdt1(), "nsga3")
+    with pytest.raises(gaitlab.InputError, match="unknown optimiser 'nsga4'"):
+        gaitlab.optimise(Zdt1(), "nsga4")
     with pytest.raises(TypeError, match="unknown option"):
         gaitlab.optimise(Zdt1(), "nsga2", populaton=10)
 

@@ -132,9 +132,10 @@ const std::string kZdt1 =
 const std::string kGait =
     "optimise --optimiser nsga2 --gait basic --population 4 "
     "--generations 1 --seed 5 --out ";
+// Every generation checkpointed (the default is one per second), so the kill lands between.
 const std::string kGaitLong =
     "optimise --optimiser nsga2 --gait basic --population 4 "
-    "--generations 3 --seed 5 --threads 1 --out ";
+    "--generations 3 --seed 5 --threads 1 --checkpoint-seconds 0 --out ";
 
 std::size_t checkpointed_generation(const fs::path& dir) {
   const std::string s = bytes(dir / "checkpoint/state.toml");

@@ -97,7 +97,8 @@ TEST(Registry, EveryOptimiserNamesTheOptionsItReads) {
   EXPECT_THAT(optimiser_options("random"), ElementsAre("population", "archive"));
   EXPECT_THAT(optimiser_options("nlopt:LN_COBYLA"),
               ElementsAre("evaluations_per_generation", "objective", "weights"));
-  EXPECT_THROW(optimiser_options("nsga3"), InputError);
+  EXPECT_THAT(optimiser_options("nsga3"), ElementsAre("population"));
+  EXPECT_THROW(optimiser_options("nsga4"), InputError);
 }
 
 }  // namespace
