@@ -52,7 +52,16 @@ std::vector<Vector> Nsga3::reference_points(std::size_t m) const {
                        std::to_string(kLimit) + " reference points");
     return two_layer_directions(m, options_.divisions, options_.inner_divisions);
   }
-  return default_directions(m);
+  if (options_.population == 0) return default_directions(m);
+  // A population given without divisions: the largest lattice with at most that many points, so
+  // every member can hold a niche (as MOEA/D sizes its weights).
+  if (das_dennis_count(m, 1) > options_.population)
+    throw InputError("nsga3: population " + std::to_string(options_.population) + " is below the " +
+                     std::to_string(m) +
+                     " reference points of the smallest lattice; give divisions");
+  std::size_t p = 1;
+  while (das_dennis_count(m, p + 1) <= options_.population) ++p;
+  return das_dennis(m, p);
 }
 
 std::size_t Nsga3::population_for(std::size_t m) const {

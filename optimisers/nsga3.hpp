@@ -38,7 +38,8 @@ namespace gaitlab {
 
 struct Nsga3Options {
   std::size_t population = 0;  // 0: smallest multiple of 4 >= the reference points
-  // Divisions p of the boundary layer and of the inner layer (0: none). divisions = 0: the
+  // Divisions p of the boundary layer and of the inner layer (0: none). divisions = 0: with a
+  // population given, the largest Das-Dennis lattice of at most that many points; without, the
   // default_directions for the number of objectives (core/reference_directions.hpp; the
   // paper's for 3, 5, 8, 10 and 15 objectives).
   std::size_t divisions = 0;

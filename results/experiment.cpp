@@ -717,14 +717,19 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
 
   // Summary statistics.
   const std::string baseline = o.baseline.empty() ? o.optimisers.front() : o.baseline;
-  std::ostringstream csv, md;
+  constexpr double kAlpha = 0.05;  // significance level of the markers
+  std::ostringstream csv, md, tex;
   csv << "# Median and quartiles (Hyndman-Fan type 7) of each indicator over the runs of each\n"
       << "# (problem, optimiser); runs: runs with a value (NA excluded); best: 1 for the best "
          "median\n"
       << "# of the (problem, indicator) (hypervolume larger, others smaller); p_value: two-sided\n"
-      << "# Wilcoxon rank-sum against the baseline optimiser (NA for the baseline itself).\n"
-      << "# Units as runs.csv.\n"
-      << "problem,indicator,optimiser,runs,median,q1,q3,iqr,best,p_value,baseline\n";
+      << "# Wilcoxon rank-sum against the baseline optimiser (NA for the baseline itself);\n"
+      << "# p_holm: p_value Holm-adjusted over the (problem, indicator)'s comparisons with the\n"
+      << "# baseline; a12: Vargha-Delaney A12, the probability that a run of this optimiser beats\n"
+      << "# one of the baseline's on this indicator (ties count half; 0.5: no effect); marker:\n"
+      << "# + better / - worse than the baseline at p_holm < 0.05, = neither. Units as runs.csv.\n"
+      << "problem,indicator,optimiser,runs,median,q1,q3,iqr,best,p_value,p_holm,a12,marker,"
+         "baseline\n";
   md << "# Experiment summary\n\n"
      << "Grid: problems " << join(o.problems, ", ") << "; optimisers " << join(o.optimisers, ", ")
      << "; seeds 1.." << o.seeds << " (run k uses seed k); budget "
@@ -733,12 +738,55 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
      << "; population " << (o.population ? std::to_string(o.population) : "optimiser default")
      << ".\n\n"
      << "Cells: median (IQR) over the runs of the final fronts; **bold**: best median of the row "
-        "(hypervolume: largest; the others: smallest); p: two-sided Wilcoxon rank-sum p-value "
-        "against the baseline `"
+        "(hypervolume: largest; the others: smallest); ▲ / ▽: better / worse than the baseline `"
      << baseline
-     << "`. Indicators in the minimised indicator space (results/experiment.hpp); "
-        "single-objective optimisers (ga, nlopt) optimise objective 0 (benchmarks) or fitness "
-        "(gaits) and are measured on all objectives. NA: not applicable.\n";
+     << "` at Holm-adjusted p < 0.05 (two-sided Wilcoxon rank-sum, Holm over the row's "
+        "comparisons with the baseline), = neither; A: Vargha-Delaney A12, the probability that a "
+        "run beats one of the baseline's (0.5 no effect; |A - 0.5| >= 0.21 large). Indicators in "
+        "the minimised indicator space (results/experiment.hpp); single-objective optimisers (ga, "
+        "nlopt) optimise objective 0 (benchmarks) or fitness (gaits) and are measured on all "
+        "objectives. NA: not applicable. The same tables in LaTeX: `summary.tex`.\n";
+  // What the design can and cannot show, said before any table.
+  {
+    const double p_min = min_rank_sum_p(o.seeds, o.seeds);
+    if (o.optimisers.size() > 1 && p_min >= kAlpha)
+      md << "\n**No comparison can be significant:** with " << o.seeds
+         << " runs per optimiser the smallest p the rank-sum test can give is " << brief(p_min)
+         << " (complete separation), not below " << kAlpha
+         << "; every marker is =. At least 4 runs each are needed (p >= 0.029), more for several "
+            "comparisons after Holm's correction.\n";
+    for (auto& problem : o.problems) {
+      std::map<std::string, std::vector<double>> used;
+      for (auto& r : result.runs)
+        if (r.problem == problem) used[r.optimiser].push_back(double(r.evaluations));
+      std::string spread;
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (auto& opt : o.optimisers) {
+        if (used[opt].empty()) continue;
+        const double m = median(used[opt]);
+        lo = std::min(lo, m), hi = std::max(hi, m);
+        spread += (spread.empty() ? "" : ", ") + opt + " " + brief(m);
+      }
+      if (hi > lo)
+        md << "\n**Budgets differ on " << problem << "** (median evaluations per run: " << spread
+           << "): an optimiser's generation size sets where it stops; compare at equal "
+              "evaluations (`--evaluations`) to rule this out.\n";
+    }
+  }
+  tex << "% gaitlab experiment: median (IQR) per problem and indicator; $\\blacktriangle$ / "
+         "$\\triangledown$: better / worse than\n"
+      << "% the baseline (" << baseline
+      << ") at Holm-adjusted p < 0.05 (Wilcoxon rank-sum), = neither. Needs amssymb.\n";
+  auto tex_escape = [](std::string t) {
+    std::string out;
+    for (char ch : t) {
+      if (ch == '_' || ch == '&' || ch == '%' || ch == '#') out += '\\';
+      out += ch;
+    }
+    return out;
+  };
+  // Friedman over problems: each optimiser's median per problem and indicator.
+  std::map<std::string, std::map<std::string, std::map<std::string, double>>> medians;
   for (auto& problem : o.problems) {
     const auto& pi = info.at(problem);
     md << "\n## " << problem << "\n\nHypervolume reference ("
@@ -746,8 +794,14 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
        << ", " << join(pi.space.columns, ", ")
        << "): " << (pi.reference.empty() ? "NA" : vector_text(pi.reference)) << "\n\n";
     md << "| indicator |";
-    for (auto& opt : o.optimisers)
+    tex << "\n\\begin{table}\n\\centering\n\\caption{" << tex_escape(problem)
+        << "}\n\\begin{tabular}{l" << std::string(o.optimisers.size(), 'l')
+        << "}\n\\hline\nindicator";
+    for (auto& opt : o.optimisers) {
       md << " " << opt << (opt == baseline ? " (baseline)" : "") << " |";
+      tex << " & " << tex_escape(opt) << (opt == baseline ? " (baseline)" : "");
+    }
+    tex << " \\\\\n\\hline\n";
     md << "\n|---|";
     for (std::size_t j = 0; j < o.optimisers.size(); ++j) md << "---|";
     md << "\n";
@@ -764,27 +818,87 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
         if (!samples[opt].empty()) {
           q[opt] = quartiles(samples[opt]);
           const double m = q[opt].median;
+          medians[ind][problem][opt] = m;
           if (std::isnan(best) || (larger_is_better(ind) ? m > best : m < best)) best = m;
         }
-      md << "| " << ind << " |";
+      // The row's comparisons with the baseline, then Holm over them.
+      std::map<std::string, double> p, a12, holm;
+      std::vector<std::string> compared;
+      std::vector<double> family;
       for (auto& opt : o.optimisers) {
         const auto& s = samples[opt];
-        double p = kNaN;
-        if (opt != baseline && !s.empty() && !samples[baseline].empty())
-          p = rank_sum_test(s, samples[baseline]).p;
+        if (opt == baseline || s.empty() || samples[baseline].empty()) continue;
+        p[opt] = rank_sum_test(s, samples[baseline]).p;
+        a12[opt] = larger_is_better(ind) ? vargha_delaney_a12(s, samples[baseline])
+                                         : vargha_delaney_a12(samples[baseline], s);
+        compared.push_back(opt);
+        family.push_back(p[opt]);
+      }
+      const std::vector<double> adjusted = holm_adjust(family);
+      for (std::size_t k = 0; k < compared.size(); ++k) holm[compared[k]] = adjusted[k];
+      md << "| " << ind << " |";
+      tex << tex_escape(ind);
+      for (auto& opt : o.optimisers) {
+        const auto& s = samples[opt];
         const bool is_best = !s.empty() && q[opt].median == best;
+        const bool has = p.count(opt) > 0;
+        const char* marker = !has                                   ? ""
+                             : holm[opt] < kAlpha && a12[opt] > 0.5 ? "+"
+                             : holm[opt] < kAlpha && a12[opt] < 0.5 ? "-"
+                                                                    : "=";
         csv << problem << "," << ind << "," << opt << "," << s.size() << ","
             << (s.empty() ? "NA,NA,NA,NA"
                           : field(q[opt].median) + "," + field(q[opt].q1) + "," + field(q[opt].q3) +
                                 "," + field(q[opt].iqr()))
-            << "," << (is_best ? 1 : 0) << "," << field(p) << "," << baseline << "\n";
+            << "," << (is_best ? 1 : 0) << "," << (has ? field(p[opt]) : "NA") << ","
+            << (has ? field(holm[opt]) : "NA") << "," << (has ? field(a12[opt]) : "NA") << ","
+            << (has ? marker : "NA") << "," << baseline << "\n";
         std::string cell =
             s.empty() ? "NA" : brief(q[opt].median) + " (" + brief(q[opt].iqr()) + ")";
-        if (is_best) cell = "**" + cell + "**";
-        if (!std::isnan(p)) cell += " p=" + brief(p);
+        std::string tcell =
+            s.empty() ? "NA" : brief(q[opt].median) + " (" + brief(q[opt].iqr()) + ")";
+        if (is_best) cell = "**" + cell + "**", tcell = "\\textbf{" + tcell + "}";
+        if (has) {
+          const std::string m = marker;
+          cell += m == "+" ? " ▲" : m == "-" ? " ▽" : " =";
+          cell += " p=" + brief(p[opt]) + " A=" + brief(a12[opt]);
+          tcell += m == "+" ? " $\\blacktriangle$" : m == "-" ? " $\\triangledown$" : " =";
+        }
         md << " " << cell << " |";
+        tex << " & " << tcell;
       }
       md << "\n";
+      tex << " \\\\\n";
+    }
+    tex << "\\hline\n\\end{tabular}\n\\end{table}\n";
+  }
+  // Friedman average ranks across problems (needs every optimiser on every problem).
+  if (o.problems.size() >= 2 && o.optimisers.size() >= 2) {
+    md << "\n## Average ranks across problems (Friedman)\n\n"
+       << "Rank 1 = best median on a problem (mid-ranks for ties), averaged over the "
+       << o.problems.size()
+       << " problems; p: Friedman's test (chi-square with the ties correction) that all "
+          "optimisers rank alike. Few problems make it weak.\n\n| indicator |";
+    for (auto& opt : o.optimisers) md << " " << opt << " |";
+    md << " p |\n|---|";
+    for (std::size_t j = 0; j <= o.optimisers.size(); ++j) md << "---|";
+    md << "\n";
+    for (auto& ind : names) {
+      std::vector<std::vector<double>> blocks;
+      for (auto& problem : o.problems) {
+        std::vector<double> row;
+        for (auto& opt : o.optimisers) {
+          auto it = medians[ind][problem].find(opt);
+          if (it == medians[ind][problem].end()) break;
+          row.push_back(it->second);
+        }
+        if (row.size() == o.optimisers.size()) blocks.push_back(row);
+      }
+      if (blocks.size() < 2) continue;
+      const FriedmanResult fr = friedman_test(blocks, larger_is_better(ind));
+      md << "| " << ind << " (" << blocks.size() << " problems) |";
+      for (double r : fr.average_rank) md << " " << brief(r) << " |";
+      md << " " << brief(fr.p) << " |\n";
     }
   }
 
@@ -875,6 +989,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
 
   write(result, out / "summary.csv", csv.str());
   write(result, out / "summary.md", md.str());
+  write(result, out / "summary.tex", tex.str());
   return result;
 }
 

@@ -7,7 +7,11 @@
 //   experiment.toml  the grid configuration; a rerun with a different one is an InputError
 //   runs.csv         one row per run: indicators of its final front, evaluations, seconds
 //   history.csv      one row per run and generation: indicators against evaluations
-//   summary.csv/.md  median, quartiles, best marked, rank-sum p-value per (problem, optimiser)
+//   summary.csv/.md  median, quartiles, best marked, rank-sum p-value, Holm-adjusted p, A12
+//                    and a better/worse/equal marker per (problem, optimiser) against the
+//                    baseline; Friedman average ranks across problems; warnings when the seed
+//                    count cannot reach p < 0.05 or the optimisers' budgets differ
+//   summary.tex      the per-problem tables in LaTeX
 //   references.csv   the hypervolume reference point of each problem
 // and per run, beside run_job's files, generations.csv: every generation's feasible
 // non-dominated front in the indicator space (below), appended as the run goes, so history.csv

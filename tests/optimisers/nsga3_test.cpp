@@ -43,6 +43,13 @@ TEST(Nsga3, PopulationSizesFromThePaper) {
   EXPECT_EQ(Nsga3(o).population_for(3), 40u);
   EXPECT_EQ(Nsga3(o).reference_points(3).size(), 15u);
   EXPECT_THROW(n3.reference_points(1), InputError);
+  Nsga3Options given;
+  given.population = 20;
+  EXPECT_EQ(Nsga3(given).reference_points(2).size(), 20u);  // p = 19
+  EXPECT_EQ(Nsga3(given).reference_points(3).size(), 15u);  // p = 4: C(6, 2) <= 20 < C(7, 2)
+  EXPECT_EQ(Nsga3(given).population_for(3), 20u);
+  given.population = 4;
+  EXPECT_THROW(Nsga3(given).reference_points(5), InputError);
 }
 
 TEST(Nsga3, SelectionByHand) {

@@ -112,13 +112,13 @@ TEST_F(Experiment, GridWritesEveryFileWithTheRightRowsAndColumns) {
     }
 
   const CsvTable summary = read_csv(path("e/summary.csv"));
-  EXPECT_EQ(summary.columns,
-            (std::vector<std::string>{"problem", "indicator", "optimiser", "runs", "median", "q1",
-                                      "q3", "iqr", "best", "p_value", "baseline"}));
+  EXPECT_EQ(summary.columns, (std::vector<std::string>{
+                                 "problem", "indicator", "optimiser", "runs", "median", "q1", "q3",
+                                 "iqr", "best", "p_value", "p_holm", "a12", "marker", "baseline"}));
   ASSERT_EQ(summary.rows.size(), 2u * 6u * 3u);
   std::map<std::string, int> best;
   for (auto& r : summary.rows) {
-    EXPECT_EQ(r[10], "nsga2");  // default baseline: the first optimiser
+    EXPECT_EQ(r[13], "nsga2");  // default baseline: the first optimiser
     if (r[0] == "dtlz2" && r[1] == "spread") {
       EXPECT_EQ(r[4], "NA");
     } else {
@@ -136,6 +136,15 @@ TEST_F(Experiment, GridWritesEveryFileWithTheRightRowsAndColumns) {
     const auto& r = summary.rows[i];
     if (r[0] == "zdt1" && r[1] == "igd" && r[2] == "random") {
       EXPECT_NEAR(summary.number(i, 9), 2.0 / 252.0, 1e-12);
+      // Holm over the row's two comparisons (random, ga): at least the raw p, at most twice it.
+      EXPECT_GE(summary.number(i, 10), summary.number(i, 9));
+      EXPECT_LE(summary.number(i, 10), 2 * summary.number(i, 9) + 1e-15);
+      EXPECT_EQ(summary.number(i, 11), 0.0);  // no random run beats an NSGA-II run
+      EXPECT_EQ(r[12], "-");                  // worse at Holm-adjusted p < 0.05
+    }
+    if (r[2] == "nsga2") {
+      EXPECT_EQ(r[10], "NA");
+      EXPECT_EQ(r[12], "NA");
     }
     if (r[0] == "zdt1" && r[1] == "igd" && r[2] == "nsga2") {
       EXPECT_EQ(r[8], "1");
@@ -147,10 +156,38 @@ TEST_F(Experiment, GridWritesEveryFileWithTheRightRowsAndColumns) {
   EXPECT_THAT(md, ::testing::HasSubstr("## dtlz2"));
   EXPECT_THAT(md, ::testing::HasSubstr("| hypervolume |"));
   EXPECT_THAT(md, ::testing::HasSubstr("**"));
+  EXPECT_THAT(md, ::testing::HasSubstr(" ▽ p="));
+  EXPECT_THAT(md, ::testing::HasSubstr("## Average ranks across problems (Friedman)"));
+  EXPECT_THAT(md, ::testing::Not(::testing::HasSubstr("No comparison can be significant")));
+  const std::string tex = slurp(path("e/summary.tex"));
+  EXPECT_THAT(tex, ::testing::HasSubstr("\\begin{tabular}{llll}"));
+  EXPECT_THAT(tex, ::testing::HasSubstr("$\\triangledown$"));
+  EXPECT_THAT(tex, ::testing::HasSubstr("igd\\_plus"));  // escaped for LaTeX
   EXPECT_TRUE(fs::exists(path("e/experiment.toml")));
   EXPECT_EQ(read_csv(path("e/references.csv")).rows.size(), 2u);
   const CsvTable gens = read_csv(path("e/runs/zdt1/nsga2/seed1/generations.csv"));
   EXPECT_EQ(gens.comment_value("objectives"), "f1:min,f2:min");
+}
+
+TEST_F(Experiment, SummarySaysWhenSeedsCannotReachSignificanceOrBudgetsDiffer) {
+  // 3 seeds: the smallest two-sided rank-sum p is 2 / C(6, 3) = 0.1, so every marker is '='.
+  // A generation budget: ga evaluates its children only (population less its elites), nsga2 20
+  // per generation, so they stop at different evaluation counts, and the summary says so.
+  const auto j = run_json(
+      "experiment --problems zdt1 --optimisers nsga2,ga --seeds 3 --generations 3 --population "
+      "20 --threads 1 --out " +
+      path("s"));
+  const std::string md = slurp(path("s/summary.md"));
+  EXPECT_THAT(md, ::testing::HasSubstr("**No comparison can be significant:** with 3 runs"));
+  EXPECT_THAT(md, ::testing::HasSubstr("smallest p the rank-sum test can give is 0.1"));
+  EXPECT_THAT(md, ::testing::HasSubstr("**Budgets differ on zdt1**"));
+  const CsvTable summary = read_csv(path("s/summary.csv"));
+  for (auto& r : summary.rows)
+    if (r[2] == "ga" && r[4] != "NA") {
+      EXPECT_EQ(r[12], "=") << r[1];
+    }
+  // One problem: no Friedman ranks.
+  EXPECT_THAT(md, ::testing::Not(::testing::HasSubstr("Friedman")));
 }
 
 TEST_F(Experiment, ResultsDoNotDependOnTheThreadCount) {
