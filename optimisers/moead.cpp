@@ -25,18 +25,12 @@ bool MoeadOptions::valid(std::string* why) const {
     return fail("moead: delta must be in [0, 1], got " + std::to_string(delta));
   if (!(theta >= 0.0) || !std::isfinite(theta))
     return fail("moead: theta must be finite and >= 0, got " + std::to_string(theta));
-  if (!(eta_c >= 0.0) || !std::isfinite(eta_c))
-    return fail("moead: eta_c must be finite and >= 0, got " + std::to_string(eta_c));
-  if (!(p_c >= 0.0 && p_c <= 1.0))
-    return fail("moead: p_c must be in [0, 1], got " + std::to_string(p_c));
+  if (const std::string e = variation_error("moead", eta_c, p_c, eta_m, p_m); !e.empty())
+    return fail(e);
   if (!(cr >= 0.0 && cr <= 1.0))
     return fail("moead: cr must be in [0, 1], got " + std::to_string(cr));
   if (!(f > 0.0) || !std::isfinite(f))
     return fail("moead: f must be finite and > 0, got " + std::to_string(f));
-  if (!(eta_m >= 0.0) || !std::isfinite(eta_m))
-    return fail("moead: eta_m must be finite and >= 0, got " + std::to_string(eta_m));
-  if (!(p_m >= 0.0 && p_m <= 1.0))
-    return fail("moead: p_m must be in [0, 1], got " + std::to_string(p_m));
   return true;
 }
 
@@ -82,20 +76,9 @@ double decomposed(const Vector& f, const Vector& w, const Vector& z, Decompositi
 
 Population Moead::initialise(const Problem& problem, const Vector& start,
                              const Evaluator& evaluator, Rng& rng) const {
-  const std::size_t n = weights(problem.objectives().size()).size();
-  const Vector lo = problem.lower(), hi = problem.upper();
-  const std::vector<bool> integer = problem.integer();
-  Vector seed = start.empty() ? problem.default_point() : start;
-  if (!seed.empty() && seed.size() != problem.dimension())
-    throw InputError("moead: start point has " + std::to_string(seed.size()) + " values; '" +
-                     problem.name() + "' needs " + std::to_string(problem.dimension()));
-  std::vector<Vector> points;
-  if (!seed.empty()) {
-    repair(seed, lo, hi, integer);
-    points.push_back(seed);
-  }
-  while (points.size() < n) points.push_back(uniform_point(lo, hi, integer, rng));
-  return evaluate_points(problem, evaluator, std::move(points));
+  return evaluate_points(
+      problem, evaluator,
+      start_and_uniform(problem, start, weights(problem.objectives().size()).size(), rng, "moead"));
 }
 
 namespace {

@@ -17,14 +17,8 @@ bool Nsga2Options::valid(std::string* why) const {
   };
   if (population < 4 || population % 2 != 0)
     return fail("nsga2: population must be even and >= 4, got " + std::to_string(population));
-  if (!(eta_c >= 0.0) || !std::isfinite(eta_c))
-    return fail("nsga2: eta_c must be finite and >= 0, got " + std::to_string(eta_c));
-  if (!(p_c >= 0.0 && p_c <= 1.0))
-    return fail("nsga2: p_c must be in [0, 1], got " + std::to_string(p_c));
-  if (!(eta_m >= 0.0) || !std::isfinite(eta_m))
-    return fail("nsga2: eta_m must be finite and >= 0, got " + std::to_string(eta_m));
-  if (!(p_m >= 0.0 && p_m <= 1.0))
-    return fail("nsga2: p_m must be in [0, 1], got " + std::to_string(p_m));
+  if (const std::string e = variation_error("nsga2", eta_c, p_c, eta_m, p_m); !e.empty())
+    return fail(e);
   return true;
 }
 

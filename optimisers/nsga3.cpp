@@ -23,14 +23,8 @@ bool Nsga3Options::valid(std::string* why) const {
   if (divisions == 0 && inner_divisions != 0)
     return fail("nsga3: inner_divisions needs divisions (got divisions 0, inner_divisions " +
                 std::to_string(inner_divisions) + ")");
-  if (!(eta_c >= 0.0) || !std::isfinite(eta_c))
-    return fail("nsga3: eta_c must be finite and >= 0, got " + std::to_string(eta_c));
-  if (!(p_c >= 0.0 && p_c <= 1.0))
-    return fail("nsga3: p_c must be in [0, 1], got " + std::to_string(p_c));
-  if (!(eta_m >= 0.0) || !std::isfinite(eta_m))
-    return fail("nsga3: eta_m must be finite and >= 0, got " + std::to_string(eta_m));
-  if (!(p_m >= 0.0 && p_m <= 1.0))
-    return fail("nsga3: p_m must be in [0, 1], got " + std::to_string(p_m));
+  if (const std::string e = variation_error("nsga3", eta_c, p_c, eta_m, p_m); !e.empty())
+    return fail(e);
   return true;
 }
 
@@ -72,20 +66,9 @@ std::size_t Nsga3::population_for(std::size_t m) const {
 
 Population Nsga3::initialise(const Problem& problem, const Vector& start,
                              const Evaluator& evaluator, Rng& rng) const {
-  const std::size_t n = population_for(problem.objectives().size());
-  const Vector lo = problem.lower(), hi = problem.upper();
-  const std::vector<bool> integer = problem.integer();
-  Vector seed = start.empty() ? problem.default_point() : start;
-  if (!seed.empty() && seed.size() != problem.dimension())
-    throw InputError("nsga3: start point has " + std::to_string(seed.size()) + " values; '" +
-                     problem.name() + "' needs " + std::to_string(problem.dimension()));
-  std::vector<Vector> points;
-  if (!seed.empty()) {
-    repair(seed, lo, hi, integer);
-    points.push_back(seed);
-  }
-  while (points.size() < n) points.push_back(uniform_point(lo, hi, integer, rng));
-  return evaluate_points(problem, evaluator, std::move(points));
+  return evaluate_points(
+      problem, evaluator,
+      start_and_uniform(problem, start, population_for(problem.objectives().size()), rng, "nsga3"));
 }
 
 namespace {

@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include "core/error.hpp"
+
 namespace gaitlab {
 
 namespace {
@@ -172,6 +174,36 @@ std::size_t roulette(const std::vector<double>& weights, Rng& rng) {
   for (std::size_t i = weights.size(); i-- > 0;)
     if (weights[i] > 0.0) return i;
   return 0;
+}
+
+std::string variation_error(const std::string& who, double eta_c, double p_c, double eta_m,
+                            double p_m) {
+  if (!(eta_c >= 0.0) || !std::isfinite(eta_c))
+    return who + ": eta_c must be finite and >= 0, got " + std::to_string(eta_c);
+  if (!(p_c >= 0.0 && p_c <= 1.0))
+    return who + ": p_c must be in [0, 1], got " + std::to_string(p_c);
+  if (!(eta_m >= 0.0) || !std::isfinite(eta_m))
+    return who + ": eta_m must be finite and >= 0, got " + std::to_string(eta_m);
+  if (!(p_m >= 0.0 && p_m <= 1.0))
+    return who + ": p_m must be in [0, 1], got " + std::to_string(p_m);
+  return "";
+}
+
+std::vector<Vector> start_and_uniform(const Problem& problem, const Vector& start, std::size_t n,
+                                      Rng& rng, const std::string& who) {
+  const Vector lo = problem.lower(), hi = problem.upper();
+  const std::vector<bool> integer = problem.integer();
+  Vector seed = start.empty() ? problem.default_point() : start;
+  if (!seed.empty() && seed.size() != problem.dimension())
+    throw InputError(who + ": start point has " + std::to_string(seed.size()) + " values; '" +
+                     problem.name() + "' needs " + std::to_string(problem.dimension()));
+  std::vector<Vector> points;
+  if (!seed.empty()) {
+    repair(seed, lo, hi, integer);
+    points.push_back(seed);
+  }
+  while (points.size() < n) points.push_back(uniform_point(lo, hi, integer, rng));
+  return points;
 }
 
 Population evaluate_points(const Problem& problem, const Evaluator& evaluator,

@@ -2,6 +2,7 @@
 // Variation and selection operators shared by the GA and NSGA-II (kept together, as pagmo keeps
 // its in utils). All randomness comes from the Rng passed in; none of them evaluates anything.
 #include <cstddef>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -66,6 +67,17 @@ std::vector<std::size_t> mating_selection(const std::vector<std::size_t>& rank,
 // Fitness-proportional (roulette-wheel) selection: index i with probability w_i / sum(w).
 // Weights must be finite and >= 0 with a positive sum (std::invalid_argument otherwise).
 std::size_t roulette(const std::vector<double>& weights, Rng& rng);
+
+// The SBX and polynomial-mutation settings every evolutionary optimiser takes: "" when valid,
+// else the message, prefixed by `who` ("nsga2: eta_c must be finite and >= 0, got -1.000000").
+std::string variation_error(const std::string& who, double eta_c, double p_c, double eta_m,
+                            double p_m);
+
+// The first population's points: `start` (else the problem's default_point(), if any) repaired
+// into the box, then uniform random points up to n. InputError (naming `who`) when the start
+// point has the wrong length.
+std::vector<Vector> start_and_uniform(const Problem& problem, const Vector& start, std::size_t n,
+                                      Rng& rng, const std::string& who);
 
 // Evaluate points as one batch through the evaluator; individuals in the order of `points`.
 Population evaluate_points(const Problem& problem, const Evaluator& evaluator,

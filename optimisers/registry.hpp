@@ -16,10 +16,10 @@ namespace gaitlab {
 struct OptimiserConfig {
   std::size_t population = 0;  // 0: the optimiser's default (ga 10, nsga2 100, smsemoa 100, random
                                // 100, nsga3 from its reference points)
-  std::size_t objective = 0;     // ga, nlopt (Scalarisation::objective): objective optimised
-  std::optional<double> target;  // ga: stopping target (see GaOptions::target)
-  std::size_t archive = 1000;    // random: archive cap
-  std::size_t evaluations_per_generation = 50;             // nlopt: new evaluations per generation
+  std::size_t objective = 0;   // ga, nlopt (Scalarisation::objective): objective optimised
+  std::optional<double> target;                 // ga: stopping target (see GaOptions::target)
+  std::size_t archive = 1000;                   // random: archive cap
+  std::size_t evaluations_per_generation = 50;  // nlopt: new evaluations per generation
   Scalarisation scalarisation = Scalarisation::objective;  // nlopt
   std::vector<double> weights;                             // nlopt weighted_sum
   bool around_start = false;  // nsga2: initial population around the start point

@@ -20,14 +20,8 @@ bool SmsEmoaOptions::valid(std::string* why) const {
   if (offspring < 1 || offspring > population)
     return fail("smsemoa: offspring must be in 1..population (" + std::to_string(population) +
                 "), got " + std::to_string(offspring));
-  if (!(eta_c >= 0.0) || !std::isfinite(eta_c))
-    return fail("smsemoa: eta_c must be finite and >= 0, got " + std::to_string(eta_c));
-  if (!(p_c >= 0.0 && p_c <= 1.0))
-    return fail("smsemoa: p_c must be in [0, 1], got " + std::to_string(p_c));
-  if (!(eta_m >= 0.0) || !std::isfinite(eta_m))
-    return fail("smsemoa: eta_m must be finite and >= 0, got " + std::to_string(eta_m));
-  if (!(p_m >= 0.0 && p_m <= 1.0))
-    return fail("smsemoa: p_m must be in [0, 1], got " + std::to_string(p_m));
+  if (const std::string e = variation_error("smsemoa", eta_c, p_c, eta_m, p_m); !e.empty())
+    return fail(e);
   if (samples < 100) return fail("smsemoa: samples must be >= 100, got " + std::to_string(samples));
   return true;
 }
@@ -39,19 +33,8 @@ SmsEmoa::SmsEmoa(SmsEmoaOptions options) : options_(std::move(options)) {
 
 Population SmsEmoa::initialise(const Problem& problem, const Vector& start,
                                const Evaluator& evaluator, Rng& rng) const {
-  const Vector lo = problem.lower(), hi = problem.upper();
-  const std::vector<bool> integer = problem.integer();
-  Vector seed = start.empty() ? problem.default_point() : start;
-  if (!seed.empty() && seed.size() != problem.dimension())
-    throw InputError("smsemoa: start point has " + std::to_string(seed.size()) + " values; '" +
-                     problem.name() + "' needs " + std::to_string(problem.dimension()));
-  std::vector<Vector> points;
-  if (!seed.empty()) {
-    repair(seed, lo, hi, integer);
-    points.push_back(seed);
-  }
-  while (points.size() < options_.population) points.push_back(uniform_point(lo, hi, integer, rng));
-  return evaluate_points(problem, evaluator, std::move(points));
+  return evaluate_points(problem, evaluator,
+                         start_and_uniform(problem, start, options_.population, rng, "smsemoa"));
 }
 
 std::vector<double> hypervolume_contributions(const std::vector<Vector>& front,
