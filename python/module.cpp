@@ -25,6 +25,7 @@
 #include "core/pareto.hpp"
 #include "optimisers/registry.hpp"
 #include "python/py_problem.hpp"
+#include "results/experiment.hpp"
 #include "results/optimise_job.hpp"
 #include "results/run_files.hpp"
 #include "robots/steve/walk_record.hpp"
@@ -267,9 +268,9 @@ py::dict optimise(const py::object& problem_arg, const std::string& optimiser,
     if (job.generations == 0) throw InputError("generations must be >= 1");
   }
   if (!evaluations.is_none()) job.evaluations = count_of(evaluations, "evaluations");
-  if (checkpoint_every == 0) throw InputError("checkpoint_every must be >= 1");
-  if (!(checkpoint_seconds >= 0) || !std::isfinite(checkpoint_seconds))
-    throw InputError("checkpoint_seconds must be finite and >= 0");
+  // As RunOptions: checkpoint_every 0 = no generation rule; checkpoint_seconds inf = no time rule.
+  if (!(checkpoint_seconds >= 0))
+    throw InputError("checkpoint_seconds must be >= 0 (inf: no time rule)");
   if (out.empty()) throw InputError("out: the run folder must not be empty");
 
   RunProblem rp = run_problem(problem_arg);
@@ -375,6 +376,73 @@ double against_truth(const py::object& front, const py::object& truth) {
 
 }  // namespace
 
+namespace {
+
+// gaitlab.experiment: the grid of `gaitlab experiment`, where a problem may also be an object
+// (a gaitlab.problem(...) or one written in Python: it runs under its own name).
+py::dict experiment(const py::list& problems, const std::vector<std::string>& optimisers,
+                    std::size_t seeds, std::size_t evaluations, std::size_t generations,
+                    std::size_t population, const std::string& baseline, unsigned threads,
+                    const std::string& out, bool quiet) {
+  ExperimentOptions o;
+  for (const py::handle item : problems) {
+    const py::object p = py::reinterpret_borrow<py::object>(item);
+    if (py::isinstance<py::str>(p)) {
+      o.problems.push_back(p.cast<std::string>());
+      continue;
+    }
+    RunProblem rp = run_problem(p);
+    ExperimentProblem ep;
+    std::string name;
+    if (rp.catalogue) {
+      name = rp.catalogue->name;
+      ep.problem = make_problem(name, rp.catalogue->config);
+    } else {
+      name = rp.user->name();
+      ep.problem = rp.user;
+      ep.constraints = rp.user->constraint_texts();
+    }
+    o.problems.push_back(name);
+    o.problem_objects[name] = std::move(ep);
+  }
+  o.optimisers = optimisers;
+  o.seeds = seeds;
+  o.evaluations = evaluations;
+  o.generations = generations;
+  o.population = population;
+  o.baseline = baseline;
+  o.threads = threads;
+  o.out = out;
+  o.quiet = quiet;
+  ExperimentResult r;
+  {
+    py::gil_scoped_release nogil;  // a Python problem takes the GIL back for its batches
+    r = run_experiment(o);
+  }
+  py::list runs;
+  for (const RunRecord& rec : r.runs) {
+    py::dict d;
+    d["problem"] = rec.problem;
+    d["optimiser"] = rec.optimiser;
+    d["seed"] = rec.seed;
+    d["generations"] = rec.generations;
+    d["evaluations"] = rec.evaluations;
+    d["front_size"] = rec.front_size;
+    for (const std::string& name : indicator_names())
+      d[py::str(name)] = indicator_value(rec.indicators, name);
+    runs.append(d);
+  }
+  py::dict result;
+  result["runs"] = runs;
+  result["executed"] = r.executed;
+  result["resumed"] = r.resumed;
+  result["skipped"] = r.skipped;
+  result["out"] = out;
+  return result;
+}
+
+}  // namespace
+
 PYBIND11_MODULE(_gaitlab, m) {
   m.doc() = "gaitlab: multi-objective optimisation of legged-robot gaits (C++ core)";
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
@@ -444,6 +512,10 @@ PYBIND11_MODULE(_gaitlab, m) {
         py::arg("seconds") = py::none(),
         "A catalogue problem: zdt1..zdt6, dtlz1..dtlz7 (objectives = M), sum-of-values, "
         "gait-basic, gait-tripod (gait_objectives, space file, rollout seconds).");
+
+  m.def("_experiment", &experiment, py::arg("problems"), py::arg("optimisers"), py::arg("seeds"),
+        py::arg("evaluations"), py::arg("generations"), py::arg("population"),
+        py::arg("baseline"), py::arg("threads"), py::arg("out"), py::arg("quiet"));
 
   m.def("_optimise", &optimise, py::arg("problem"), py::arg("optimiser"), py::arg("population"),
         py::arg("generations"), py::arg("evaluations"), py::arg("seed"), py::arg("threads"),

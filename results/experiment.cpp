@@ -322,6 +322,10 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
   job.optimiser = c.optimiser;
   job.problem = c.problem;
   job.problem_config = problem_config(c.problem, c.optimiser);
+  if (const auto it = o.problem_objects.find(c.problem); it != o.problem_objects.end()) {
+    job.problem_object = it->second.problem;
+    job.constraints = it->second.constraints;
+  }
   job.optimiser_config.population = o.population;  // objective 0 for ga / nlopt (default)
   job.generations = o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
   job.evaluations = o.evaluations;
@@ -342,11 +346,17 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
   return job.resume;
 }
 
-// The indicator space of `name` as run_experiment sets it up (problem config of the first
-// optimiser).
+// The problem `name` of the grid: the user's object, else the catalogue's (problem config of
+// the first optimiser, which fixes the indicator space).
+std::shared_ptr<const Problem> grid_problem(const ExperimentOptions& o, const std::string& name) {
+  const auto it = o.problem_objects.find(name);
+  if (it != o.problem_objects.end()) return it->second.problem;
+  return make_problem(name, problem_config(name, o.optimisers.front()));
+}
+
+// The indicator space of `name` as run_experiment sets it up.
 Space problem_space(const ExperimentOptions& o, const std::string& name) {
-  auto problem = make_problem(name, problem_config(name, o.optimisers.front()));
-  return space_of(name, *problem);
+  return space_of(name, *grid_problem(o, name));
 }
 
 // An MPI task (run_experiment under mpirun): the grid, the folder, the threads and the cell.
@@ -424,7 +434,12 @@ void validate(const ExperimentOptions& o) {
       if (!seen.insert(n).second) throw InputError(what + " names '" + n + "' twice");
     }
   };
-  check_list(o.problems, problem_names(), "problems");
+  std::vector<std::string> problems = problem_names();
+  for (auto& [name, object] : o.problem_objects) {
+    if (!object.problem) throw InputError("problem '" + name + "' has no problem object");
+    problems.push_back(name);
+  }
+  check_list(o.problems, problems, "problems");
   check_list(o.optimisers, optimiser_names(), "optimisers");
   if (o.seeds < 1) throw InputError("seeds must be >= 1 (got 0)");
   if ((o.evaluations > 0) == (o.generations > 0))
@@ -524,12 +539,14 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   // Problems: indicator space, true front, reference.
   std::map<std::string, ProblemInfo> info;
   for (auto& name : o.problems) {
-    auto problem = make_problem(name, problem_config(name, o.optimisers.front()));
+    const auto problem = grid_problem(o, name);
     ProblemInfo pi;
     pi.space = space_of(name, *problem);
     if (auto* b = dynamic_cast<const BenchmarkProblem*>(problem.get())) {
       pi.truth = b->true_front(o.truth_points);
       pi.reference = b->default_reference();
+    } else if (!problem->reference_point().empty()) {
+      pi.reference = problem->reference_point();  // a user problem's own convention
     } else {
       pi.derived = true;
     }
@@ -600,7 +617,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
                        c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed) +
                            (resumed ? " (resumed)" : ""));
   };
-  if (mpi::active() && to_run.size() > 1) {
+  if (mpi::active() && to_run.size() > 1 && o.problem_objects.empty()) {
     // Under mpirun: whole runs to the worker ranks (experiment_task), each into its own folder;
     // rank 0 keeps the lock on DIR and writes the summary from disk below, as after a resume.
     std::vector<std::string> tasks;

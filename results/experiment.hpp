@@ -35,6 +35,7 @@
 #include <cstddef>
 #include <iosfwd>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,8 +43,19 @@
 
 namespace gaitlab {
 
+// A problem of the user's (e.g. written in Python) that an experiment runs under a name of its
+// own, with the constraints ("NAME<=V") it carries.
+struct ExperimentProblem {
+  std::shared_ptr<const Problem> problem;
+  std::vector<std::string> constraints;
+};
+
 struct ExperimentOptions {
-  std::vector<std::string> problems;    // catalogue names; >= 1, no repeats
+  // Catalogue names, or keys of problem_objects; >= 1, no repeats.
+  std::vector<std::string> problems;
+  // default empty: a name of `problems` found here runs this object instead of the catalogue's
+  // (such runs stay on rank 0 under mpirun: a worker could not rebuild them).
+  std::map<std::string, ExperimentProblem> problem_objects;
   std::vector<std::string> optimisers;  // registry names; >= 1, no repeats
   std::size_t seeds = 0;                // >= 1: runs use seeds 1..seeds
   // Budget per run, exactly one of the two > 0. evaluations: the driver's max_evaluations (a run

@@ -33,7 +33,8 @@ from ._gaitlab import (  # noqa: F401  (re-exported)
 )
 
 __all__ = [
-    "InputError", "Problem", "Result", "convergence", "crowding_distances", "gd", "hypervolume",
+    "InputError", "Problem", "Result", "convergence", "crowding_distances", "experiment", "gd",
+    "hypervolume",
     "igd", "igd_plus", "nadir_reference", "non_dominated_sort", "nondominated", "optimise",
     "optimiser_names", "optimiser_options", "problem", "problem_names", "spread", "walk",
 ]
@@ -87,9 +88,25 @@ class Result:
                 f"generations, {self.evaluations} evaluations; {self.summary}>")
 
 
+def experiment(problems, optimisers, *, seeds, out, evaluations=0, generations=0, population=0,
+               baseline="", threads=0, quiet=True):
+    """The grid of `gaitlab experiment` (problem x optimiser x seed, resumable) into the folder
+    `out`: runs.csv, history.csv, summary.md/.csv/.tex, references.csv. `problems` holds catalogue
+    names, gaitlab.problem(...) objects or problems written in Python (each runs under its
+    name); exactly one of evaluations and generations is the budget per run. Returns a dict:
+    runs (one dict per run: problem, optimiser, seed, generations, evaluations, front_size and
+    the indicators), executed, resumed, skipped, out."""
+    if isinstance(problems, (str, bytes)) or not hasattr(problems, "__iter__"):
+        problems = [problems]
+    if isinstance(optimisers, str):
+        optimisers = [optimisers]
+    return _gaitlab._experiment(list(problems), list(optimisers), seeds, evaluations, generations,
+                                population, baseline, threads, os.fspath(out), quiet)
+
+
 def optimise(problem, optimiser="nsga2", *, population=None, generations=None, evaluations=None,
              seed=1, threads=0, out=None, resume=False, constraints=(), start=None, quiet=True,
-             cache=True, checkpoint_every=1, checkpoint_seconds=0.0, **options):
+             cache=True, checkpoint_every=0, checkpoint_seconds=1.0, **options):
     """Run `optimiser` (a registry name: gaitlab.optimiser_names()) on `problem` (a catalogue
     name, a gaitlab.problem(...) or a problem object written in Python).
 
@@ -99,7 +116,9 @@ def optimise(problem, optimiser="nsga2", *, population=None, generations=None, e
     out=None runs in a temporary folder that is removed afterwards (checkpointing only the
     first and last generations). constraints: "NAME<=V" or
     "NAME>=V" on an objective or metric. threads: evaluator threads (0 = all cores), results
-    never depend on it. Options of the optimiser (see optimiser_options(name)): objective,
+    never depend on it. checkpoint_every / checkpoint_seconds: the CLI's --checkpoint-every /
+    --checkpoint-seconds (default: a checkpoint once a second of wall time has passed, no
+    generation rule; 0 seconds: every generation). Options of the optimiser (see optimiser_options(name)): objective,
     target, archive, evaluations_per_generation, weights, around_start. Returns a Result.
     """
     unknown = sorted(set(options) - set(_OPTIMISER_OPTIONS))
@@ -118,7 +137,8 @@ def optimise(problem, optimiser="nsga2", *, population=None, generations=None, e
             raise InputError("resume=True needs out= (the run folder to continue)")
         # Nobody resumes a folder removed afterwards: checkpoint only the first and last
         # generations (the results do not depend on the cadence).
-        args["checkpoint_every"] = 2 ** 62
+        args["checkpoint_every"] = 0
+        args["checkpoint_seconds"] = float("inf")
         with tempfile.TemporaryDirectory(prefix="gaitlab-run-") as tmp:
             record = _gaitlab._optimise(problem, optimiser, out=os.path.join(tmp, "run"), **args)
         return Result(record, None)

@@ -204,7 +204,7 @@ import sys, gaitlab
 print("started", flush=True)
 try:
     gaitlab.optimise("zdt1", "nsga2", population=40, generations=1000, seed=2, threads=1,
-                     out={str(tmp_path / 'a')!r})
+                     out={str(tmp_path / 'a')!r}, checkpoint_seconds=0)  # every generation
 except KeyboardInterrupt:
     print("interrupted", flush=True)
     sys.exit(0)
@@ -226,3 +226,27 @@ print("finished", flush=True)
                      out=tmp_path / "b", checkpoint_every=500)
     for f in ("front.csv", "checkpoint/population.csv"):
         assert filecmp.cmp(tmp_path / "a" / f, tmp_path / "b" / f, shallow=False), f
+
+
+def test_experiment_grid_runs_a_python_problem_beside_a_catalogue_one(tmp_path, cli):
+    # A NumPy ZDT1 in the grid under its own name, next to the built-in zdt1: the experiment's
+    # files hold both, and the NumPy one's runs equal the built-in's (the same arithmetic).
+    r = gaitlab.experiment([Zdt1(), "zdt1"], ["nsga2", "random"], seeds=2, evaluations=200,
+                           population=20, threads=2, out=tmp_path / "e")
+    assert r["executed"] == 8 and r["skipped"] == 0
+    by = {(x["problem"], x["optimiser"], x["seed"]): x for x in r["runs"]}
+    assert {p for p, _, _ in by} == {"zdt1-numpy", "zdt1"}
+    for opt in ("nsga2", "random"):
+        for seed in (1, 2):
+            a, b = by[("zdt1-numpy", opt, seed)], by[("zdt1", opt, seed)]
+            assert a["evaluations"] == b["evaluations"] == 200
+            assert a["hypervolume"] == b["hypervolume"]
+    summary = (tmp_path / "e" / "summary.md").read_text()
+    assert "## zdt1-numpy" in summary and "## zdt1" in summary
+    assert (tmp_path / "e" / "summary.tex").exists()
+    # Resumable: a second call runs nothing.
+    again = gaitlab.experiment([Zdt1(), "zdt1"], ["nsga2", "random"], seeds=2, evaluations=200,
+                               population=20, out=tmp_path / "e")
+    assert again["executed"] == 0 and again["skipped"] == 8
+    with pytest.raises(gaitlab.InputError, match="unknown problem 'nope'"):
+        gaitlab.experiment(["nope"], ["nsga2"], seeds=1, evaluations=50, out=tmp_path / "bad")
