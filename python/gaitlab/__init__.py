@@ -12,8 +12,17 @@ import tempfile
 
 import numpy as np
 
-from . import _gaitlab
-from ._gaitlab import (  # noqa: F401  (re-exported)
+# Installed (PREFIX/lib/python3/dist-packages/gaitlab), the robot data is PREFIX/share/gaitlab;
+# the C++ side looks beside the running executable (python3 itself), so name it unless the user
+# did. From the build tree the package has no such neighbour and the source tree is used.
+_installed_data = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "..", "..",
+                                                "share", "gaitlab"))
+if "GAITLAB_DATA" not in os.environ and os.path.isfile(
+        os.path.join(_installed_data, "robots", "steve", "steve.urdf")):
+    os.environ["GAITLAB_DATA"] = _installed_data
+
+from . import _gaitlab  # noqa: E402  (after the data root is set)
+from ._gaitlab import (  # noqa: F401,E402  (re-exported)
     InputError,
     Problem,
     convergence,

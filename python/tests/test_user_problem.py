@@ -180,7 +180,7 @@ def test_gil_released_during_gaitlab_work():
 
     def run():
         t0 = time.perf_counter()
-        gaitlab.optimise("zdt1", "nsga2", population=100, generations=600, seed=1, threads=1)
+        gaitlab.optimise("zdt1", "nsga2", population=100, generations=3000, seed=1, threads=1)
         span.extend([t0, time.perf_counter()])
         done.set()
 
@@ -192,7 +192,7 @@ def test_gil_released_during_gaitlab_work():
         time.sleep(0.001)
     t.join()
     t0, t1 = span
-    assert t1 - t0 > 0.3
+    assert t1 - t0 > 0.1  # long enough for its middle half to hold ticks (about 0.6 s here)
     middle = [s for s in stamps if t0 + 0.25 * (t1 - t0) < s < t0 + 0.75 * (t1 - t0)]
     assert len(middle) >= 3  # a few, however loaded the machine: holding the GIL gives none
 
