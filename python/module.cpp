@@ -514,8 +514,8 @@ PYBIND11_MODULE(_gaitlab, m) {
         "gait-basic, gait-tripod (gait_objectives, space file, rollout seconds).");
 
   m.def("_experiment", &experiment, py::arg("problems"), py::arg("optimisers"), py::arg("seeds"),
-        py::arg("evaluations"), py::arg("generations"), py::arg("population"),
-        py::arg("baseline"), py::arg("threads"), py::arg("out"), py::arg("quiet"));
+        py::arg("evaluations"), py::arg("generations"), py::arg("population"), py::arg("baseline"),
+        py::arg("threads"), py::arg("out"), py::arg("quiet"));
 
   m.def("_optimise", &optimise, py::arg("problem"), py::arg("optimiser"), py::arg("population"),
         py::arg("generations"), py::arg("evaluations"), py::arg("seed"), py::arg("threads"),
