@@ -80,22 +80,14 @@ Population Nsga2::evolve(const Problem& problem, const Population& current,
   std::vector<Vector> offspring;
   offspring.reserve(n_offspring);
   for (std::size_t j = 0; j + 1 < winners.size() && offspring.size() < n_offspring; j += 2) {
-    auto [c1, c2] = sbx_crossover(current[winners[j]].x, current[winners[j + 1]].x, lo, hi,
-                                  options_.eta_c, options_.p_c, rng);
-    for (Vector* c : {&c1, &c2}) {
-      polynomial_mutation(*c, lo, hi, options_.eta_m, p_m, rng);
-      repair(*c, lo, hi, integer);
-    }
+    auto [c1, c2] = sbx_children(current[winners[j]].x, current[winners[j + 1]].x, lo, hi, integer,
+                                 options_.eta_c, options_.p_c, options_.eta_m, p_m, rng);
     offspring.push_back(std::move(c1));
     if (offspring.size() < n_offspring) offspring.push_back(std::move(c2));
   }
 
   // (mu + lambda): parents then offspring, survivors by front, the split front by crowding.
-  Population combined;
-  combined.reserve(current.size() + offspring.size());
-  combined.insert(combined.end(), current.begin(), current.end());
-  for (Individual& child : evaluate_points(problem, evaluator, std::move(offspring)))
-    combined.push_back(std::move(child));
+  Population combined = parents_and_children(problem, evaluator, current, std::move(offspring));
   fit = fitness_of(combined, info);
   fronts = non_dominated_sort(fit);
   f.resize(fit.size());

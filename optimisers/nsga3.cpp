@@ -243,21 +243,13 @@ Population Nsga3::evolve(const Problem& problem, const Population& current,
   while (offspring.size() < n_offspring) {
     const std::size_t a = feasibility_tournament(current, rng);
     const std::size_t b = feasibility_tournament(current, rng);
-    auto [c1, c2] =
-        sbx_crossover(current[a].x, current[b].x, lo, hi, options_.eta_c, options_.p_c, rng);
-    for (Vector* c : {&c1, &c2}) {
-      polynomial_mutation(*c, lo, hi, options_.eta_m, p_m, rng);
-      repair(*c, lo, hi, integer);
-    }
+    auto [c1, c2] = sbx_children(current[a].x, current[b].x, lo, hi, integer, options_.eta_c,
+                                 options_.p_c, options_.eta_m, p_m, rng);
     offspring.push_back(std::move(c1));
     if (offspring.size() < n_offspring) offspring.push_back(std::move(c2));
   }
 
-  Population combined;
-  combined.reserve(current.size() + offspring.size());
-  combined.insert(combined.end(), current.begin(), current.end());
-  for (Individual& child : evaluate_points(problem, evaluator, std::move(offspring)))
-    combined.push_back(std::move(child));
+  Population combined = parents_and_children(problem, evaluator, current, std::move(offspring));
   const std::vector<std::size_t> keep =
       nsga3_select(fitness_of(combined, info), references, n, rng);
   Population next;

@@ -176,6 +176,18 @@ std::size_t roulette(const std::vector<double>& weights, Rng& rng) {
   return 0;
 }
 
+std::pair<Vector, Vector> sbx_children(const Vector& a, const Vector& b, const Vector& lower,
+                                       const Vector& upper, const std::vector<bool>& integer,
+                                       double eta_c, double p_c, double eta_m, double p_m,
+                                       Rng& rng) {
+  auto children = sbx_crossover(a, b, lower, upper, eta_c, p_c, rng);
+  for (Vector* c : {&children.first, &children.second}) {
+    polynomial_mutation(*c, lower, upper, eta_m, p_m, rng);
+    repair(*c, lower, upper, integer);
+  }
+  return children;
+}
+
 std::string variation_error(const std::string& who, double eta_c, double p_c, double eta_m,
                             double p_m) {
   if (!(eta_c >= 0.0) || !std::isfinite(eta_c))
@@ -213,6 +225,16 @@ Population evaluate_points(const Problem& problem, const Evaluator& evaluator,
   for (std::size_t i = 0; i < points.size(); ++i)
     out[i] = {std::move(points[i]), std::move(evals[i])};
   return out;
+}
+
+Population parents_and_children(const Problem& problem, const Evaluator& evaluator,
+                                const Population& parents, std::vector<Vector> children) {
+  Population pool;
+  pool.reserve(parents.size() + children.size());
+  pool.insert(pool.end(), parents.begin(), parents.end());
+  for (Individual& child : evaluate_points(problem, evaluator, std::move(children)))
+    pool.push_back(std::move(child));
+  return pool;
 }
 
 }  // namespace gaitlab

@@ -68,6 +68,13 @@ std::vector<std::size_t> mating_selection(const std::vector<std::size_t>& rank,
 // Weights must be finite and >= 0 with a positive sum (std::invalid_argument otherwise).
 std::size_t roulette(const std::vector<double>& weights, Rng& rng);
 
+// Two children of a and b: sbx_crossover, then each child polynomially mutated and repaired, the
+// first before the second (the RNG order nsga2 and nsga3 share).
+std::pair<Vector, Vector> sbx_children(const Vector& a, const Vector& b, const Vector& lower,
+                                       const Vector& upper, const std::vector<bool>& integer,
+                                       double eta_c, double p_c, double eta_m, double p_m,
+                                       Rng& rng);
+
 // The SBX and polynomial-mutation settings every evolutionary optimiser takes: "" when valid,
 // else the message, prefixed by `who` ("nsga2: eta_c must be finite and >= 0, got -1.000000").
 std::string variation_error(const std::string& who, double eta_c, double p_c, double eta_m,
@@ -82,5 +89,8 @@ std::vector<Vector> start_and_uniform(const Problem& problem, const Vector& star
 // Evaluate points as one batch through the evaluator; individuals in the order of `points`.
 Population evaluate_points(const Problem& problem, const Evaluator& evaluator,
                            std::vector<Vector> points);
+// The (mu + lambda) pool: `parents`, then `children` evaluated as one batch.
+Population parents_and_children(const Problem& problem, const Evaluator& evaluator,
+                                const Population& parents, std::vector<Vector> children);
 
 }  // namespace gaitlab

@@ -359,8 +359,8 @@ Space problem_space(const ExperimentOptions& o, const std::string& name) {
   return space_of(name, *grid_problem(o, name));
 }
 
-// An MPI task (run_experiment under mpirun): the grid, the folder, the threads and the cell.
-std::string task_text(const ExperimentOptions& o, std::size_t cell) {
+// The grid's result-changing fields as TOML: experiment.toml's body and an MPI task's start.
+toml::table grid_table(const ExperimentOptions& o) {
   toml::table t;
   toml::array problems, optimisers;
   for (auto& p : o.problems) problems.push_back(p);
@@ -373,6 +373,12 @@ std::string task_text(const ExperimentOptions& o, std::size_t cell) {
   t.insert("population", static_cast<int64_t>(o.population));
   t.insert("preset", o.preset);
   t.insert("truth_points", static_cast<int64_t>(o.truth_points));
+  return t;
+}
+
+// An MPI task (run_experiment under mpirun): the grid, the folder, the threads and the cell.
+std::string task_text(const ExperimentOptions& o, std::size_t cell) {
+  toml::table t = grid_table(o);
   t.insert("threads", static_cast<int64_t>(o.threads));
   t.insert("out", o.out);
   t.insert("cell", static_cast<int64_t>(cell));
@@ -475,18 +481,7 @@ ExperimentOptions deb2002_options() {
 }
 
 std::string experiment_config(const ExperimentOptions& o) {
-  toml::table t;
-  toml::array problems, optimisers;
-  for (auto& p : o.problems) problems.push_back(p);
-  for (auto& p : o.optimisers) optimisers.push_back(p);
-  t.insert("problems", problems);
-  t.insert("optimisers", optimisers);
-  t.insert("seeds", static_cast<int64_t>(o.seeds));
-  t.insert("evaluations", static_cast<int64_t>(o.evaluations));
-  t.insert("generations", static_cast<int64_t>(o.generations));
-  t.insert("population", static_cast<int64_t>(o.population));
-  t.insert("preset", o.preset);
-  t.insert("truth_points", static_cast<int64_t>(o.truth_points));
+  const toml::table t = grid_table(o);
   std::ostringstream s;
   s << "# gaitlab experiment grid (runs use seeds 1..seeds; a rerun must match this file)\n";
   s << toml::toml_formatter(t, toml::format_flags::none) << "\n";

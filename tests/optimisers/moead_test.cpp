@@ -125,32 +125,7 @@ TEST(Moead, SameSeedSamePopulationWithOneOrTwoThreadsAndResumeIsExact) {
   EXPECT_TRUE(test::identical(a, b));
   EXPECT_FALSE(test::identical(a, c));
 
-  namespace fs = std::filesystem;
-  const auto dtlz2 = make_benchmark("dtlz2", 3);
-  const Moead m;
-  auto run = [&](const fs::path& dir, std::size_t generations, bool resume, unsigned threads) {
-    RunOptions ro;
-    ro.generations = generations;
-    ro.out_dir = dir.string();
-    ro.quiet = true;
-    ro.resume = resume;
-    ro.seed = 4;
-    Evaluator ev(threads);
-    (void)run_optimisation(m, *dtlz2, ev, ro);
-  };
-  const fs::path whole = testing::temp_path("whole"), part = testing::temp_path("part");
-  fs::remove_all(whole);
-  fs::remove_all(part);
-  run(whole, 12, false, 1);
-  run(part, 5, false, 2);
-  run(part, 12, true, 1);
-  for (const char* file : {"front.csv", "checkpoint/population.csv"}) {
-    std::ifstream fa(whole / file), fb(part / file);
-    const std::string ta((std::istreambuf_iterator<char>(fa)), {}),
-        tb((std::istreambuf_iterator<char>(fb)), {});
-    EXPECT_FALSE(ta.empty()) << file;
-    EXPECT_EQ(ta, tb) << file;
-  }
+  test::expect_resume_byte_identical(Moead(), *make_benchmark("dtlz2", 3), 5, 12, 4);
 }
 
 TEST(Moead, BudgetIsMetExactly) {

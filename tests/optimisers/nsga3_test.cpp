@@ -162,35 +162,7 @@ TEST(Nsga3, SameSeedSamePopulationWithOneOrTwoThreads) {
 }
 
 TEST(Nsga3, ResumedRunEndsByteIdentical) {
-  namespace fs = std::filesystem;
-  const auto problem = make_benchmark("dtlz2", 3);
-  const Nsga3 n3;
-  auto options = [](const fs::path& dir, std::size_t generations, bool resume) {
-    RunOptions o;
-    o.generations = generations;
-    o.out_dir = dir.string();
-    o.quiet = true;
-    o.resume = resume;
-    o.seed = 9;
-    return o;
-  };
-  const fs::path whole = testing::temp_path("nsga3_whole"), part = testing::temp_path("nsga3_part");
-  fs::remove_all(whole);
-  fs::remove_all(part);
-  Evaluator e1(1), e2(2), e3(1);
-  (void)run_optimisation(n3, *problem, e1, options(whole, 12, false));
-  (void)run_optimisation(n3, *problem, e2, options(part, 5, false));
-  (void)run_optimisation(n3, *problem, e3, options(part, 12, true));
-  for (const char* file : {"front.csv", "history.csv", "checkpoint/population.csv"}) {
-    std::ifstream a(whole / file), b(part / file);
-    const std::string ta((std::istreambuf_iterator<char>(a)), {}),
-        tb((std::istreambuf_iterator<char>(b)), {});
-    EXPECT_FALSE(ta.empty()) << file;
-    if (std::string(file) == "history.csv") continue;  // its wall-time column differs
-    EXPECT_EQ(ta, tb) << file;
-  }
-  fs::remove_all(whole);
-  fs::remove_all(part);
+  test::expect_resume_byte_identical(Nsga3(), *make_benchmark("dtlz2", 3), 5, 12, 9);
 }
 
 TEST(Nsga3, OptionErrorsNameTheValues) {

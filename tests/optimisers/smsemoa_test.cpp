@@ -110,34 +110,9 @@ TEST(SmsEmoa, OffspringBatchesThreadsAndResume) {
   EXPECT_TRUE(test::identical(a, b));
   EXPECT_FALSE(test::identical(a, test::drive(SmsEmoa(o), problem, 10, 2, 6)));
 
-  namespace fs = std::filesystem;
-  const auto dtlz2 = make_benchmark("dtlz2", 3);
   SmsEmoaOptions q;
   q.population = 30;
-  const SmsEmoa sms(q);
-  auto run = [&](const fs::path& dir, std::size_t generations, bool resume) {
-    RunOptions ro;
-    ro.generations = generations;
-    ro.out_dir = dir.string();
-    ro.quiet = true;
-    ro.resume = resume;
-    ro.seed = 4;
-    Evaluator ev(1);
-    (void)run_optimisation(sms, *dtlz2, ev, ro);
-  };
-  const fs::path whole = testing::temp_path("whole"), part = testing::temp_path("part");
-  fs::remove_all(whole);
-  fs::remove_all(part);
-  run(whole, 6, false);
-  run(part, 3, false);
-  run(part, 6, true);
-  for (const char* file : {"front.csv", "checkpoint/population.csv"}) {
-    std::ifstream fa(whole / file), fb(part / file);
-    const std::string ta((std::istreambuf_iterator<char>(fa)), {}),
-        tb((std::istreambuf_iterator<char>(fb)), {});
-    EXPECT_FALSE(ta.empty()) << file;
-    EXPECT_EQ(ta, tb) << file;
-  }
+  test::expect_resume_byte_identical(SmsEmoa(q), *make_benchmark("dtlz2", 3), 3, 6, 4);
 }
 
 TEST(SmsEmoa, BudgetIsMetExactlyAndOptionsAreChecked) {

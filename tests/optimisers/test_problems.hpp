@@ -149,7 +149,14 @@ inline bool identical(const Population& a, const Population& b) {
 
 }  // namespace gaitlab::test
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
 #include "optimisers/optimiser.hpp"
+#include "results/run.hpp"
+#include "tests/temp_path.hpp"
 
 namespace gaitlab::test {
 
@@ -165,6 +172,42 @@ inline Population drive(const Optimiser& opt, const Problem& problem, std::size_
     pop = opt.evolve(problem, pop, evaluator, rng);
   if (used) *used = g;
   return pop;
+}
+
+// The resume contract through the run driver (results/run): a run of `total` generations on one
+// thread against one of `first` generations on two threads resumed to `total` on one. front.csv
+// and checkpoint/population.csv must be byte-identical (history.csv differs in wall time only).
+inline void expect_resume_byte_identical(const Optimiser& opt, const Problem& problem,
+                                         std::size_t first, std::size_t total, std::uint64_t seed) {
+  namespace fs = std::filesystem;
+  auto run = [&](const fs::path& dir, std::size_t generations, bool resume, unsigned threads) {
+    RunOptions o;
+    o.generations = generations;
+    o.out_dir = dir.string();
+    o.quiet = true;
+    o.resume = resume;
+    o.seed = seed;
+    Evaluator evaluator(threads);
+    (void)run_optimisation(opt, problem, evaluator, o);
+  };
+  const fs::path whole = gaitlab::testing::temp_path("resume_whole"),
+                 part = gaitlab::testing::temp_path("resume_part");
+  fs::remove_all(whole);
+  fs::remove_all(part);
+  run(whole, total, false, 1);
+  run(part, first, false, 2);
+  run(part, total, true, 1);
+  auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+  };
+  EXPECT_FALSE(bytes(whole / "history.csv").empty());
+  for (const char* file : {"front.csv", "checkpoint/population.csv"}) {
+    EXPECT_FALSE(bytes(whole / file).empty()) << file;
+    EXPECT_EQ(bytes(whole / file), bytes(part / file)) << file;
+  }
+  fs::remove_all(whole);
+  fs::remove_all(part);
 }
 
 }  // namespace gaitlab::test
