@@ -11,6 +11,7 @@
 namespace {
 struct Args {
   std::string problems, optimisers, preset;
+  std::vector<std::string> variants;
   std::size_t seeds = 0;
   std::size_t evaluations = 0, generations = 0, population = 0;
   gaitlab::ExperimentOptions options;
@@ -42,10 +43,16 @@ gaitlab::cli::Register reg{
       auto a = std::make_shared<Args>();
       app.add_option("--problems", a->problems,
                      "Comma-separated problems: zdt1..zdt6, dtlz1..dtlz7, sum-of-values, "
-                     "gait-basic, gait-tripod");
-      app.add_option(
-          "--optimisers", a->optimisers,
-          "Comma-separated optimisers: ga, nsga2, nsga3, moead, smsemoa, random, nlopt:ALGO");
+                     "gait-basic, gait-tripod; NAME:M for a scalable benchmark with M objectives "
+                     "(dtlz2:5)");
+      app.add_option("--optimisers", a->optimisers,
+                     "Comma-separated optimisers: ga, nsga2, nsga3, moead, smsemoa, random, "
+                     "nlopt:ALGO, or names given by --variant");
+      app.add_option("--variant", a->variants,
+                     "NAME=OPTIMISER:KEY=VALUE,KEY=VALUE: an optimiser with its own settings under "
+                     "NAME, to list in --optimisers beside others (e.g. "
+                     "nsga2-eta5=nsga2:eta_c=5,eta_m=5); repeatable. Settings: `gaitlab info "
+                     "--settings`");
       gaitlab::cli::add_count(app, "--seeds", a->seeds,
                               "Runs per cell; run k uses seed k (k = 1..N)", 1,
                               gaitlab::cli::kMaxSeeds);
@@ -81,10 +88,10 @@ gaitlab::cli::Register reg{
           if (a->preset != "deb2002")
             throw InputError("unknown preset '" + a->preset + "' (valid: deb2002)");
           if (!a->problems.empty() || !a->optimisers.empty() || a->seeds || a->evaluations ||
-              a->generations || a->population)
+              a->generations || a->population || !a->variants.empty())
             throw InputError(
                 "--preset deb2002 fixes the grid: drop --problems, --optimisers, --seeds, "
-                "--evaluations, --generations and --population");
+                "--evaluations, --generations, --population and --variant");
           o = deb2002_options();
         } else {
           o.problems = a->problems.empty() ? std::vector<std::string>{}
@@ -96,6 +103,11 @@ gaitlab::cli::Register reg{
           o.evaluations = a->evaluations;
           o.generations = a->generations;
           o.population = a->population;
+          for (const auto& text : a->variants) {
+            auto [name, variant] = parse_variant(text, "--variant");
+            if (!o.variants.emplace(name, variant).second)
+              throw InputError("--variant: '" + name + "' given twice");
+          }
         }
         o.out = a->options.out;
         o.threads = a->options.threads;

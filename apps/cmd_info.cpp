@@ -8,6 +8,7 @@
 
 #include "apps/command.hpp"
 #include "core/paths.hpp"
+#include "optimisers/registry.hpp"
 #include "robots/steve/steve_model.hpp"
 
 namespace {
@@ -15,13 +16,31 @@ namespace {
 struct Options {
   std::string urdf = gaitlab::steve::default_urdf_path();
   bool json = false;
+  bool settings = false;
 };
+
+// Every optimiser's own settings (what `optimise --set` and `experiment --variant` take).
+void print_settings(bool json) {
+  using namespace gaitlab;
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  if (!json) std::printf("%-9s %-16s %-12s %s\n", "optimiser", "setting", "default", "meaning");
+  for (const std::string& name : optimiser_names())
+    for (const OptimiserSetting& s : optimiser_settings(name)) {
+      if (json)
+        out[name][s.key] = {{"default", s.default_value}, {"help", s.help}};
+      else
+        std::printf("%-9s %-16s %-12s %s\n", name.c_str(), s.key.c_str(), s.default_value.c_str(),
+                    s.help.c_str());
+    }
+  if (json) std::cout << out.dump(2) << "\n";
+}
 
 constexpr double kDeg = 180.0 / M_PI;
 const char* kJointRoles[3] = {"hip_yaw", "hip_pitch", "knee"};
 
 void run(const Options& o) {
   using namespace gaitlab::steve;
+  if (o.settings) return print_settings(o.json);
   const SteveModel model = SteveModel::load(o.urdf);
   if (o.json) {
     nlohmann::json legs = nlohmann::json::array();
@@ -84,6 +103,9 @@ gaitlab::cli::Register reg{
           "Mounts in m in base_link (x forward, y left, z up); psi = the leg's sector-centre "
           "azimuth, CCW from +x; limits in rad, effort in N*m, velocity in rad/s, masses in kg.");
       app.add_flag("--json", o->json, "Print JSON");
+      app.add_flag("--settings", o->settings,
+                   "Instead: every optimiser's own settings (for optimise --set and experiment "
+                   "--variant), their defaults and meanings");
       gaitlab::cli::add_urdf(app, o->urdf);
       app.callback([o] { run(*o); });
     }};

@@ -21,6 +21,7 @@ struct Args {
   std::size_t population = 0;
   std::vector<std::string> constraints;
   std::string weights;
+  std::vector<std::string> settings;
   bool json = false;
   bool no_cache = false;
   CLI::Option* every = nullptr;    // --checkpoint-every
@@ -88,6 +89,10 @@ gaitlab::cli::Register reg{
                      "negated), w1,w2,...; with --constraint, subject to the constraints");
       app.add_flag("--around-start", a->job.optimiser_config.around_start,
                    "nsga2: initial population around the start point (default: uniform)");
+      app.add_option("--set", a->settings,
+                     "KEY=VALUE: one of the optimiser's own settings, repeatable (default in "
+                     "brackets). " +
+                         gaitlab::cli::settings_help());
       gaitlab::cli::add_out(app, a->job.out, "Run folder");
       app.add_flag("--resume", a->job.resume, "Continue the run in --out (generations may rise)");
       a->every = gaitlab::cli::add_count(
@@ -158,6 +163,12 @@ gaitlab::cli::Register reg{
           // One per objective of the problem (run_job checks the count against it).
           job.optimiser_config.weights = gaitlab::cli::parse_list(a->weights, "--weights");
         }
+        job.optimiser_config.settings = canonical_settings(job.optimiser, a->settings, "--set");
+        if (!a->settings.empty()) try {  // ranges, some against the population
+            (void)make_optimiser(job.optimiser, job.optimiser_config);
+          } catch (const InputError& e) {
+            throw InputError(std::string("--set: ") + e.what());
+          }
         job.constraints = a->constraints;
         job.cache = !a->no_cache;
         const auto out = run_job(job);

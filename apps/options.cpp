@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/physics.hpp"
+#include "optimisers/registry.hpp"
 
 namespace gaitlab::cli {
 namespace {
@@ -162,6 +163,18 @@ std::vector<double> parse_list(const std::string& text, const std::string& what,
     throw InputError(what + ": expected " + std::to_string(expected) +
                      " comma-separated values, got " + std::to_string(values.size()));
   return values;
+}
+
+std::string settings_help() {
+  std::string help;
+  for (const std::string& name : optimiser_names()) {
+    const auto settings = optimiser_settings(name);
+    if (settings.empty()) continue;
+    help += (help.empty() ? "" : "; ") + name + ":";
+    for (std::size_t i = 0; i < settings.size(); ++i)
+      help += (i ? ", " : " ") + settings[i].key + " [" + settings[i].default_value + "]";
+  }
+  return help + ". `gaitlab info --settings` describes each";
 }
 
 std::vector<std::string> parse_names(const std::string& text, const std::string& what) {

@@ -61,6 +61,9 @@ std::vector<double> parse_list(const std::string& text, const std::string& what,
 // "a,b" -> {"a", "b"}: no empty item and no name twice.
 std::vector<std::string> parse_names(const std::string& text, const std::string& what);
 
+// The optimisers' own settings for --help: "nsga2: eta_c (20), p_c (0.9), ...; moead: ...".
+std::string settings_help();
+
 // Text from a file or from the user, fit to quote in a one-line message: non-printable bytes
 // as \xNN, cut after `limit` characters.
 std::string excerpt(const std::string& text, std::size_t limit = 80);

@@ -1,7 +1,11 @@
 #include "optimisers/registry.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
+#include <optional>
 
+#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "optimisers/ga.hpp"
 #include "optimisers/moead.hpp"
@@ -16,14 +20,179 @@ namespace {
 
 using Factory = std::function<std::unique_ptr<Optimiser>(const OptimiserConfig&)>;
 
+using Canonical =
+    std::function<std::string(const std::string&, const std::string&, const std::string&)>;
+
 struct Entry {
   std::string name;
   Factory make;
   std::vector<std::string> options;  // the OptimiserConfig fields `make` reads
+  std::vector<OptimiserSetting> settings = {};
+  Canonical canonical = {};  // empty: no settings
 };
+
+// ---- settings: one table per optimiser, each row a key bound to a field of its Options -------
+
+// One setting of options type O: `set` stores a value text and returns its canonical text, or
+// nothing when the text is not of the setting's kind.
+template <class O>
+struct Field {
+  std::string key, help;
+  std::function<std::optional<std::string>(O&, const std::string&)> set;
+  std::function<std::string(const O&)> get;
+};
+
+template <class O>
+Field<O> real(const char* key, double O::*member, const char* help) {
+  return {key, std::string(help) + " (a number)",
+          [member](O& o, const std::string& v) -> std::optional<std::string> {
+            double d = 0;
+            if (!parse_number(v, d) || !std::isfinite(d)) return std::nullopt;
+            o.*member = d;
+            return format_double(d);
+          },
+          [member](const O& o) { return format_double(o.*member); }};
+}
+
+template <class O>
+Field<O> count(const char* key, std::size_t O::*member, const char* help) {
+  return {key, std::string(help) + " (a whole number)",
+          [member](O& o, const std::string& v) -> std::optional<std::string> {
+            std::size_t n = 0;
+            if (!parse_count(v, n)) return std::nullopt;
+            o.*member = n;
+            return std::to_string(n);
+          },
+          [member](const O& o) { return std::to_string(o.*member); }};
+}
+
+template <class O, class E>
+Field<O> choice(const char* key, E O::*member, std::vector<std::pair<std::string, E>> values,
+                const char* help) {
+  std::string names;
+  for (const auto& [n, e] : values) names += (names.empty() ? "" : " | ") + n;
+  return {key, std::string(help) + " (" + names + ")",
+          [member, values](O& o, const std::string& v) -> std::optional<std::string> {
+            for (const auto& [n, e] : values)
+              if (n == v) {
+                o.*member = e;
+                return n;
+              }
+            return std::nullopt;
+          },
+          [member, values](const O& o) {
+            for (const auto& [n, e] : values)
+              if (e == o.*member) return n;
+            return std::string("?");
+          }};
+}
+
+// SBX and polynomial mutation, shared by the evolutionary optimisers.
+template <class O>
+std::vector<Field<O>> variation_fields() {
+  return {real("eta_c", &O::eta_c, "SBX distribution index, >= 0"),
+          real("p_c", &O::p_c, "SBX probability per pair, in [0, 1]"),
+          real("eta_m", &O::eta_m, "polynomial mutation distribution index, >= 0"),
+          real("p_m", &O::p_m, "per-gene mutation probability in [0, 1]; 0 means 1/n")};
+}
+
+template <class O>
+std::vector<Field<O>> fields();
+
+template <>
+std::vector<Field<GaOptions>> fields() {
+  using O = GaOptions;
+  return {count("elites", &O::elites, "members copied unchanged, < population (thesis: 4)"),
+          real("mutation_rate", &O::mutation_rate,
+               "per-gene probability of a uniform reset in [0, 1]; 0 means 1/n"),
+          real("epsilon", &O::epsilon, "margin added when shifting non-positive scores, > 0")};
+}
+
+template <>
+std::vector<Field<Nsga2Options>> fields() {
+  return variation_fields<Nsga2Options>();
+}
+
+template <>
+std::vector<Field<Nsga3Options>> fields() {
+  using O = Nsga3Options;
+  std::vector<Field<O>> f = {
+      count("divisions", &O::divisions,
+            "Das-Dennis divisions of the boundary layer; 0: the default directions"),
+      count("inner_divisions", &O::inner_divisions, "divisions of the inner layer; 0: none")};
+  for (auto& v : variation_fields<O>()) f.push_back(v);
+  return f;
+}
+
+template <>
+std::vector<Field<MoeadOptions>> fields() {
+  using O = MoeadOptions;
+  std::vector<Field<O>> f = {
+      count("neighbours", &O::neighbours, "neighbourhood size T, >= 2"),
+      real("delta", &O::delta, "probability of mating within the neighbourhood, in [0, 1]"),
+      count("replacements", &O::replacements, "members one child may replace (n_r); 0: no limit"),
+      choice("decomposition", &O::decomposition,
+             {{"tchebycheff", Decomposition::tchebycheff}, {"pbi", Decomposition::pbi}},
+             "scalarising function"),
+      real("theta", &O::theta, "PBI penalty, >= 0"),
+      choice("variation", &O::variation, {{"sbx", MoeadVariation::sbx}, {"de", MoeadVariation::de}},
+             "crossover"),
+      real("cr", &O::cr, "DE crossover rate, in [0, 1]"),
+      real("f", &O::f, "DE scale factor, > 0")};
+  for (auto& v : variation_fields<O>()) f.push_back(v);
+  return f;
+}
+
+template <>
+std::vector<Field<SmsEmoaOptions>> fields() {
+  using O = SmsEmoaOptions;
+  std::vector<Field<O>> f = {
+      count("offspring", &O::offspring, "children per steady-state step, 1..population"),
+      count("samples", &O::samples,
+            "Monte Carlo samples per contribution estimate at 4 or more objectives, >= 100")};
+  for (auto& v : variation_fields<O>()) f.push_back(v);
+  return f;
+}
+
+// `settings` stored into `o`; InputError for an unknown key or a value not of its kind (the
+// ranges are checked by the optimiser's constructor).
+template <class O>
+void apply(O& o, const std::string& optimiser, const OptimiserSettings& settings) {
+  const std::vector<Field<O>> table = fields<O>();
+  for (const auto& [key, value] : settings) {
+    auto it = std::find_if(table.begin(), table.end(), [&](auto& f) { return f.key == key; });
+    if (it == table.end()) {
+      std::string valid;
+      for (auto& f : table) valid += (valid.empty() ? "" : ", ") + f.key;
+      throw InputError(optimiser + " has no setting '" + key + "' (valid: " + valid + ")");
+    }
+    if (!it->set(o, value))
+      throw InputError(optimiser + " setting " + key + "='" + value + "': expected " + it->help);
+  }
+}
+
+template <class O>
+std::vector<OptimiserSetting> describe() {
+  const O defaults;
+  std::vector<OptimiserSetting> out;
+  for (auto& f : fields<O>()) out.push_back({f.key, f.get(defaults), f.help});
+  return out;
+}
+
+// The canonical text of one setting (InputError as apply's).
+template <class O>
+std::string canonical(const std::string& optimiser, const std::string& key,
+                      const std::string& value) {
+  O o;
+  apply(o, optimiser, {{key, value}});
+  for (auto& f : fields<O>())
+    if (f.key == key) return f.get(o);
+  return value;
+}
 
 std::unique_ptr<Optimiser> make_ga(const OptimiserConfig& c) {
   GaOptions o;
+  apply(o, "ga", c.settings);
   if (c.population) o.population = c.population;
   o.objective = c.objective;
   o.target = c.target;
@@ -32,6 +201,7 @@ std::unique_ptr<Optimiser> make_ga(const OptimiserConfig& c) {
 
 std::unique_ptr<Optimiser> make_nsga2(const OptimiserConfig& c) {
   Nsga2Options o;
+  apply(o, "nsga2", c.settings);
   if (c.population) o.population = c.population;
   o.around_start = c.around_start;
   return std::make_unique<Nsga2>(o);
@@ -39,23 +209,28 @@ std::unique_ptr<Optimiser> make_nsga2(const OptimiserConfig& c) {
 
 std::unique_ptr<Optimiser> make_nsga3(const OptimiserConfig& c) {
   Nsga3Options o;
+  apply(o, "nsga3", c.settings);
   if (c.population) o.population = c.population;
   return std::make_unique<Nsga3>(o);
 }
 
 std::unique_ptr<Optimiser> make_moead(const OptimiserConfig& c) {
   MoeadOptions o;
+  apply(o, "moead", c.settings);
   if (c.population) o.population = c.population;
   return std::make_unique<Moead>(o);
 }
 
 std::unique_ptr<Optimiser> make_smsemoa(const OptimiserConfig& c) {
   SmsEmoaOptions o;
+  apply(o, "smsemoa", c.settings);
   if (c.population) o.population = c.population;
   return std::make_unique<SmsEmoa>(o);
 }
 
 std::unique_ptr<Optimiser> make_random(const OptimiserConfig& c) {
+  if (!c.settings.empty())
+    throw InputError("random has no setting '" + c.settings.front().first + "' (it has none)");
   RandomSearchOptions o;
   if (c.population) o.population = c.population;
   o.archive = c.archive;
@@ -64,6 +239,9 @@ std::unique_ptr<Optimiser> make_random(const OptimiserConfig& c) {
 
 Factory make_nlopt(const std::string& algorithm) {
   return [algorithm](const OptimiserConfig& c) -> std::unique_ptr<Optimiser> {
+    if (!c.settings.empty())
+      throw InputError("nlopt:" + algorithm + " has no setting '" + c.settings.front().first +
+                       "' (it has none)");
     NloptOptions o;
     o.algorithm = algorithm;
     o.evaluations_per_generation = c.evaluations_per_generation;
@@ -78,11 +256,11 @@ const std::vector<Entry>& registry() {
   static const std::vector<Entry> table = [] {
     std::vector<Entry> t = {
         // clang-format off
-        {"ga", make_ga, {"population", "objective", "target"}},
-        {"nsga2", make_nsga2, {"population", "around_start"}},
-        {"nsga3", make_nsga3, {"population"}},
-        {"moead", make_moead, {"population"}},
-        {"smsemoa", make_smsemoa, {"population"}},
+        {"ga", make_ga, {"population", "objective", "target"}, describe<GaOptions>(), canonical<GaOptions>},
+        {"nsga2", make_nsga2, {"population", "around_start"}, describe<Nsga2Options>(), canonical<Nsga2Options>},
+        {"nsga3", make_nsga3, {"population"}, describe<Nsga3Options>(), canonical<Nsga3Options>},
+        {"moead", make_moead, {"population"}, describe<MoeadOptions>(), canonical<MoeadOptions>},
+        {"smsemoa", make_smsemoa, {"population"}, describe<SmsEmoaOptions>(), canonical<SmsEmoaOptions>},
         {"random", make_random, {"population", "archive"}},
         // clang-format on
     };
@@ -118,6 +296,38 @@ std::unique_ptr<Optimiser> make_optimiser(const std::string& name, const Optimis
 
 std::vector<std::string> optimiser_options(const std::string& name) {
   return entry(name).options;
+}
+
+std::vector<OptimiserSetting> optimiser_settings(const std::string& name) {
+  return entry(name).settings;
+}
+
+OptimiserSettings canonical_settings(const std::string& name, const std::vector<std::string>& texts,
+                                     const std::string& what) {
+  const Entry& e = entry(name);
+  OptimiserSettings out;
+  for (const std::string& text : texts) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw InputError(what + ": expected KEY=VALUE, got '" + text + "'");
+    const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+    for (const auto& [k, v] : out)
+      if (k == key) throw InputError(what + ": setting '" + key + "' given twice");
+    if (!e.canonical) throw InputError(what + ": " + name + " has no settings (got '" + key + "')");
+    try {
+      out.push_back({key, e.canonical(name, key, value)});
+    } catch (const InputError& error) {
+      throw InputError(what + ": " + error.what());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string settings_text(const OptimiserSettings& settings) {
+  std::string s;
+  for (const auto& [k, v] : settings) s += (s.empty() ? "" : " ") + k + "=" + v;
+  return s;
 }
 
 }  // namespace gaitlab

@@ -4,12 +4,17 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "optimisers/nlopt_local.hpp"
 #include "optimisers/optimiser.hpp"
 
 namespace gaitlab {
+
+// An optimiser's own settings as (key, value) text, e.g. {"eta_c", "15"}: what
+// optimiser_settings(name) lists. canonical_settings() checks and normalises them.
+using OptimiserSettings = std::vector<std::pair<std::string, std::string>>;
 
 // Settings a driver may pass to any optimiser; each takes what applies to it. Constraints are the
 // problem's (core/constrained_problem.hpp), not an optimiser setting.
@@ -23,6 +28,9 @@ struct OptimiserConfig {
   Scalarisation scalarisation = Scalarisation::objective;  // nlopt
   std::vector<double> weights;                             // nlopt weighted_sum
   bool around_start = false;  // nsga2: initial population around the start point
+  // default empty: every setting at its default; else keys of optimiser_settings(name), each
+  // once (an unknown key or a bad value is an InputError from make_optimiser).
+  OptimiserSettings settings;
 };
 
 // "ga", "nsga2", "random", "nlopt:LN_BOBYQA", ... InputError for an unknown name (listing the
@@ -37,5 +45,24 @@ std::vector<std::string> optimiser_names();
 // weighted_sum scalarisation): a driver refuses the others, which would do nothing.
 // InputError for an unknown name.
 std::vector<std::string> optimiser_options(const std::string& name);
+
+// One setting of an optimiser's own algorithm (SBX and mutation indices, neighbourhood size,
+// ...): its key, its default as text, and what it is (with its valid range or choices).
+struct OptimiserSetting {
+  std::string key, default_value, help;
+};
+// The settings optimiser `name` takes (empty for one without: random, nlopt:*), in a fixed
+// order. InputError for an unknown name.
+std::vector<OptimiserSetting> optimiser_settings(const std::string& name);
+
+// "KEY=VALUE" texts for optimiser `name` as settings sorted by key, each value in canonical text
+// (numbers as the shortest round-trip text, so "15", "15.0" and "1.5e1" are one setting).
+// InputError starting with `what` (the flag or field) for a text without '=', an unknown or
+// repeated key, or a value of the wrong kind; ranges (some depend on the population) are
+// make_optimiser's to check.
+OptimiserSettings canonical_settings(const std::string& name, const std::vector<std::string>& texts,
+                                     const std::string& what);
+// Settings as one line, "eta_c=15 p_m=0.1" ("" when empty): how run configurations store them.
+std::string settings_text(const OptimiserSettings& settings);
 
 }  // namespace gaitlab

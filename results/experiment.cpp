@@ -66,9 +66,29 @@ bool gait_problem(const std::string& name) {
   return name.rfind("gait-", 0) == 0;
 }
 
-ProblemConfig problem_config(const std::string& problem, const std::string& optimiser) {
+// The registry optimiser behind a grid name (a variant's base, else the name itself).
+std::string base_optimiser(const ExperimentOptions& o, const std::string& name) {
+  const auto it = o.variants.find(name);
+  return it == o.variants.end() ? name : it->second.optimiser;
+}
+
+// A grid problem "NAME" or "NAME:M" as the catalogue name and its objective count (0: default).
+std::pair<std::string, std::size_t> problem_spec(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  if (colon == std::string::npos) return {spec, 0};
+  const std::string count = spec.substr(colon + 1);
+  std::size_t m = 0;
+  if (!parse_count(count, m) || m < 2)
+    throw InputError("problem '" + spec + "': expected NAME:M with M >= 2 objectives");
+  return {spec.substr(0, colon), m};
+}
+
+ProblemConfig problem_config(const ExperimentOptions& o, const std::string& problem,
+                             const std::string& optimiser) {
   ProblemConfig c;
-  if (gait_problem(problem) && scalar_optimiser(optimiser)) c.gait_objectives = {"fitness"};
+  c.objectives = problem_spec(problem).second;
+  if (gait_problem(problem) && scalar_optimiser(base_optimiser(o, optimiser)))
+    c.gait_objectives = {"fitness"};
   return c;
 }
 
@@ -80,10 +100,12 @@ std::string seed_dir(std::size_t k) {
 
 fs::path run_dir(const ExperimentOptions& o, const std::string& problem,
                  const std::string& optimiser, std::size_t seed) {
-  // ':' (nlopt:LN_BOBYQA) is not portable in a folder name.
-  std::string folder = optimiser;
-  std::replace(folder.begin(), folder.end(), ':', '-');
-  return fs::path(o.out) / "runs" / problem / folder / seed_dir(seed);
+  // ':' (nlopt:LN_BOBYQA, dtlz2:5) is not portable in a folder name.
+  auto folder = [](std::string name) {
+    std::replace(name.begin(), name.end(), ':', '-');
+    return name;
+  };
+  return fs::path(o.out) / "runs" / folder(problem) / folder(optimiser) / seed_dir(seed);
 }
 
 // ---- the indicator space ---------------------------------------------------------------------
@@ -319,12 +341,16 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
               std::size_t& evaluations,
               const std::function<void(std::size_t, std::size_t)>& on_generation = {}) {
   OptimiseJob job;
-  job.optimiser = c.optimiser;
+  job.optimiser = base_optimiser(o, c.optimiser);
+  if (const auto v = o.variants.find(c.optimiser); v != o.variants.end())
+    job.optimiser_config.settings = v->second.settings;
   job.problem = c.problem;
-  job.problem_config = problem_config(c.problem, c.optimiser);
+  job.problem_config = problem_config(o, c.problem, c.optimiser);
   if (const auto it = o.problem_objects.find(c.problem); it != o.problem_objects.end()) {
     job.problem_object = it->second.problem;
     job.constraints = it->second.constraints;
+  } else {
+    job.problem = problem_spec(c.problem).first;
   }
   job.optimiser_config.population = o.population;  // objective 0 for ga / nlopt (default)
   job.generations = o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
@@ -351,7 +377,7 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
 std::shared_ptr<const Problem> grid_problem(const ExperimentOptions& o, const std::string& name) {
   const auto it = o.problem_objects.find(name);
   if (it != o.problem_objects.end()) return it->second.problem;
-  return make_problem(name, problem_config(name, o.optimisers.front()));
+  return make_problem(problem_spec(name).first, problem_config(o, name, o.optimisers.front()));
 }
 
 // The indicator space of `name` as run_experiment sets it up.
@@ -373,6 +399,15 @@ toml::table grid_table(const ExperimentOptions& o) {
   t.insert("population", static_cast<int64_t>(o.population));
   t.insert("preset", o.preset);
   t.insert("truth_points", static_cast<int64_t>(o.truth_points));
+  if (!o.variants.empty()) {  // only then, so experiment.toml files from before still match
+    toml::table variants;
+    for (const auto& [name, v] : o.variants) {
+      toml::table settings;
+      for (const auto& [key, value] : v.settings) settings.insert(key, value);
+      variants.insert(name, toml::table{{"optimiser", v.optimiser}, {"settings", settings}});
+    }
+    t.insert("variants", variants);
+  }
   return t;
 }
 
@@ -445,8 +480,48 @@ void validate(const ExperimentOptions& o) {
     if (!object.problem) throw InputError("problem '" + name + "' has no problem object");
     problems.push_back(name);
   }
-  check_list(o.problems, problems, "problems");
-  check_list(o.optimisers, optimiser_names(), "optimisers");
+  {
+    // NAME:M: the catalogue name must be known and take M objectives.
+    std::vector<std::string> bases;
+    for (const auto& p : o.problems) bases.push_back(problem_spec(p).first);
+    check_list(bases, problems, "problems");
+    std::set<std::string> seen;
+    for (const auto& p : o.problems)
+      if (!seen.insert(p).second) throw InputError("problems names '" + p + "' twice");
+    for (const auto& p : o.problems)
+      if (const auto [name, m] = problem_spec(p); m > 0) {
+        if (o.problem_objects.count(p))
+          throw InputError("problem '" + p + "': a problem object has its own objectives");
+        ProblemConfig c;
+        c.objectives = m;
+        std::size_t got = 0;
+        try {
+          got = make_problem(name, c)->objectives().size();
+        } catch (const InputError& e) {
+          throw InputError("problem '" + p + "': " + e.what());
+        }
+        if (got != m)
+          throw InputError("problem '" + p + "': '" + name + "' has " + std::to_string(got) +
+                           " objectives, not a number of your choice");
+      }
+  }
+  std::vector<std::string> optimisers = optimiser_names();
+  for (const auto& [name, v] : o.variants) {
+    const auto known = optimiser_names();
+    if (std::find(known.begin(), known.end(), name) != known.end())
+      throw InputError("variant '" + name + "' has the name of an optimiser; give it its own");
+    if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWX"
+                                               "YZ0123456789-_.+") != std::string::npos)
+      throw InputError("variant '" + name + "': names hold letters, digits and - _ . + only");
+    if (std::find(known.begin(), known.end(), v.optimiser) == known.end())
+      throw InputError("variant '" + name + "': unknown optimiser '" + v.optimiser +
+                       "' (valid: " + join(known, ", ") + ")");
+    if (std::find(o.optimisers.begin(), o.optimisers.end(), name) == o.optimisers.end())
+      throw InputError("variant '" + name + "' is not among the optimisers (" + join(o.optimisers) +
+                       "); list it there or drop it");
+    optimisers.push_back(name);
+  }
+  check_list(o.optimisers, optimisers, "optimisers");
   if (o.seeds < 1) throw InputError("seeds must be >= 1 (got 0)");
   if ((o.evaluations > 0) == (o.generations > 0))
     throw InputError("give exactly one budget: evaluations or generations (got " +
@@ -464,9 +539,49 @@ void validate(const ExperimentOptions& o) {
   if (o.truth_points < 2) throw InputError("truth_points must be >= 2");
   if (o.out.empty()) throw InputError("out must not be empty");
   // Optimiser options the optimisers themselves reject (e.g. an odd nsga2 population).
-  OptimiserConfig c;
-  c.population = o.population;
-  for (auto& n : o.optimisers) (void)make_optimiser(n, c);
+  for (auto& n : o.optimisers) {
+    OptimiserConfig c;
+    c.population = o.population;
+    if (const auto v = o.variants.find(n); v != o.variants.end()) c.settings = v->second.settings;
+    try {
+      (void)make_optimiser(base_optimiser(o, n), c);
+    } catch (const InputError& e) {
+      throw InputError(n == base_optimiser(o, n) ? e.what() : "variant '" + n + "': " + e.what());
+    }
+  }
+}
+
+std::pair<std::string, OptimiserVariant> parse_variant(const std::string& text,
+                                                       const std::string& what) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(what + ": expected NAME=OPTIMISER:KEY=VALUE,..., got '" + text + "'");
+  const std::string name = text.substr(0, eq), rest = text.substr(eq + 1);
+  // nlopt:ALGO holds a ':' of its own; the settings start after the last ':' that precedes '='.
+  const auto first_eq = rest.find('=');
+  const auto colon = rest.rfind(':', first_eq);
+  OptimiserVariant v;
+  std::vector<std::string> texts;
+  if (first_eq == std::string::npos) {
+    v.optimiser = rest;
+  } else {
+    if (colon == std::string::npos)
+      throw InputError(what + ": expected NAME=OPTIMISER:KEY=VALUE,..., got '" + text + "'");
+    v.optimiser = rest.substr(0, colon);
+    std::size_t begin = colon + 1;
+    while (true) {
+      const auto comma = rest.find(',', begin);
+      texts.push_back(rest.substr(begin, comma - begin));
+      if (comma == std::string::npos) break;
+      begin = comma + 1;
+    }
+  }
+  const auto known = optimiser_names();
+  if (std::find(known.begin(), known.end(), v.optimiser) == known.end())
+    throw InputError(what + " '" + name + "': unknown optimiser '" + v.optimiser +
+                     "' (valid: " + join(known, ", ") + ")");
+  v.settings = canonical_settings(v.optimiser, texts, what + " '" + name + "'");
+  return {name, v};
 }
 
 ExperimentOptions deb2002_options() {
@@ -748,8 +863,18 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
      << (o.evaluations ? std::to_string(o.evaluations) + " evaluations"
                        : std::to_string(o.generations) + " generations")
      << "; population " << (o.population ? std::to_string(o.population) : "optimiser default")
-     << ".\n\n"
-     << "Cells: median (IQR) over the runs of the final fronts; **bold**: best median of the row "
+     << ".\n\n";
+  if (!o.variants.empty()) {
+    md << "Variants:";
+    std::string sep = " ";
+    for (const auto& [name, v] : o.variants) {
+      md << sep << "`" << name << "` = " << v.optimiser << " with "
+         << (v.settings.empty() ? "its defaults" : settings_text(v.settings));
+      sep = "; ";
+    }
+    md << " (other settings at their defaults: `gaitlab info --settings`).\n\n";
+  }
+  md << "Cells: median (IQR) over the runs of the final fronts; **bold**: best median of the row "
         "(hypervolume: largest; the others: smallest); ▲ / ▽: better / worse than the baseline `"
      << baseline
      << "` at Holm-adjusted p < 0.05 (two-sided Wilcoxon rank-sum, Holm over the row's "
@@ -1025,6 +1150,16 @@ std::string experiment_task(const std::string& task) {
   o.population = count("population");
   o.preset = t["preset"].value_or(std::string());
   o.truth_points = count("truth_points");
+  if (const auto* variants = t["variants"].as_table())
+    for (const auto& [name, node] : *variants) {
+      const toml::table& v = *node.as_table();
+      OptimiserVariant variant;
+      variant.optimiser = v["optimiser"].value_or(std::string());
+      if (const auto* settings = v["settings"].as_table())
+        for (const auto& [key, value] : *settings)
+          variant.settings.push_back({std::string(key.str()), value.value_or(std::string())});
+      o.variants[std::string(name.str())] = variant;
+    }
   o.threads = static_cast<unsigned>(count("threads"));
   o.out = t["out"].value_or(std::string());
   o.quiet = true;

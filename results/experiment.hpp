@@ -1,7 +1,8 @@
 #pragma once
 // Experiments: the grid problem x optimiser x seed, each cell one resumable run_job folder (under
 // mpirun, whole runs go to the worker ranks, each run on one rank; core/mpi.hpp)
-//   DIR/runs/<problem>/<optimiser>/seed<k>/   (run k uses seed k, k = 1..seeds)
+//   DIR/runs/<problem>/<optimiser>/seed<k>/   (run k uses seed k, k = 1..seeds; ':' in a name
+//                                             becomes '-' in its folder)
 // followed by quality indicators per run and per generation and summary statistics (median,
 // IQR, Wilcoxon rank-sum against a baseline optimiser). Files written into DIR:
 //   experiment.toml  the grid configuration; a rerun with a different one is an InputError
@@ -40,8 +41,16 @@
 #include <vector>
 
 #include "core/problem.hpp"
+#include "optimisers/registry.hpp"
 
 namespace gaitlab {
+
+// A registry optimiser under a name of its own with its own settings, so that variants of one
+// optimiser stand side by side in a grid (e.g. "nsga2-eta5" = nsga2 with eta_c=5, eta_m=5).
+struct OptimiserVariant {
+  std::string optimiser;       // registry name
+  OptimiserSettings settings;  // canonical_settings() of it
+};
 
 // A problem of the user's (e.g. written in Python) that an experiment runs under a name of its
 // own, with the constraints ("NAME<=V") it carries.
@@ -51,13 +60,18 @@ struct ExperimentProblem {
 };
 
 struct ExperimentOptions {
-  // Catalogue names, or keys of problem_objects; >= 1, no repeats.
+  // Catalogue names, or keys of problem_objects; >= 1, no repeats. "NAME:M" runs a scalable
+  // benchmark (DTLZ, WFG, C-DTLZ) with M objectives ("dtlz2:5"); plain NAME takes its default.
   std::vector<std::string> problems;
   // default empty: a name of `problems` found here runs this object instead of the catalogue's
   // (such runs stay on rank 0 under mpirun: a worker could not rebuild them).
   std::map<std::string, ExperimentProblem> problem_objects;
-  std::vector<std::string> optimisers;  // registry names; >= 1, no repeats
-  std::size_t seeds = 0;                // >= 1: runs use seeds 1..seeds
+  // Registry names or keys of `variants`; >= 1, no repeats.
+  std::vector<std::string> optimisers;
+  // default empty: named variants (each used in `optimisers`; a name must not be a registry
+  // name, and may hold letters, digits and - _ . + only).
+  std::map<std::string, OptimiserVariant> variants;
+  std::size_t seeds = 0;  // >= 1: runs use seeds 1..seeds
   // Budget per run, exactly one of the two > 0. evaluations: the driver's max_evaluations (a run
   // stops after the first generation reaching it); generations: evolve steps after generation 0.
   std::size_t evaluations = 0;
@@ -84,6 +98,11 @@ struct ExperimentOptions {
 
 // Throws InputError naming the violated field (unknown names list the valid ones).
 void validate(const ExperimentOptions& options);
+
+// "NAME=OPTIMISER:KEY=VALUE,KEY=VALUE" (or "NAME=OPTIMISER" for the defaults) as a variant;
+// InputError starting with `what` when malformed or a setting is invalid.
+std::pair<std::string, OptimiserVariant> parse_variant(const std::string& text,
+                                                       const std::string& what);
 
 // Deb, Pratap, Agarwal, Meyarivan 2002 (Tables II, III), real-coded NSGA-II: population 100,
 // 250 generations, 10 runs on ZDT1-4, ZDT6 (SBX eta 20, PM eta 20, p_c 0.9, p_m 1/n are the

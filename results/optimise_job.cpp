@@ -207,7 +207,7 @@ std::vector<std::pair<std::string, std::string>> job_fields(const OptimiseJob& j
     if (!constraints.empty()) constraints += ' ';
     constraints += c;
   }
-  return {
+  std::vector<std::pair<std::string, std::string>> fields = {
       {"optimiser", job.optimiser},
       {"problem", job.problem},
       {"seed", std::to_string(job.seed)},
@@ -226,6 +226,9 @@ std::vector<std::pair<std::string, std::string>> job_fields(const OptimiseJob& j
       {"gait_objectives", objectives},
       {"space", p.space},
   };
+  // Only when given, so the configurations stored before settings existed still match.
+  if (!o.settings.empty()) fields.push_back({"optimiser_settings", settings_text(o.settings)});
+  return fields;
 }
 
 std::string job_config(const OptimiseJob& job, const Problem& problem) {

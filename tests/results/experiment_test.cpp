@@ -276,6 +276,70 @@ TEST_F(Experiment, KilledExperimentResumesToTheSameResults) {
   EXPECT_EQ(slurp(path("e/history.csv")), slurp(path("ref/history.csv")));
 }
 
+// Variants of one optimiser stand side by side under their own names, each run equal to the
+// same optimiser run by `optimise --set`; NAME:M problems run with M objectives.
+TEST_F(Experiment, VariantsStandBesideTheirOptimiserAndEqualOptimiseSet) {
+  const std::string grid =
+      "experiment --problems zdt1,dtlz2:4 --optimisers nsga2,nsga2-eta5 --variant "
+      "nsga2-eta5=nsga2:eta_m=5,eta_c=5.0 --seeds 2 --evaluations 400 --population 20 --out " +
+      path("v");
+  ASSERT_EQ(run_json(grid)["runs"], 8);
+  const CsvTable runs = read_csv(path("v/runs.csv"));
+  std::set<std::string> cells;
+  for (auto& r : runs.rows) cells.insert(r[0] + " " + r[1]);
+  EXPECT_EQ(cells, (std::set<std::string>{"zdt1 nsga2", "zdt1 nsga2-eta5", "dtlz2:4 nsga2",
+                                          "dtlz2:4 nsga2-eta5"}));
+  ASSERT_EQ(run("optimise --problem dtlz2 --dtlz-objectives 4 --optimiser nsga2 --set eta_c=5 "
+                "--set eta_m=5 --population 20 --evaluations 400 --seed 2 --quiet --out " +
+                path("o"))
+                .code,
+            0);
+  const std::string variant = slurp(path("v/runs/dtlz2-4/nsga2-eta5/seed2/front.csv"));
+  EXPECT_EQ(variant, slurp(path("o/front.csv")));
+  EXPECT_NE(variant, slurp(path("v/runs/dtlz2-4/nsga2/seed2/front.csv")));
+  EXPECT_NE(variant.find("f4"), std::string::npos);  // four objectives
+  EXPECT_NE(slurp(path("v/summary.md")).find("`nsga2-eta5` = nsga2 with eta_c=5 eta_m=5"),
+            std::string::npos);
+  // The same grid resumes with nothing to do; other settings under the same name are refused.
+  EXPECT_EQ(run_json(grid)["skipped"], 8);
+  expect_input_error(
+      "experiment --problems zdt1,dtlz2:4 --optimisers nsga2,nsga2-eta5 --variant "
+      "nsga2-eta5=nsga2:eta_c=6 --seeds 2 --evaluations 400 --population 20 --out " +
+          path("v"),
+      "holds a different experiment");
+  // The variants are in experiment.toml; an experiment without any writes the experiment.toml
+  // it wrote before variants existed.
+  EXPECT_NE(slurp(path("v/experiment.toml")).find("[variants.nsga2-eta5.settings]"),
+            std::string::npos);
+  ASSERT_EQ(run("experiment --problems zdt1 --optimisers nsga2 --seeds 1 --evaluations 100 "
+                "--population 20 --quiet --out " +
+                path("plain"))
+                .code,
+            0);
+  EXPECT_EQ(slurp(path("plain/experiment.toml")).find("variants"), std::string::npos);
+}
+
+TEST_F(Experiment, VariantsAndObjectiveCountsAreChecked) {
+  const std::string out = " --seeds 1 --evaluations 100 --out " + path("bad");
+  expect_input_error(
+      "experiment --problems zdt1 --optimisers nsga2 --variant v=nsga2:eta_c=1" + out,
+      "variant 'v' is not among the optimisers");
+  expect_input_error(
+      "experiment --problems zdt1 --optimisers nsga2 --variant nsga2=nsga2:eta_c=1" + out,
+      "has the name of an optimiser");
+  expect_input_error("experiment --problems zdt1 --optimisers v --variant v=nsga2:p_c=2" + out,
+                     "variant 'v': nsga2: p_c");
+  expect_input_error("experiment --problems zdt1 --optimisers v --variant v=cmaes" + out,
+                     "unknown optimiser 'cmaes'");
+  expect_input_error("experiment --problems zdt1:3 --optimisers nsga2" + out, "zdt1:3");
+  expect_input_error("experiment --problems gait-basic:3 --optimisers nsga2" + out, "gait-basic:3");
+  expect_input_error("experiment --problems dtlz2:x --optimisers nsga2" + out, "dtlz2:x");
+  expect_input_error("experiment --problems dtlz2:3,dtlz2:3 --optimisers nsga2" + out, "twice");
+  expect_input_error("experiment --preset deb2002 --variant v=nsga2 --out " + path("bad"),
+                     "--variant");
+  EXPECT_FALSE(fs::exists(path("bad")));
+}
+
 TEST_F(Experiment, BadInputsExitTwo) {
   const std::string out = " --out " + path("bad");
   expect_input_error(
