@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -226,7 +227,8 @@ py::dict optimise(const py::object& problem_arg, const std::string& optimiser,
                   const std::string& start, const py::object& objective, const py::object& target,
                   const py::object& archive, const py::object& evaluations_per_generation,
                   const py::object& weights, const py::object& around_start, bool quiet, bool cache,
-                  std::size_t checkpoint_every, double checkpoint_seconds) {
+                  std::size_t checkpoint_every, double checkpoint_seconds,
+                  const std::vector<std::string>& settings) {
   (void)optimiser_options(optimiser);  // an unknown name first: InputError listing them
   OptimiseJob job;
   job.optimiser = optimiser;
@@ -263,6 +265,7 @@ py::dict optimise(const py::object& problem_arg, const std::string& optimiser,
     check_option(optimiser, "around_start");
     oc.around_start = around_start.cast<bool>();
   }
+  oc.settings = canonical_settings(optimiser, settings, "settings");
   if (!generations.is_none()) {
     job.generations = count_of(generations, "generations");
     if (job.generations == 0) throw InputError("generations must be >= 1");
@@ -380,11 +383,15 @@ namespace {
 
 // gaitlab.experiment: the grid of `gaitlab experiment`, where a problem may also be an object
 // (a gaitlab.problem(...) or one written in Python: it runs under its own name).
-py::dict experiment(const py::list& problems, const std::vector<std::string>& optimisers,
-                    std::size_t seeds, std::size_t evaluations, std::size_t generations,
-                    std::size_t population, const std::string& baseline, unsigned threads,
-                    const std::string& out, bool quiet) {
+py::dict experiment(
+    const py::list& problems, const std::vector<std::string>& optimisers, std::size_t seeds,
+    std::size_t evaluations, std::size_t generations, std::size_t population,
+    const std::string& baseline, unsigned threads, const std::string& out, bool quiet,
+    const std::map<std::string, std::pair<std::string, std::vector<std::string>>>& variants) {
   ExperimentOptions o;
+  for (const auto& [name, variant] : variants)
+    o.variants[name] = {variant.first, canonical_settings(variant.first, variant.second,
+                                                          "variants['" + name + "']")};
   for (const py::handle item : problems) {
     const py::object p = py::reinterpret_borrow<py::object>(item);
     if (py::isinstance<py::str>(p)) {
@@ -449,6 +456,17 @@ PYBIND11_MODULE(_gaitlab, m) {
 
   m.def("problem_names", &problem_names, "Every catalogue problem name.");
   m.def("optimiser_names", &optimiser_names, "Every optimiser name, in registry order.");
+  m.def(
+      "optimiser_settings",
+      [](const std::string& name) {
+        py::dict d;
+        for (const OptimiserSetting& s : optimiser_settings(name))
+          d[py::str(s.key)] = py::make_tuple(s.default_value, s.help);
+        return d;
+      },
+      py::arg("name"),
+      "The optimiser's own settings (optimise(settings=...), experiment(variants=...)): "
+      "{key: (default as text, meaning)}");
   m.def("optimiser_options", &optimiser_options, py::arg("name"),
         "The keyword options optimiser `name` takes (besides the run's budget and seed).");
 
@@ -515,7 +533,7 @@ PYBIND11_MODULE(_gaitlab, m) {
 
   m.def("_experiment", &experiment, py::arg("problems"), py::arg("optimisers"), py::arg("seeds"),
         py::arg("evaluations"), py::arg("generations"), py::arg("population"), py::arg("baseline"),
-        py::arg("threads"), py::arg("out"), py::arg("quiet"));
+        py::arg("threads"), py::arg("out"), py::arg("quiet"), py::arg("variants"));
 
   m.def("_optimise", &optimise, py::arg("problem"), py::arg("optimiser"), py::arg("population"),
         py::arg("generations"), py::arg("evaluations"), py::arg("seed"), py::arg("threads"),
@@ -523,7 +541,7 @@ PYBIND11_MODULE(_gaitlab, m) {
         py::arg("objective"), py::arg("target"), py::arg("archive"),
         py::arg("evaluations_per_generation"), py::arg("weights"), py::arg("around_start"),
         py::arg("quiet"), py::arg("cache"), py::arg("checkpoint_every"),
-        py::arg("checkpoint_seconds"));
+        py::arg("checkpoint_seconds"), py::arg("settings"));
 
   m.def(
       "hypervolume",

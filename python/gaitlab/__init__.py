@@ -36,6 +36,7 @@ from ._gaitlab import (  # noqa: F401,E402  (re-exported)
     nondominated,
     optimiser_names,
     optimiser_options,
+    optimiser_settings,
     problem,
     problem_names,
     spread,
@@ -45,8 +46,24 @@ __all__ = [
     "InputError", "Problem", "Result", "convergence", "crowding_distances", "experiment", "gd",
     "hypervolume",
     "igd", "igd_plus", "nadir_reference", "non_dominated_sort", "nondominated", "optimise",
-    "optimiser_names", "optimiser_options", "problem", "problem_names", "spread", "walk",
+    "optimiser_names", "optimiser_options", "optimiser_settings", "problem", "problem_names",
+    "spread", "walk",
 ]
+
+
+def _setting_texts(settings, what):
+    """{key: value} as the "KEY=VALUE" texts the registry checks (bools refused: no setting is
+    one)."""
+    if settings is None:
+        return []
+    if not isinstance(settings, dict):
+        raise InputError(f"{what}: expected a dict {{key: value}}, got {type(settings).__name__}")
+    texts = []
+    for key, value in settings.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+            raise InputError(f"{what}: {key} must be a number or a name, got {value!r}")
+        texts.append(f"{key}={value!r}" if isinstance(value, float) else f"{key}={value}")
+    return texts
 
 # Optimiser options beyond the budget and seed; each optimiser takes the ones
 # optimiser_options(name) lists, and giving another is an InputError (it would do nothing).
@@ -98,24 +115,32 @@ class Result:
 
 
 def experiment(problems, optimisers, *, seeds, out, evaluations=0, generations=0, population=0,
-               baseline="", threads=0, quiet=True):
+               baseline="", threads=0, quiet=True, variants=None):
     """The grid of `gaitlab experiment` (problem x optimiser x seed, resumable) into the folder
     `out`: runs.csv, history.csv, summary.md/.csv/.tex, references.csv. `problems` holds catalogue
     names, gaitlab.problem(...) objects or problems written in Python (each runs under its
     name); exactly one of evaluations and generations is the budget per run. Returns a dict:
     runs (one dict per run: problem, optimiser, seed, generations, evaluations, front_size and
-    the indicators), executed, resumed, skipped, out."""
+    the indicators), executed, resumed, skipped, out. variants: {name: (optimiser, {key: value})},
+    an optimiser under a name of its own with its own settings (optimiser_settings(optimiser)),
+    to list in `optimisers` beside others; "dtlz2:5" names a scalable benchmark with 5
+    objectives."""
+    texts = {}
+    for name, spec in (variants or {}).items():
+        if not (isinstance(spec, (tuple, list)) and len(spec) == 2):
+            raise InputError(f"variants['{name}']: expected (optimiser, {{key: value}})")
+        texts[name] = (spec[0], _setting_texts(spec[1], f"variants['{name}']"))
     if isinstance(problems, (str, bytes)) or not hasattr(problems, "__iter__"):
         problems = [problems]
     if isinstance(optimisers, str):
         optimisers = [optimisers]
     return _gaitlab._experiment(list(problems), list(optimisers), seeds, evaluations, generations,
-                                population, baseline, threads, os.fspath(out), quiet)
+                                population, baseline, threads, os.fspath(out), quiet, texts)
 
 
 def optimise(problem, optimiser="nsga2", *, population=None, generations=None, evaluations=None,
              seed=1, threads=0, out=None, resume=False, constraints=(), start=None, quiet=True,
-             cache=True, checkpoint_every=0, checkpoint_seconds=1.0, **options):
+             cache=True, checkpoint_every=0, checkpoint_seconds=1.0, settings=None, **options):
     """Run `optimiser` (a registry name: gaitlab.optimiser_names()) on `problem` (a catalogue
     name, a gaitlab.problem(...) or a problem object written in Python).
 
@@ -128,7 +153,8 @@ def optimise(problem, optimiser="nsga2", *, population=None, generations=None, e
     never depend on it. checkpoint_every / checkpoint_seconds: the CLI's --checkpoint-every /
     --checkpoint-seconds (default: a checkpoint once a second of wall time has passed, no
     generation rule; 0 seconds: every generation). Options of the optimiser (see optimiser_options(name)): objective,
-    target, archive, evaluations_per_generation, weights, around_start. Returns a Result.
+    target, archive, evaluations_per_generation, weights, around_start. settings: the optimiser's
+    own, {key: value} (optimiser_settings(name); the CLI's --set). Returns a Result.
     """
     unknown = sorted(set(options) - set(_OPTIMISER_OPTIONS))
     if unknown:
@@ -139,7 +165,8 @@ def optimise(problem, optimiser="nsga2", *, population=None, generations=None, e
     args = dict(population=population, generations=generations, evaluations=evaluations,
                 seed=seed, threads=threads, resume=resume, constraints=list(constraints),
                 start="" if start is None else os.fspath(start), quiet=quiet, cache=cache,
-                checkpoint_every=checkpoint_every, checkpoint_seconds=checkpoint_seconds)
+                checkpoint_every=checkpoint_every, checkpoint_seconds=checkpoint_seconds,
+                settings=_setting_texts(settings, "settings"))
     args.update({k: options.get(k) for k in _OPTIMISER_OPTIONS})
     if out is None:
         if resume:

@@ -75,6 +75,40 @@ def test_nlopt_weighted_sum_matches_the_cli(tmp_path, cli):
     compare_runs(tmp_path / "cli", tmp_path / "py", ["front.csv", "checkpoint/population.csv"])
 
 
+def test_settings_match_the_cli_set(tmp_path, cli):
+    cli("optimise", "--optimiser", "moead", "--problem", "dtlz2", "--evaluations", 400,
+        "--set", "decomposition=pbi", "--set", "theta=2.5", "--set", "neighbours=10",
+        "--out", tmp_path / "cli")
+    r = gaitlab.optimise("dtlz2", "moead", evaluations=400,
+                         settings={"neighbours": 10, "theta": 2.5, "decomposition": "pbi"},
+                         out=tmp_path / "py")
+    assert r.evaluations == 400
+    compare_runs(tmp_path / "cli", tmp_path / "py", ["front.csv", "checkpoint/population.csv"])
+
+    def config(run):  # the stored configuration (state.toml also holds wall times)
+        state = (run / "checkpoint/state.toml").read_text().splitlines()
+        return [line for line in state if line.startswith("config_text")]
+    assert config(tmp_path / "cli") == config(tmp_path / "py")
+    assert "decomposition=pbi neighbours=10 theta=2.5" in config(tmp_path / "py")[0]
+    assert "theta" in gaitlab.optimiser_settings("moead")
+    with pytest.raises(gaitlab.InputError, match="no setting 'thet'"):
+        gaitlab.optimise("dtlz2", "moead", settings={"thet": 2}, generations=1)
+    with pytest.raises(gaitlab.InputError, match="settings: neighbours"):
+        gaitlab.optimise("dtlz2", "moead", settings={"neighbours": True}, generations=1)
+
+
+def test_experiment_variants_match_the_cli(tmp_path, cli):
+    cli("experiment", "--problems", "zdt1,dtlz2:4", "--optimisers", "nsga2,hot",
+        "--variant", "hot=nsga2:eta_c=2,p_m=0.2", "--seeds", 2, "--evaluations", 300,
+        "--population", 20, "--out", tmp_path / "cli")
+    gaitlab.experiment(["zdt1", "dtlz2:4"], ["nsga2", "hot"], seeds=2, evaluations=300,
+                       population=20, out=tmp_path / "py",
+                       variants={"hot": ("nsga2", {"p_m": 0.2, "eta_c": 2})})
+    for f in ("experiment.toml", "history.csv", "summary.csv",
+              "runs/dtlz2-4/hot/seed2/front.csv"):
+        assert (tmp_path / "cli" / f).read_bytes() == (tmp_path / "py" / f).read_bytes(), f
+
+
 @pytest.mark.parametrize("kwargs, flags", [
     ({"seconds": 1.0}, ["--seconds", 1]),
     ({"gait": "tripod", "speed": 0.08, "direction": 30.0, "turn": 5.0, "seconds": 1.0},
