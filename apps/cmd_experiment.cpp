@@ -11,7 +11,7 @@
 namespace {
 struct Args {
   std::string problems, optimisers, preset;
-  std::vector<std::string> variants;
+  std::vector<std::string> variants, constraints;
   std::size_t seeds = 0;
   std::size_t evaluations = 0, generations = 0, population = 0;
   gaitlab::ExperimentOptions options;
@@ -48,6 +48,10 @@ gaitlab::cli::Register reg{
       app.add_option("--optimisers", a->optimisers,
                      "Comma-separated optimisers: ga, nsga2, nsga3, moead, smsemoa, random, "
                      "nlopt:ALGO, or names given by --variant");
+      app.add_option(
+          "--constraint", a->constraints,
+          "NAME<=VALUE or NAME>=VALUE on an objective or metric, for every run (e.g. "
+          "slip_ratio<=0.2 on a gait); fronts and indicators count feasible points only");
       app.add_option("--variant", a->variants,
                      "NAME=OPTIMISER:KEY=VALUE,KEY=VALUE: an optimiser with its own settings under "
                      "NAME, to list in --optimisers beside others (e.g. "
@@ -88,10 +92,10 @@ gaitlab::cli::Register reg{
           if (a->preset != "deb2002")
             throw InputError("unknown preset '" + a->preset + "' (valid: deb2002)");
           if (!a->problems.empty() || !a->optimisers.empty() || a->seeds || a->evaluations ||
-              a->generations || a->population || !a->variants.empty())
+              a->generations || a->population || !a->variants.empty() || !a->constraints.empty())
             throw InputError(
                 "--preset deb2002 fixes the grid: drop --problems, --optimisers, --seeds, "
-                "--evaluations, --generations, --population and --variant");
+                "--evaluations, --generations, --population, --variant and --constraint");
           o = deb2002_options();
         } else {
           o.problems = a->problems.empty() ? std::vector<std::string>{}
@@ -103,6 +107,7 @@ gaitlab::cli::Register reg{
           o.evaluations = a->evaluations;
           o.generations = a->generations;
           o.population = a->population;
+          o.constraints = a->constraints;
           for (const auto& text : a->variants) {
             auto [name, variant] = parse_variant(text, "--variant");
             if (!o.variants.emplace(name, variant).second)

@@ -22,6 +22,7 @@
 #include "benchmarks/indicators.hpp"
 #include "benchmarks/problems.hpp"
 #include "benchmarks/stats.hpp"
+#include "core/constrained_problem.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/mpi.hpp"
@@ -352,6 +353,7 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
   } else {
     job.problem = problem_spec(c.problem).first;
   }
+  job.constraints.insert(job.constraints.end(), o.constraints.begin(), o.constraints.end());
   job.optimiser_config.population = o.population;  // objective 0 for ga / nlopt (default)
   job.generations = o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
   job.evaluations = o.evaluations;
@@ -399,7 +401,12 @@ toml::table grid_table(const ExperimentOptions& o) {
   t.insert("population", static_cast<int64_t>(o.population));
   t.insert("preset", o.preset);
   t.insert("truth_points", static_cast<int64_t>(o.truth_points));
-  if (!o.variants.empty()) {  // only then, so experiment.toml files from before still match
+  if (!o.constraints.empty()) {  // only then, so experiment.toml files from before still match
+    toml::array constraints;
+    for (auto& c : o.constraints) constraints.push_back(c);
+    t.insert("constraints", constraints);
+  }
+  if (!o.variants.empty()) {
     toml::table variants;
     for (const auto& [name, v] : o.variants) {
       toml::table settings;
@@ -505,6 +512,12 @@ void validate(const ExperimentOptions& o) {
                            " objectives, not a number of your choice");
       }
   }
+  for (const auto& p : o.problems)
+    for (const auto& text : o.constraints) try {
+        (void)parse_constraint(*grid_problem(o, p), text);
+      } catch (const InputError& e) {
+        throw InputError("constraint on problem '" + p + "': " + e.what());
+      }
   std::vector<std::string> optimisers = optimiser_names();
   for (const auto& [name, v] : o.variants) {
     const auto known = optimiser_names();
@@ -1150,6 +1163,7 @@ std::string experiment_task(const std::string& task) {
   o.population = count("population");
   o.preset = t["preset"].value_or(std::string());
   o.truth_points = count("truth_points");
+  o.constraints = names("constraints");
   if (const auto* variants = t["variants"].as_table())
     for (const auto& [name, node] : *variants) {
       const toml::table& v = *node.as_table();

@@ -71,6 +71,9 @@ struct ExperimentOptions {
   // default empty: named variants (each used in `optimisers`; a name must not be a registry
   // name, and may hold letters, digits and - _ . + only).
   std::map<std::string, OptimiserVariant> variants;
+  // default empty: "NAME<=V" / "NAME>=V" on an objective or metric, for every run of every
+  // problem (each problem must have NAME); fronts and indicators count feasible points only.
+  std::vector<std::string> constraints;
   std::size_t seeds = 0;  // >= 1: runs use seeds 1..seeds
   // Budget per run, exactly one of the two > 0. evaluations: the driver's max_evaluations (a run
   // stops after the first generation reaching it); generations: evolve steps after generation 0.

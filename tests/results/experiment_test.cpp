@@ -319,6 +319,34 @@ TEST_F(Experiment, VariantsStandBesideTheirOptimiserAndEqualOptimiseSet) {
   EXPECT_EQ(slurp(path("plain/experiment.toml")).find("variants"), std::string::npos);
 }
 
+// --constraint applies to every run as `optimise --constraint` does; a name a problem lacks is
+// refused before anything runs.
+TEST_F(Experiment, ConstraintsApplyToEveryRunAsInOptimise) {
+  ASSERT_EQ(run("experiment --problems zdt1 --optimisers nsga2 --constraint 'f1>=0.5' --seeds 1 "
+                "--evaluations 300 --population 20 --quiet --out " +
+                path("c"))
+                .code,
+            0);
+  ASSERT_EQ(run("optimise --problem zdt1 --optimiser nsga2 --constraint 'f1>=0.5' --population 20 "
+                "--evaluations 300 --seed 1 --quiet --out " +
+                path("o"))
+                .code,
+            0);
+  EXPECT_EQ(slurp(path("c/runs/zdt1/nsga2/seed1/front.csv")), slurp(path("o/front.csv")));
+  const CsvTable front = read_csv(path("o/front.csv"));
+  ASSERT_FALSE(front.rows.empty());
+  for (std::size_t r = 0; r < front.rows.size(); ++r)
+    EXPECT_GE(front.number(r, front.column("f1")), 0.5);
+  EXPECT_NE(slurp(path("c/experiment.toml")).find("constraints = [ \"f1>=0.5\" ]"),
+            std::string::npos);
+  expect_input_error(
+      "experiment --problems zdt1 --optimisers nsga2 --constraint 'slip_ratio<=0.2' "
+      "--seeds 1 --evaluations 100 --out " +
+          path("bad"),
+      "constraint on problem 'zdt1'");
+  EXPECT_FALSE(fs::exists(path("bad")));
+}
+
 TEST_F(Experiment, VariantsAndObjectiveCountsAreChecked) {
   const std::string out = " --seeds 1 --evaluations 100 --out " + path("bad");
   expect_input_error(
