@@ -489,8 +489,11 @@ void validate(const ExperimentOptions& o) {
   }
   {
     // NAME:M: the catalogue name must be known and take M objectives.
-    std::vector<std::string> bases;
-    for (const auto& p : o.problems) bases.push_back(problem_spec(p).first);
+    std::vector<std::string> bases;  // each once: dtlz2:3 and dtlz2:5 share one
+    for (const auto& p : o.problems)
+      if (const std::string b = problem_spec(p).first;
+          std::find(bases.begin(), bases.end(), b) == bases.end())
+        bases.push_back(b);
     check_list(bases, problems, "problems");
     std::set<std::string> seen;
     for (const auto& p : o.problems)

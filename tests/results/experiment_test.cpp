@@ -280,15 +280,16 @@ TEST_F(Experiment, KilledExperimentResumesToTheSameResults) {
 // same optimiser run by `optimise --set`; NAME:M problems run with M objectives.
 TEST_F(Experiment, VariantsStandBesideTheirOptimiserAndEqualOptimiseSet) {
   const std::string grid =
-      "experiment --problems zdt1,dtlz2:4 --optimisers nsga2,nsga2-eta5 --variant "
+      "experiment --problems zdt1,dtlz2:4,dtlz2 --optimisers nsga2,nsga2-eta5 --variant "
       "nsga2-eta5=nsga2:eta_m=5,eta_c=5.0 --seeds 2 --evaluations 400 --population 20 --out " +
       path("v");
-  ASSERT_EQ(run_json(grid)["runs"], 8);
+  ASSERT_EQ(run_json(grid)["runs"], 12);
   const CsvTable runs = read_csv(path("v/runs.csv"));
   std::set<std::string> cells;
   for (auto& r : runs.rows) cells.insert(r[0] + " " + r[1]);
-  EXPECT_EQ(cells, (std::set<std::string>{"zdt1 nsga2", "zdt1 nsga2-eta5", "dtlz2:4 nsga2",
-                                          "dtlz2:4 nsga2-eta5"}));
+  EXPECT_EQ(cells,
+            (std::set<std::string>{"zdt1 nsga2", "zdt1 nsga2-eta5", "dtlz2:4 nsga2",
+                                   "dtlz2:4 nsga2-eta5", "dtlz2 nsga2", "dtlz2 nsga2-eta5"}));
   ASSERT_EQ(run("optimise --problem dtlz2 --dtlz-objectives 4 --optimiser nsga2 --set eta_c=5 "
                 "--set eta_m=5 --population 20 --evaluations 400 --seed 2 --quiet --out " +
                 path("o"))
@@ -301,9 +302,9 @@ TEST_F(Experiment, VariantsStandBesideTheirOptimiserAndEqualOptimiseSet) {
   EXPECT_NE(slurp(path("v/summary.md")).find("`nsga2-eta5` = nsga2 with eta_c=5 eta_m=5"),
             std::string::npos);
   // The same grid resumes with nothing to do; other settings under the same name are refused.
-  EXPECT_EQ(run_json(grid)["skipped"], 8);
+  EXPECT_EQ(run_json(grid)["skipped"], 12);
   expect_input_error(
-      "experiment --problems zdt1,dtlz2:4 --optimisers nsga2,nsga2-eta5 --variant "
+      "experiment --problems zdt1,dtlz2:4,dtlz2 --optimisers nsga2,nsga2-eta5 --variant "
       "nsga2-eta5=nsga2:eta_c=6 --seeds 2 --evaluations 400 --population 20 --out " +
           path("v"),
       "holds a different experiment");
