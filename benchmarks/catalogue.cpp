@@ -14,6 +14,11 @@ std::vector<std::string> problem_names() {
 }
 
 std::unique_ptr<Problem> make_problem(const std::string& name, const ProblemConfig& config) {
+  if ((config.position != 0 || config.distance != 0) && name.rfind("wfg", 0) != 0)
+    throw InputError(
+        "the position and distance parameters (k, l) apply only to WFG problems, "
+        "not " +
+        name);
   if (name == "sum-of-values") return std::make_unique<SumOfValues>();
   if (name.rfind("gait-", 0) == 0) {
     const std::string gait = name.substr(5);
@@ -24,7 +29,7 @@ std::unique_ptr<Problem> make_problem(const std::string& name, const ProblemConf
     }
   }
   for (auto& b : benchmark_names())
-    if (b == name) return make_benchmark(name, config.objectives);
+    if (b == name) return make_benchmark(name, config.objectives, config.position, config.distance);
   std::string list;
   for (auto& n : problem_names()) list += (list.empty() ? "" : ", ") + n;
   throw InputError("unknown problem '" + name + "' (valid: " + list + ")");

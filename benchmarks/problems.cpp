@@ -6,7 +6,10 @@
 #include <functional>
 #include <numbers>
 
+#include "benchmarks/benchmark_util.hpp"
+#include "benchmarks/constrained.hpp"
 #include "benchmarks/indicators.hpp"
+#include "benchmarks/wfg.hpp"
 #include "core/error.hpp"
 #include "core/reference_directions.hpp"
 
@@ -40,112 +43,13 @@ double golden_min(const std::function<double(double)>& f, double lo, double hi) 
   return (a + b) / 2.0;
 }
 
-// The curve (t, phi(t)), t in [0, 1], both minimised: its non-dominated part is the set of t with
-// phi(t) below phi on all of [0, t). It falls into pieces [a_j, b_j]; each b_j is a local minimum
-// of phi and, for j > 0, a_j solves phi(a_j) = phi(b_{j-1}) and is itself excluded (weakly
-// dominated by b_{j-1}). Found on a fine grid, then the ends are refined.
-struct Piece {
-  double a, b;
-};
-
-std::vector<Piece> nondominated_pieces(const std::function<double(double)>& phi) {
-  const std::size_t grid = 200000;
-  auto t_at = [&](std::size_t k) { return static_cast<double>(k) / grid; };
-  std::vector<std::pair<std::size_t, std::size_t>> runs;  // grid index ranges, inclusive
-  double run_min = phi(0.0);
-  runs.push_back({0, 0});
-  for (std::size_t k = 1; k <= grid; ++k) {
-    const double v = phi(t_at(k));
-    if (v < run_min) {
-      run_min = v;
-      if (runs.back().second == k - 1)
-        runs.back().second = k;
-      else
-        runs.push_back({k, k});
-    }
-  }
-  std::vector<Piece> pieces;
-  for (auto [k0, k1] : runs) {
-    const double b = k1 == grid ? 1.0 : golden_min(phi, t_at(k1 == 0 ? 0 : k1 - 1), t_at(k1 + 1));
-    if (pieces.empty()) {
-      pieces.push_back({0.0, b});
-      continue;
-    }
-    const double level = phi(pieces.back().b);
-    if (!(phi(b) < level)) continue;  // grid artefact: the exact previous minimum dominates it
-    // Bracket the crossing phi(t) = level: phi >= level before the run starts, < level at b.
-    double lo = t_at(k0 - 1), hi = b;
-    for (int i = 0; i < 200 && hi - lo > 1e-16; ++i) {
-      const double mid = (lo + hi) / 2.0;
-      (phi(mid) < level ? hi : lo) = mid;
-    }
-    pieces.push_back({hi, b});
-  }
-  return pieces;
-}
-
-// `n` values uniformly spaced within each piece, pieces getting shares proportional to their
-// length (largest remainder). The first piece is closed; later ones exclude their left end.
-std::vector<double> sample_pieces(const std::vector<Piece>& pieces, std::size_t n) {
-  double total = 0;
-  for (auto& p : pieces) total += p.b - p.a;
-  std::vector<std::size_t> share(pieces.size(), 0);
-  std::vector<std::pair<double, std::size_t>> remainder;
-  std::size_t given = 0;
-  for (std::size_t j = 0; j < pieces.size(); ++j) {
-    const double exact = static_cast<double>(n) * (pieces[j].b - pieces[j].a) / total;
-    share[j] = static_cast<std::size_t>(std::floor(exact));
-    given += share[j];
-    remainder.push_back({exact - std::floor(exact), j});
-  }
-  std::stable_sort(remainder.begin(), remainder.end(),
-                   [](auto& x, auto& y) { return x.first > y.first; });
-  for (std::size_t i = 0; given < n; ++i, ++given) ++share[remainder[i % remainder.size()].second];
-  std::vector<double> t;
-  for (std::size_t j = 0; j < pieces.size(); ++j) {
-    const std::size_t m = share[j];
-    const double a = pieces[j].a, len = pieces[j].b - pieces[j].a;
-    for (std::size_t i = 0; i < m; ++i) {
-      if (j == 0)
-        t.push_back(m == 1 ? a : a + len * static_cast<double>(i) / static_cast<double>(m - 1));
-      else
-        t.push_back(a + len * static_cast<double>(i + 1) / static_cast<double>(m));
-    }
-  }
-  std::sort(t.begin(), t.end());
-  return t;
-}
-
-std::vector<double> linspace(double lo, double hi, std::size_t n) {
-  std::vector<double> v;
-  for (std::size_t i = 0; i < n; ++i)
-    v.push_back(n == 1 ? lo : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n - 1));
-  return v;
-}
-
-// Names "<prefix><first + i>". Built without `"x" + std::to_string(i)`: inlined, that raises a
-// false -Wrestrict in GCC 12 (core/problem.hpp's default variable_names() does so here).
-std::vector<std::string> numbered(char prefix, std::size_t count, std::size_t first) {
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < count; ++i) {
-    std::string name = std::to_string(first + i);
-    name.insert(name.begin(), prefix);
-    names.push_back(name);
-  }
-  return names;
-}
-
-std::vector<ObjectiveInfo> dimensionless(std::size_t m) {
-  std::vector<ObjectiveInfo> info;
-  for (auto& name : numbered('f', m, 1)) info.push_back({name, Sense::minimise, "-"});
-  return info;
-}
-
-void check_size(const std::string& name, const Vector& x, std::size_t n) {
-  if (x.size() != n)
-    throw InputError(name + ": expected " + std::to_string(n) + " decision variables, got " +
-                     std::to_string(x.size()));
-}
+using bench_util::check_size;
+using bench_util::dimensionless;
+using bench_util::linspace;
+using bench_util::nondominated_pieces;
+using bench_util::numbered;
+using bench_util::Piece;
+using bench_util::sample_pieces;
 
 // ---------------------------------------------------------------------------------------------
 // ZDT (Zitzler, Deb, Thiele 2000): f1 = f1(x1), f2 = g(x2..xn) h(f1, g); front at g = 1.
@@ -375,12 +279,86 @@ class Dtlz final : public BenchmarkProblem {
 
 }  // namespace
 
-std::vector<std::string> benchmark_names() {
-  return {"zdt1",  "zdt2",  "zdt3",  "zdt4",  "zdt6",  "dtlz1",
-          "dtlz2", "dtlz3", "dtlz4", "dtlz5", "dtlz6", "dtlz7"};
+namespace bench_util {
+
+std::vector<Piece> nondominated_pieces(const std::function<double(double)>& phi) {
+  const std::size_t grid = 200000;
+  auto t_at = [&](std::size_t k) { return static_cast<double>(k) / grid; };
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // grid index ranges, inclusive
+  double run_min = phi(0.0);
+  runs.push_back({0, 0});
+  for (std::size_t k = 1; k <= grid; ++k) {
+    const double v = phi(t_at(k));
+    if (v < run_min) {
+      run_min = v;
+      if (runs.back().second == k - 1)
+        runs.back().second = k;
+      else
+        runs.push_back({k, k});
+    }
+  }
+  std::vector<Piece> pieces;
+  for (auto [k0, k1] : runs) {
+    const double b = k1 == grid ? 1.0 : golden_min(phi, t_at(k1 == 0 ? 0 : k1 - 1), t_at(k1 + 1));
+    if (pieces.empty()) {
+      pieces.push_back({0.0, b});
+      continue;
+    }
+    const double level = phi(pieces.back().b);
+    if (!(phi(b) < level)) continue;  // grid artefact: the exact previous minimum dominates it
+    // Bracket the crossing phi(t) = level: phi >= level before the run starts, < level at b.
+    double lo = t_at(k0 - 1), hi = b;
+    for (int i = 0; i < 200 && hi - lo > 1e-16; ++i) {
+      const double mid = (lo + hi) / 2.0;
+      (phi(mid) < level ? hi : lo) = mid;
+    }
+    pieces.push_back({hi, b});
+  }
+  return pieces;
 }
 
-std::unique_ptr<BenchmarkProblem> make_benchmark(const std::string& name, std::size_t objectives) {
+std::vector<double> sample_pieces(const std::vector<Piece>& pieces, std::size_t n) {
+  double total = 0;
+  for (auto& p : pieces) total += p.b - p.a;
+  std::vector<std::size_t> share(pieces.size(), 0);
+  std::vector<std::pair<double, std::size_t>> remainder;
+  std::size_t given = 0;
+  for (std::size_t j = 0; j < pieces.size(); ++j) {
+    const double exact = static_cast<double>(n) * (pieces[j].b - pieces[j].a) / total;
+    share[j] = static_cast<std::size_t>(std::floor(exact));
+    given += share[j];
+    remainder.push_back({exact - std::floor(exact), j});
+  }
+  std::stable_sort(remainder.begin(), remainder.end(),
+                   [](auto& x, auto& y) { return x.first > y.first; });
+  for (std::size_t i = 0; given < n; ++i, ++given) ++share[remainder[i % remainder.size()].second];
+  std::vector<double> t;
+  for (std::size_t j = 0; j < pieces.size(); ++j) {
+    const std::size_t m = share[j];
+    const double a = pieces[j].a, len = pieces[j].b - pieces[j].a;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (j == 0)
+        t.push_back(m == 1 ? a : a + len * static_cast<double>(i) / static_cast<double>(m - 1));
+      else
+        t.push_back(a + len * static_cast<double>(i + 1) / static_cast<double>(m));
+    }
+  }
+  std::sort(t.begin(), t.end());
+  return t;
+}
+
+}  // namespace bench_util
+
+std::vector<std::string> benchmark_names() {
+  std::vector<std::string> names{"zdt1",  "zdt2",  "zdt3",  "zdt4",  "zdt6",  "dtlz1",
+                                 "dtlz2", "dtlz3", "dtlz4", "dtlz5", "dtlz6", "dtlz7"};
+  for (int v = 1; v <= 9; ++v) names.push_back("wfg" + std::to_string(v));
+  for (auto& n : constrained_names()) names.push_back(n);
+  return names;
+}
+
+std::unique_ptr<BenchmarkProblem> make_benchmark(const std::string& name, std::size_t objectives,
+                                                 std::size_t position, std::size_t distance) {
   std::string key = name;
   for (char& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   const auto names = benchmark_names();
@@ -389,6 +367,12 @@ std::unique_ptr<BenchmarkProblem> make_benchmark(const std::string& name, std::s
     for (auto& n : names) list += (list.empty() ? "" : ", ") + n;
     throw InputError("unknown benchmark problem '" + name + "' (valid: " + list + ")");
   }
+  if (key.rfind("wfg", 0) == 0) return make_wfg(key[3] - '0', objectives, position, distance);
+  if (position != 0 || distance != 0)
+    throw InputError(
+        "the position and distance parameters (k, l) apply only to WFG problems, not " + key);
+  if (key.rfind("zdt", 0) != 0 && key.rfind("dtlz", 0) != 0)
+    return make_constrained(key, objectives);
   if (key.rfind("zdt", 0) == 0) {
     if (objectives != 0 && objectives != 2)
       throw InputError(key + " has exactly 2 objectives, not " + std::to_string(objectives));

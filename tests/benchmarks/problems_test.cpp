@@ -38,7 +38,7 @@ bool mutually_nondominated(const std::vector<Vector>& s) {
 }
 
 TEST(Registry, NamesDimensionsAndErrors) {
-  EXPECT_EQ(benchmark_names().size(), 12u);
+  EXPECT_EQ(benchmark_names().size(), 25u);  // 5 ZDT, 7 DTLZ, 9 WFG, 4 constrained
   EXPECT_EQ(make_benchmark("zdt1")->dimension(), 30u);
   EXPECT_EQ(make_benchmark("ZDT4")->dimension(), 10u);
   EXPECT_EQ(make_benchmark("zdt6")->dimension(), 10u);
