@@ -178,79 +178,73 @@ double wfg4(const Flat& s, const double* ref) {
   return wfg4_sorted(s, order_by(s, 3), order_by(s, 2), ref);
 }
 
-// WFG with 5 objectives: slices on f5 as wfg() does; each 4-D limit set is filtered in order of
-// its points' coordinate sums, a key sort instead of a lexicographic one (a point that weakly
-// dominates another has no larger sum, so dominators come first; a dominated point that a tie
-// keeps changes nothing in wfg4). Kept points are tried first to last: the first kept, clamped
-// to p in most coordinates, dominate most of the rest, after the one that dropped the last point.
+// WFG with 5 objectives: slices on f5 as wfg() does, each slice's exclusive 4-D volume over the
+// limit set of the earlier points, with three savings, all exact:
+// - the limit set is built only from an archive of the earlier points' 4-D projections that no
+//   other earlier one weakly dominates (max(p, r') <= max(p, r) when r' <= r, so a dominated r
+//   adds nothing to any later slice); on 2,000 points of the 5-D sphere it holds about half;
+// - the limit set is filtered without a sort: the live point q of largest box [q, ref] cannot be
+//   strictly dominated by another live one, so it is kept and every live point it weakly
+//   dominates dropped, in one pass that also finds the next largest box (a tie in the product
+//   can keep a dominated point, which adds nothing in wfg4);
+// - the points are held by coordinate (struct of arrays) and reused across slices: the loops
+//   allocate nothing and the compiler vectorises them.
 double wfg5(const Flat& s, const double* ref) {
   const std::size_t n = s.size();
   const std::vector<std::size_t> by5 = order_by(s, 4);
-  Flat limit{4, {}}, kept{4, {}};
-  limit.v.reserve(4 * n);
+  std::vector<double> a0(n), a1(n), a2(n), a3(n);         // the archive
+  std::vector<double> q0(n), q1(n), q2(n), q3(n), qv(n);  // the limit set, qv = -box volume
+  std::size_t na = 0;
+  Flat kept{4, {}};
   kept.v.reserve(4 * n);
-  std::vector<std::pair<double, std::size_t>> keys;
-  keys.reserve(n);
   double volume = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double* p = s.at(by5[i]);
     const double height = ref[4] - p[4];
     if (height <= 0) continue;
-    double incl = 1;
-    for (std::size_t c = 0; c < 4; ++c) incl *= ref[c] - p[c];
-    limit.v.clear();
-    keys.clear();
-    bool covered = false;
-    for (std::size_t j = 0; j < i && !covered; ++j) {
-      const double* r = s.at(by5[j]);
-      bool same = true;
-      double sum = 0;
-      for (std::size_t c = 0; c < 4; ++c) {
-        const double q = std::max(p[c], r[c]);
-        same = same && q == p[c];
-        sum += q;
-        limit.v.push_back(q);
-      }
-      covered = same;  // an earlier point covers p's whole 4-D box
-      keys.emplace_back(sum, keys.size());
+    const double p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3];
+    int covered = 0;  // an earlier point covers p's whole 4-D box: p adds nothing, now or later
+    for (std::size_t j = 0; j < na; ++j) {
+      const double a = std::max(p0, a0[j]), b = std::max(p1, a1[j]), c = std::max(p2, a2[j]),
+                   d = std::max(p3, a3[j]);
+      q0[j] = a, q1[j] = b, q2[j] = c, q3[j] = d;
+      qv[j] = -((ref[0] - a) * (ref[1] - b)) * ((ref[2] - c) * (ref[3] - d));
+      covered |= int(a == p0) & int(b == p1) & int(c == p2) & int(d == p3);
     }
     if (covered) continue;
-    double excl = incl;
-    if (!keys.empty()) {
-      // The smallest-sum points first drop what they dominate, a pass each, so the sort is short.
-      std::size_t head = 0;
-      for (; head < 8 && head < keys.size(); ++head) {
-        const auto best = std::min_element(keys.begin() + head, keys.end());
-        std::swap(*best, keys[head]);
-        const double* m = limit.at(keys[head].second);
-        keys.erase(std::remove_if(keys.begin() + head + 1, keys.end(),
-                                  [&](const std::pair<double, std::size_t>& key) {
-                                    const double* q = limit.at(key.second);
-                                    return m[0] <= q[0] && m[1] <= q[1] && m[2] <= q[2] &&
-                                           m[3] <= q[3];
-                                  }),
-                   keys.end());
-      }
-      std::sort(keys.begin() + head, keys.end());
+    double excl = (ref[0] - p0) * (ref[1] - p1) * (ref[2] - p2) * (ref[3] - p3);
+    if (na > 0) {
+      double least = std::numeric_limits<double>::infinity();
+      std::size_t at = 0;
+      for (std::size_t j = 0; j < na; ++j)
+        if (qv[j] < least) least = qv[j], at = j;
       kept.v.clear();
-      auto covers = [&](std::size_t t, const double* q) {
-        const double* a = kept.at(t);
-        return a[0] <= q[0] && a[1] <= q[1] && a[2] <= q[2] && a[3] <= q[3];
-      };
-      std::size_t last = 0;  // the kept point that dropped the previous one: often the next's too
-      for (auto [sum, k] : keys) {
-        const double* q = limit.at(k);
-        bool dominated = kept.size() > 0 && covers(last, q);
-        for (std::size_t t = 0; t < kept.size() && !dominated; ++t)
-          if (covers(t, q)) {
-            dominated = true;
-            last = t;
-          }
-        if (!dominated) kept.v.insert(kept.v.end(), q, q + 4);
+      for (std::size_t live = na; live > 0;) {
+        const double m0 = q0[at], m1 = q1[at], m2 = q2[at], m3 = q3[at];
+        kept.v.insert(kept.v.end(), {m0, m1, m2, m3});
+        least = std::numeric_limits<double>::infinity();
+        std::size_t w = 0;
+        for (std::size_t k = 0; k < live; ++k) {
+          const double a = q0[k], b = q1[k], c = q2[k], d = q3[k], e = qv[k];
+          const bool dominated = (m0 <= a) & (m1 <= b) & (m2 <= c) & (m3 <= d);
+          q0[w] = a, q1[w] = b, q2[w] = c, q3[w] = d, qv[w] = e;
+          if (!dominated && e < least) least = e, at = w;
+          w += !dominated;
+        }
+        live = w;
       }
-      excl = incl - wfg4(kept, ref);
+      excl -= wfg4(kept, ref);
     }
     volume += height * excl;
+    // p joins the archive; the archived points it dominates leave it.
+    std::size_t w = 0;
+    for (std::size_t j = 0; j < na; ++j) {
+      const double a = a0[j], b = a1[j], c = a2[j], d = a3[j];
+      a0[w] = a, a1[w] = b, a2[w] = c, a3[w] = d;
+      w += !((p0 <= a) & (p1 <= b) & (p2 <= c) & (p3 <= d));
+    }
+    a0[w] = p0, a1[w] = p1, a2[w] = p2, a3[w] = p3;
+    na = w + 1;
   }
   return volume;
 }

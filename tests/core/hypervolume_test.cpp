@@ -183,6 +183,33 @@ TEST(Hypervolume, FourAndFiveObjectivePathsAgreeWithPlainWfgOnRandomFronts) {
   }
 }
 
+// The 5-objective path keeps an archive of the earlier points' 4-D projections: fronts built so
+// that later points (by f5) dominate, equal or are dominated by earlier ones in f1..f4, and
+// random pivots of equal box volume, all against the plain WFG recursion.
+TEST(Hypervolume, FiveObjectiveArchiveDropsOnlyWhatAddsNothing) {
+  Rng rng(23);
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Vector> pts;
+    for (std::size_t i = 0, n = 2 + rng.below(40); i < n; ++i) {
+      Vector p(5);
+      for (std::size_t c = 0; c < 4; ++c) p[c] = static_cast<double>(rng.below(5)) / 4.0;
+      p[4] = static_cast<double>(i) / double(n);  // f5 increases: the sweep order is the draw order
+      if (i > 0 && rng.below(3) == 0) {           // a 4-D copy of an earlier point, shifted
+        const Vector& q = pts[rng.below(pts.size())];
+        for (std::size_t c = 0; c < 4; ++c)
+          p[c] = std::clamp(q[c] + static_cast<double>(int(rng.below(3)) - 1) / 4.0, 0.0, 1.0);
+      }
+      pts.push_back(p);
+    }
+    const Vector ref(5, 1.1);
+    const double plain = hypervolume_wfg(pts, ref);
+    EXPECT_NEAR(hypervolume(pts, ref), plain, 1e-12 * std::max(1.0, plain)) << trial;
+    if (pts.size() <= 12) {
+      EXPECT_NEAR(hypervolume(pts, ref), inclusion_exclusion(pts, ref), 1e-12);
+    }
+  }
+}
+
 TEST(Nondominated, RemovesDominatedAndDuplicates) {
   const auto nd = nondominated({{2, 2}, {1, 3}, {2, 2}, {3, 3}, {3, 1}, {1, 4}});
   EXPECT_EQ(nd, (std::vector<Vector>{{1, 3}, {2, 2}, {3, 1}}));
