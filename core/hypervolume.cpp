@@ -128,6 +128,34 @@ double stair_insert(std::map<double, double>& stair, double qx, double qy, const
   return area;
 }
 
+// stair_insert on a sorted vector: the same steps and sums, no node allocations (the staircases
+// of contributions3 hold at most the front's size).
+double stair_insert(std::vector<std::pair<double, double>>& stair, double qx, double qy,
+                    const double* ref) {
+  using Step = std::pair<double, double>;
+  const auto after = std::upper_bound(stair.begin(), stair.end(), qx,
+                                      [](double x, const Step& e) { return x < e.first; });
+  if (after != stair.begin() && std::prev(after)->second <= qy) return 0;
+  const auto it = std::lower_bound(stair.begin(), stair.end(), qx,
+                                   [](const Step& e, double x) { return e.first < x; });
+  double y_up = it == stair.begin() ? ref[1] : std::prev(it)->second;
+  double x = qx, area = 0;
+  auto end = it;
+  for (; end != stair.end() && end->second >= qy; ++end) {  // steps q dominates: removed
+    area += (end->first - x) * (y_up - qy);
+    x = end->first;
+    y_up = end->second;
+  }
+  area += ((end == stair.end() ? ref[0] : end->first) - x) * (y_up - qy);
+  if (it == end) {
+    stair.insert(it, {qx, qy});
+  } else {
+    *it = {qx, qy};
+    stair.erase(it + 1, end);
+  }
+  return area;
+}
+
 // WFG with 4 objectives left (the 3-D base case), the points given in f4 order (`by4`) and in f3
 // order (`by3`), ascending, as indices into s: the exclusive 3-D volume of each point p over the
 // points before it in f4 is swept directly (HV4D's scheme, Guerreiro, Fonseca, Emmerich 2012):
@@ -315,7 +343,135 @@ double hypervolume_impl(const std::vector<Vector>& points, const Vector& referen
   return hv_rec(filter_nondominated(s), reference.data(), use3d);
 }
 
+// Each point's exclusive 3-D contribution, one sweep per point (the inner loop of wfg4_sorted,
+// over all other points): up in f3 over the others in one presorted f3 order (max(p3, r3) keeps
+// it), the uncovered part of p's (f1, f2) box times each slab's height, stopping once another
+// point covers p's corner. Exact for any points (a weakly dominating one stops the sweep at once);
+// O(n^2 log n) at worst, much less when, as on a front, a few points soon cover p's corner.
+void contributions3(const Flat& s, const double* ref, std::vector<double>& out) {
+  const std::size_t n = s.size();
+  const std::vector<std::size_t> by3 = order_by(s, 2);
+  std::vector<std::pair<double, double>> stair;
+  stair.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = s.at(i);
+    const double box = (ref[0] - p[0]) * (ref[1] - p[1]);
+    stair.clear();
+    double covered = 0, z = p[2], excl = 0;
+    bool full = false;
+    for (std::size_t k = 0; k < n && !full; ++k) {
+      if (by3[k] == i) continue;
+      const double* r = s.at(by3[k]);
+      const double qz = std::max(p[2], r[2]);
+      if (qz >= ref[2]) break;
+      excl += (box - covered) * (qz - z);
+      z = qz;
+      const double qx = std::max(p[0], r[0]), qy = std::max(p[1], r[1]);
+      covered += stair_insert(stair, qx, qy, ref);
+      full = qx == p[0] && qy == p[1];  // r covers p's whole (f1, f2) box from here up
+    }
+    if (!full) excl += (box - covered) * (ref[2] - z);
+    out[i] = excl;
+  }
+}
+
+// The points of `q` that no other weakly dominates (and, when two boxes tie in volume, possibly a
+// dominated one, which adds nothing to a hypervolume), without a sort: the live point of largest
+// box [q, ref] has no live strict dominator but on such a tie, so it is kept and every live point
+// it weakly dominates dropped, in one pass that also finds the next largest box. Reorders q.
+// D: the dimension when known at compile time (the loops then unroll), 0 otherwise.
+template <std::size_t D>
+Flat filter_by_pivots_d(Flat& q, const double* ref) {
+  const std::size_t d = D ? D : q.d;
+  std::size_t live = q.size(), at = 0;
+  std::vector<double> vol(live);  // minus the box volume: the least goes first
+  for (std::size_t k = 0; k < live; ++k) {
+    double v = -1;
+    for (std::size_t c = 0; c < d; ++c) v *= ref[c] - q.at(k)[c];
+    vol[k] = v;
+    if (v < vol[at]) at = k;
+  }
+  Flat kept{d, {}};
+  std::vector<double> m(d);
+  double* const v = q.v.data();
+  while (live > 0) {
+    std::copy(v + at * d, v + at * d + d, m.begin());
+    kept.v.insert(kept.v.end(), m.begin(), m.end());
+    double least = std::numeric_limits<double>::infinity();
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < live; ++k) {
+      bool dominated = true;
+      for (std::size_t c = 0; c < d; ++c) {
+        const double x = v[k * d + c];
+        dominated &= m[c] <= x;
+        v[w * d + c] = x;
+      }
+      vol[w] = vol[k];
+      if (!dominated && vol[w] < least) least = vol[w], at = w;
+      w += !dominated;
+    }
+    live = w;
+  }
+  return kept;
+}
+
+Flat filter_by_pivots(Flat& q, const double* ref) {
+  return q.d == 4 ? filter_by_pivots_d<4>(q, ref) : filter_by_pivots_d<0>(q, ref);
+}
+
+// One point's exclusive contribution among `s` (index `i`): its box less the hypervolume of the
+// limit set {max(p, q) : q != p}, 0 when another point weakly dominates it.
+double contribution_by_limit_set(const Flat& s, std::size_t i, const double* ref) {
+  const std::size_t d = s.d;
+  const double* p = s.at(i);
+  Flat limit{d, {}};
+  limit.v.reserve(s.v.size());
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    if (j == i) continue;
+    const double* r = s.at(j);
+    bool same = true;
+    for (std::size_t c = 0; c < d; ++c) {
+      const double q = std::max(p[c], r[c]);
+      same = same && q == p[c];
+      limit.v.push_back(q);
+    }
+    if (same) return 0;
+  }
+  double box = 1;
+  for (std::size_t c = 0; c < d; ++c) box *= ref[c] - p[c];
+  return limit.v.empty() ? box
+                         : std::max(0.0, box - hv_rec(filter_by_pivots(limit, ref), ref, true));
+}
+
 }  // namespace
+
+std::vector<double> exclusive_contributions(const std::vector<Vector>& points,
+                                            const Vector& reference) {
+  const std::size_t d = reference.size();
+  if (d == 0) throw InputError("exclusive_contributions: the reference point has no objectives");
+  check_dims(points, d, "exclusive_contributions");
+  // Only the points strictly inside the reference box: one outside adds nothing and covers
+  // nothing inside.
+  Flat s{d, {}};
+  std::vector<std::size_t> owner;  // owner[k]: the index in `points` of s's point k
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    bool inside = true;
+    for (std::size_t c = 0; c < d; ++c) inside = inside && points[i][c] < reference[c];
+    if (!inside) continue;
+    s.v.insert(s.v.end(), points[i].begin(), points[i].end());
+    owner.push_back(i);
+  }
+  std::vector<double> c(s.size(), 0.0);
+  if (d == 3) {
+    contributions3(s, reference.data(), c);
+  } else {
+    for (std::size_t k = 0; k < s.size(); ++k)
+      c[k] = contribution_by_limit_set(s, k, reference.data());
+  }
+  std::vector<double> out(points.size(), 0.0);
+  for (std::size_t k = 0; k < s.size(); ++k) out[owner[k]] = c[k];
+  return out;
+}
 
 std::vector<Vector> nondominated(const std::vector<Vector>& points) {
   if (points.empty()) return {};

@@ -64,18 +64,7 @@ std::vector<double> hypervolume_contributions(const std::vector<Vector>& front,
     }
     return c;
   }
-  if (m == 3) {
-    const double all = hypervolume(front, reference);
-    std::vector<Vector> others;
-    others.reserve(n - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      others.clear();
-      for (std::size_t k = 0; k < n; ++k)
-        if (k != i) others.push_back(front[k]);
-      c[i] = std::max(0.0, all - hypervolume(others, reference));
-    }
-    return c;
-  }
+  if (m <= kExactObjectives) return exclusive_contributions(front, reference);
   Vector lo(m, 0.0);
   for (std::size_t j = 0; j < m; ++j) {
     lo[j] = reference[j];

@@ -12,15 +12,16 @@
 // range counts as 1) against the reference point 2 in every objective (the nadir plus one
 // range, a scale-free form of the paper's nadir + 1):
 // - 2 objectives: exact by the sorted-front formula, O(n log n);
-// - 3 objectives: exact, HV(front) - HV(front without the member) (core/hypervolume.hpp);
-// - 4 and more: a Monte Carlo estimate from `samples` uniform points of the box between the
+// - 3 and 4 objectives: exact, every member's exclusive volume (core/hypervolume.hpp's
+//   exclusive_contributions: at 3, one sweep in f3 per member, stopping once its corner is
+//   covered; at 4, each member's box less the hypervolume of its limit set);
+// - 5 and more: a Monte Carlo estimate from `samples` uniform points of the box between the
 //   front's ideal and the reference (Bader & Zitzler's HypE estimator for k = 1): a member's
 //   share is the samples it alone dominates. Its relative error is about 1/sqrt(samples x
 //   share); `samples` (default 10,000) bounds the step's cost at samples x front size x M.
-// Cost, DTLZ2, population 100, one thread, once the whole population is one front (generations
-// 55-60 of `gaitlab optimise --optimiser smsemoa --problem dtlz2 --dtlz-objectives M`, history.csv
-// elapsed_s, 2-core machine at load 7-9): 0.27 s per generation (100 steps) at M = 3 (exact),
-// 0.14 s at M = 4 and 0.23 s at M = 5 (estimated): under 0.3 s per generation in all.
+//   Exact contributions cost 4.0-4.6 ms per step at M = 5 against 0.6 ms for the estimate.
+// Cost per step, DTLZ2, population 100, one thread, the population warmed up for 30 generations
+// (BM_SmsEmoaStep in benchmarks/smsemoa_bench.cpp, CPU time): see benchmarks/README.md.
 // Ties (duplicates, zero contributions) remove the member of highest index (the newest). A worst
 // front of infeasible members (equal violation) loses its highest index too. Stateless between
 // steps, so a resumed run continues exactly.
@@ -32,6 +33,9 @@
 
 namespace gaitlab {
 
+// Up to this many objectives the contributions are exact, the Monte Carlo estimate above it.
+inline constexpr std::size_t kExactObjectives = 4;
+
 struct SmsEmoaOptions {
   std::size_t population = 100;  // mu, >= 2
   std::size_t offspring = 1;     // children per step, 1..population
@@ -39,7 +43,7 @@ struct SmsEmoaOptions {
   double p_c = 0.9;              // SBX probability, in [0, 1]
   double eta_m = 20.0;           // polynomial mutation distribution index, >= 0
   double p_m = 0.0;              // per-gene mutation probability in [0, 1]; 0 means 1/n
-  std::size_t samples = 10000;   // Monte Carlo samples for 4 or more objectives, >= 100
+  std::size_t samples = 10000;   // Monte Carlo samples for 5 or more objectives, >= 100
   bool valid(std::string* why) const;
 };
 
@@ -58,7 +62,7 @@ class SmsEmoa : public Optimiser {
 };
 
 // Exclusive hypervolume contribution of each of `front` (minimised, mutually non-dominated or
-// not) against `reference`: exact for 2 and 3 objectives, estimated from `samples` draws of rng
+// not) against `reference`: exact for 2 to 4 objectives, estimated from `samples` draws of rng
 // otherwise (see above). Exposed for tests.
 std::vector<double> hypervolume_contributions(const std::vector<Vector>& front,
                                               const Vector& reference, std::size_t samples,

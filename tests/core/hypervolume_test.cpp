@@ -210,6 +210,43 @@ TEST(Hypervolume, FiveObjectiveArchiveDropsOnlyWhatAddsNothing) {
   }
 }
 
+// Exclusive contributions against their definition, HV(all) - HV(all but one), on fronts with
+// and without ties, duplicates, dominated points and points outside the reference box, M = 2..5
+// (M = 3 is the sweep when no point weakly dominates another, the limit sets otherwise).
+TEST(ExclusiveContributions, EqualHypervolumeWithoutEachPoint) {
+  Rng rng(29);
+  for (std::size_t m = 2; m <= 5; ++m)
+    for (int trial = 0; trial < 40; ++trial) {
+      std::vector<Vector> pts = trial % 2 ? sphere_points(rng, 1 + rng.below(50), m)
+                                          : grid_points(rng, 1 + rng.below(30), m);
+      if (trial % 4 == 1) pts.push_back(pts[rng.below(pts.size())]);  // a duplicate
+      const Vector ref(m, trial % 3 ? 1.1 : 1.0);
+      const double all = hypervolume(pts, ref);
+      const std::vector<double> c = exclusive_contributions(pts, ref);
+      ASSERT_EQ(c.size(), pts.size());
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        std::vector<Vector> others = pts;
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
+        EXPECT_NEAR(c[i], all - hypervolume(others, ref), 1e-12 * std::max(1.0, all))
+            << "M = " << m << ", trial " << trial << ", point " << i;
+      }
+    }
+}
+
+TEST(ExclusiveContributions, HandComputed3D) {
+  // Two boxes against the reference (2, 2, 2): (0, 1, 1) has 2 x 1 x 1 = 2 and (1, 0, 0) has
+  // 1 x 2 x 2 = 4; they share [1, 2] x [1, 2] x [1, 2] = 1.
+  EXPECT_THAT(exclusive_contributions({{0, 1, 1}, {1, 0, 0}}, {2, 2, 2}),
+              testing::ElementsAre(1.0, 3.0));
+  // A copy: both 0, the third point as if there were one copy.
+  EXPECT_THAT(exclusive_contributions({{0, 1, 1}, {1, 0, 0}, {0, 1, 1}}, {2, 2, 2}),
+              testing::ElementsAre(0.0, 3.0, 0.0));
+  // Weakly dominated (equal f3): 0, and it takes (1, 1, 0)'s box from (0, 1, 0)'s.
+  EXPECT_THAT(exclusive_contributions({{0, 1, 0}, {1, 1, 0}, {5, 0, 0}}, {2, 2, 2}),
+              testing::ElementsAre(2.0, 0.0, 0.0));
+  EXPECT_THROW(exclusive_contributions({{0, 1}}, {2, 2, 2}), InputError);
+}
+
 TEST(Nondominated, RemovesDominatedAndDuplicates) {
   const auto nd = nondominated({{2, 2}, {1, 3}, {2, 2}, {3, 3}, {3, 1}, {1, 4}});
   EXPECT_EQ(nd, (std::vector<Vector>{{1, 3}, {2, 2}, {3, 1}}));

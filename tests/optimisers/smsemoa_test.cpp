@@ -35,9 +35,9 @@ TEST(SmsEmoa, ContributionsByHandIn2D) {
 }
 
 TEST(SmsEmoa, ContributionsAgreeWithHypervolumeDifferences) {
-  // 2 and 3 objectives exactly; 4 by Monte Carlo within its sampling error.
+  // 2 to 4 objectives exactly; 5 by Monte Carlo within its sampling error.
   Rng rng(7);
-  for (std::size_t m : {2u, 3u, 4u}) {
+  for (std::size_t m : {2u, 3u, 4u, 5u}) {
     std::vector<Vector> pts;
     for (int i = 0; i < 12; ++i) {
       Vector p(m);
@@ -54,7 +54,7 @@ TEST(SmsEmoa, ContributionsAgreeWithHypervolumeDifferences) {
       auto others = pts;
       others.erase(others.begin() + long(i));
       const double exact = all - hypervolume(others, ref);
-      if (m <= 3)
+      if (m <= kExactObjectives)
         EXPECT_NEAR(c[i], exact, 1e-12) << "m " << m << " point " << i;
       else
         EXPECT_NEAR(c[i], exact, 4 * std::sqrt(exact * 0.6 / 400000) + 1e-4) << "point " << i;
