@@ -1,12 +1,14 @@
-// Hypervolume timing: M = 2, 3, 4 objectives, N = 100, 200, 1000 mutually non-dominated points
-// (uniform on the positive part of the unit sphere, fixed seed), reference 1.1 per objective; and
-// issue 14's cases, N = 2000 in 4 and 5 objectives (pagmo 2.18's hypervolume::compute: 0.12 s and
-// 0.27 s on that machine; gaitlab_pagmo_compare --timing measures both side by side).
+// Hypervolume timing: M = 2..5 objectives, N = 100, 200, 1000 mutually non-dominated points
+// (uniform on the positive part of the unit sphere, fixed seed), reference 1.1 per objective;
+// issue 14's cases, N = 2000 in 4 and 5 objectives (gaitlab_pagmo_compare --timing measures them
+// beside pagmo 2.18's hypervolume::compute; benchmarks/README.md has the figures); and every
+// exclusive contribution of N = 100 points in 3 and 4 objectives (SMS-EMOA's selection).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
 #include "benchmarks/indicators.hpp"
+#include "core/hypervolume.hpp"
 #include "core/rng.hpp"
 
 namespace {
@@ -41,10 +43,23 @@ void BM_Hypervolume(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Hypervolume)
-    ->ArgsProduct({{2, 3, 4}, {100, 200, 1000}})
+    ->ArgsProduct({{2, 3, 4, 5}, {100, 200, 1000}})
     ->Args({4, 2000})
     ->Args({5, 2000})
     ->ArgNames({"M", "N"})
     ->Unit(benchmark::kMillisecond);
+
+void BM_ExclusiveContributions(benchmark::State& state) {
+  const auto m = static_cast<std::size_t>(state.range(0));
+  const auto n = static_cast<std::size_t>(state.range(1));
+  const auto pts = sphere_points(m, n);
+  const gaitlab::Vector ref(m, 1.1);
+  for (auto _ : state) benchmark::DoNotOptimize(gaitlab::exclusive_contributions(pts, ref));
+}
+
+BENCHMARK(BM_ExclusiveContributions)
+    ->ArgsProduct({{3, 4}, {100}})
+    ->ArgNames({"M", "N"})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
