@@ -88,8 +88,42 @@ std::vector<double> hypervolume_contributions(const std::vector<Vector>& front,
   return c;
 }
 
+namespace {
+
+// True when every member is feasible, free of NaN, and none dominates another: then they form one
+// front, the one non_dominated_sort gives (every index, ascending), found at a fraction of its
+// cost (each pair compared once, both directions in one pass). The newest members' pairs go
+// first, so a child that dominates or is dominated ends the check early.
+bool one_front(const std::vector<Fitness>& f) {
+  for (const Fitness& p : f) {
+    if (!p.feasible) return false;
+    for (double v : p.f)
+      if (std::isnan(v)) return false;
+  }
+  for (std::size_t i = f.size(); i-- > 0;)
+    for (std::size_t j = 0; j < i; ++j) {
+      const Vector &a = f[i].f, &b = f[j].f;
+      bool less = false, greater = false;
+      for (std::size_t c = 0; c < a.size(); ++c) {
+        less |= a[c] < b[c];
+        greater |= a[c] > b[c];
+      }
+      if (less != greater) return false;  // one dominates the other
+    }
+  return true;
+}
+
+}  // namespace
+
 std::size_t smsemoa_worst(const std::vector<Fitness>& f, std::size_t samples, Rng& rng) {
-  const std::vector<Front> fronts = non_dominated_sort(f);
+  // 2 objectives: non_dominated_sort is O(n log n) already.
+  std::vector<Front> fronts;
+  if (f.size() > 1 && f[0].f.size() >= 3 && one_front(f)) {
+    fronts.emplace_back(f.size());
+    std::iota(fronts.back().begin(), fronts.back().end(), std::size_t{0});
+  } else {
+    fronts = non_dominated_sort(f);
+  }
   const Front& last = fronts.back();
   if (last.size() == 1 || !f[last.front()].feasible) return last.back();
   const std::size_t m = f[last.front()].f.size();

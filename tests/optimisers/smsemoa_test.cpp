@@ -62,6 +62,30 @@ TEST(SmsEmoa, ContributionsAgreeWithHypervolumeDifferences) {
   }
 }
 
+// 3 objectives, one front or not (smsemoa_worst skips the sort for one front): the least
+// contributor goes from one front; a dominated child goes; a member a child dominates goes; of
+// two copies (both 0) the higher index goes.
+TEST(SmsEmoa, RemovesTheWorstIn3DWithAndWithoutOneFront) {
+  auto fit = [](std::vector<Vector> v) {
+    std::vector<Fitness> f;
+    for (auto& p : v) f.push_back({p, true, 0.0});
+    return f;
+  };
+  Rng rng(1);
+  const std::vector<Vector> front = {
+      {0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0.5, 0.5, 0}, {0.45, 0.5, 0.05}};
+  // (0.5, 0.5, 0) owns 0.5 x 0.5 x 0.05 below (0.45, 0.5, 0.05), which owns 0.05 x 0.5 x 0.95.
+  EXPECT_EQ(smsemoa_worst(fit(front), 100, rng), 3u);
+  auto with = [&](Vector child) {
+    auto v = front;
+    v.insert(v.begin() + 2, child);
+    return fit(v);
+  };
+  EXPECT_EQ(smsemoa_worst(with({0.6, 0.6, 0.1}), 100, rng), 2u);    // dominated by (0.5, 0.5, 0)
+  EXPECT_EQ(smsemoa_worst(with({0.4, 0.45, 0.05}), 100, rng), 5u);  // dominates (0.45, 0.5, 0.05)
+  EXPECT_EQ(smsemoa_worst(with({0.5, 0.5, 0}), 100, rng), 4u);      // the higher copy
+}
+
 TEST(SmsEmoa, RemovesTheWorstFrontsLeastContributor) {
   // A dominated point is the only member of the worst front: it goes.
   auto fit = [](std::vector<Vector> v) {
