@@ -86,6 +86,19 @@ TEST(SmsEmoa, RemovesTheWorstIn3DWithAndWithoutOneFront) {
   EXPECT_EQ(smsemoa_worst(with({0.5, 0.5, 0}), 100, rng), 4u);      // the higher copy
 }
 
+// A contribution far below the front volume's rounding: (0.5, 0.5, z) owns 0.5 x 0.5 x (1 - z)
+// under the three unit corners, about 2.5e-16 of a volume of 7. HV(front) - HV(front without
+// it), the 3-objective method before 2026-12-16, can only give 0 or a multiple of 8.9e-16 there
+// (the spacing of doubles near 7; here 0), so it tied such a member with a copy.
+TEST(SmsEmoa, ContributionsBelowTheFrontVolumesRoundingAreKept) {
+  const double z = 1 - 1e-15;
+  Rng rng(1);
+  const auto c = hypervolume_contributions({{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0.5, 0.5, z}},
+                                           {2, 2, 2}, 100, rng);
+  EXPECT_GT(c[3], 0.0);
+  EXPECT_NEAR(c[3], 0.25 * (1 - z), 1e-30);
+}
+
 TEST(SmsEmoa, RemovesTheWorstFrontsLeastContributor) {
   // A dominated point is the only member of the worst front: it goes.
   auto fit = [](std::vector<Vector> v) {
