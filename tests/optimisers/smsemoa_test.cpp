@@ -35,9 +35,9 @@ TEST(SmsEmoa, ContributionsByHandIn2D) {
 }
 
 TEST(SmsEmoa, ContributionsAgreeWithHypervolumeDifferences) {
-  // 2 and 3 objectives exactly; 4 by Monte Carlo within its sampling error.
+  // 2 to 4 objectives exactly; 5 by Monte Carlo within its sampling error.
   Rng rng(7);
-  for (std::size_t m : {2u, 3u, 4u}) {
+  for (std::size_t m : {2u, 3u, 4u, 5u}) {
     std::vector<Vector> pts;
     for (int i = 0; i < 12; ++i) {
       Vector p(m);
@@ -54,12 +54,49 @@ TEST(SmsEmoa, ContributionsAgreeWithHypervolumeDifferences) {
       auto others = pts;
       others.erase(others.begin() + long(i));
       const double exact = all - hypervolume(others, ref);
-      if (m <= 3)
+      if (m <= kExactObjectives)
         EXPECT_NEAR(c[i], exact, 1e-12) << "m " << m << " point " << i;
       else
         EXPECT_NEAR(c[i], exact, 4 * std::sqrt(exact * 0.6 / 400000) + 1e-4) << "point " << i;
     }
   }
+}
+
+// 3 objectives, one front or not (smsemoa_worst skips the sort for one front): the least
+// contributor goes from one front; a dominated child goes; a member a child dominates goes; of
+// two copies (both 0) the higher index goes.
+TEST(SmsEmoa, RemovesTheWorstIn3DWithAndWithoutOneFront) {
+  auto fit = [](std::vector<Vector> v) {
+    std::vector<Fitness> f;
+    for (auto& p : v) f.push_back({p, true, 0.0});
+    return f;
+  };
+  Rng rng(1);
+  const std::vector<Vector> front = {
+      {0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0.5, 0.5, 0}, {0.45, 0.5, 0.05}};
+  // (0.5, 0.5, 0) owns 0.5 x 0.5 x 0.05 below (0.45, 0.5, 0.05), which owns 0.05 x 0.5 x 0.95.
+  EXPECT_EQ(smsemoa_worst(fit(front), 100, rng), 3u);
+  auto with = [&](Vector child) {
+    auto v = front;
+    v.insert(v.begin() + 2, child);
+    return fit(v);
+  };
+  EXPECT_EQ(smsemoa_worst(with({0.6, 0.6, 0.1}), 100, rng), 2u);    // dominated by (0.5, 0.5, 0)
+  EXPECT_EQ(smsemoa_worst(with({0.4, 0.45, 0.05}), 100, rng), 5u);  // dominates (0.45, 0.5, 0.05)
+  EXPECT_EQ(smsemoa_worst(with({0.5, 0.5, 0}), 100, rng), 4u);      // the higher copy
+}
+
+// A contribution far below the front volume's rounding: (0.5, 0.5, z) owns 0.5 x 0.5 x (1 - z)
+// under the three unit corners, about 2.5e-16 of a volume of 7. HV(front) - HV(front without
+// it), the 3-objective method before 2026-12-16, can only give 0 or a multiple of 8.9e-16 there
+// (the spacing of doubles near 7; here 0), so it tied such a member with a copy.
+TEST(SmsEmoa, ContributionsBelowTheFrontVolumesRoundingAreKept) {
+  const double z = 1 - 1e-15;
+  Rng rng(1);
+  const auto c = hypervolume_contributions({{0, 0, 1}, {0, 1, 0}, {1, 0, 0}, {0.5, 0.5, z}},
+                                           {2, 2, 2}, 100, rng);
+  EXPECT_GT(c[3], 0.0);
+  EXPECT_NEAR(c[3], 0.25 * (1 - z), 1e-30);
 }
 
 TEST(SmsEmoa, RemovesTheWorstFrontsLeastContributor) {
