@@ -14,11 +14,12 @@
 namespace {
 
 struct EvaluateArgs {
-  std::string problem;         // benchmark name
-  std::size_t objectives = 0;  // 0: the problem's default
-  std::string in;              // decision vectors, one per row
-  std::string out;             // objective values
-  bool force = false;          // replace an existing --out file
+  std::string problem;                     // benchmark name
+  std::size_t objectives = 0;              // 0: the problem's default
+  std::size_t position = 0, distance = 0;  // WFG k and l, 0: default
+  std::string in;                          // decision vectors, one per row
+  std::string out;                         // objective values
+  bool force = false;                      // replace an existing --out file
   bool json = false;
 };
 
@@ -30,7 +31,9 @@ bool same_file(const std::string& a, const std::string& b) {
 }
 
 void run(const EvaluateArgs& args) {
-  auto problem = gaitlab::make_benchmark(args.problem, args.objectives);
+  gaitlab::cli::check_wfg_parameters(args.problem, args.position, args.distance);
+  auto problem =
+      gaitlab::make_benchmark(args.problem, args.objectives, args.position, args.distance);
   if (same_file(args.in, args.out))
     throw gaitlab::InputError("--out '" + args.out +
                               "' is the input file; refusing to overwrite it");
@@ -73,7 +76,15 @@ void run(const EvaluateArgs& args) {
   for (auto& o : info) spec += (spec.empty() ? "" : ",") + o.name + ":min";
   out.comments.push_back("objectives: " + spec);
   out.comments.push_back("units: dimensionless (-); one row per input row, same order");
+  // A constrained benchmark's constraint functions g_j (met when <= 0), then Deb's verdict.
+  const auto g_names = problem->metric_names();
+  if (!g_names.empty())
+    out.comments.push_back("constraints: " + std::to_string(g_names.size()) +
+                           " functions g_j, met when g_j <= 0; feasible 1 or 0; violation: sum "
+                           "over broken g_j of g_j / (g_j + 1) (core/constrained_problem.hpp)");
   for (auto& o : info) out.columns.push_back(o.name);
+  for (auto& g : g_names) out.columns.push_back(g);
+  if (!g_names.empty()) out.columns.insert(out.columns.end(), {"feasible", "violation"});
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     gaitlab::Vector x(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -87,6 +98,11 @@ void run(const EvaluateArgs& args) {
     const auto e = problem->evaluate(x);
     std::vector<std::string> row;
     for (double f : e.objectives) row.push_back(gaitlab::format_double(f));
+    if (!g_names.empty()) {
+      for (double g : e.metrics) row.push_back(gaitlab::format_double(g));
+      row.push_back(e.feasible ? "1" : "0");
+      row.push_back(gaitlab::format_double(e.violation));
+    }
     out.rows.push_back(row);
   }
   gaitlab::check_output_file(args.out, "--out", args.force);  // input errors are named first
@@ -109,13 +125,18 @@ void run(const EvaluateArgs& args) {
 }
 
 gaitlab::cli::Register reg{
-    "evaluate", "Evaluate a benchmark problem (ZDT/DTLZ) at decision vectors from a CSV",
+    "evaluate",
+    "Evaluate a benchmark problem (ZDT/DTLZ/WFG/constrained) at decision vectors from a CSV",
     [](CLI::App& app) {
       auto args = std::make_shared<EvaluateArgs>();
-      app.add_option("--problem", args->problem, "Benchmark problem, e.g. zdt1, dtlz2")->required();
+      app.add_option(
+             "--problem", args->problem,
+             "Benchmark problem: zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy")
+          ->required();
       gaitlab::cli::add_count(app, "--objectives", args->objectives,
-                              "Number of objectives (DTLZ; default 3)", 2,
+                              "Number of objectives (DTLZ, WFG, C-DTLZ; default 3)", 2,
                               gaitlab::cli::kMaxObjectives);
+      gaitlab::cli::add_wfg_parameters(app, args->position, args->distance);
       gaitlab::cli::add_input_file(
           app, "--in", args->in,
           "CSV of decision vectors: columns x0..x{n-1} (or x.x0.. as in front.csv), "

@@ -12,16 +12,31 @@
 namespace {
 
 struct TruefrontArgs {
-  std::string problem;         // benchmark name
-  std::size_t objectives = 0;  // 0: the problem's default
-  std::size_t points = 0;      // requested sample size (> 0)
-  std::string out;             // CSV to write
-  bool force = false;          // replace an existing --out file
+  std::string problem;                     // benchmark name
+  std::size_t objectives = 0;              // 0: the problem's default
+  std::size_t position = 0, distance = 0;  // WFG k and l, 0: default
+  std::size_t points = 0;                  // requested sample size (> 0)
+  std::string out;                         // CSV to write
+  bool force = false;                      // replace an existing --out file
   bool json = false;
 };
 
+// ", k 4, l 20" for WFG, else nothing.
+std::string settings_words(const gaitlab::Problem& problem) {
+  std::string out;
+  for (const auto& [key, value] : problem.settings())
+    out += ", " +
+           std::string(key == "position"   ? "k "
+                       : key == "distance" ? "l "
+                                           : key + " ") +
+           value;
+  return out;
+}
+
 void run(const TruefrontArgs& args) {
-  auto problem = gaitlab::make_benchmark(args.problem, args.objectives);
+  gaitlab::cli::check_wfg_parameters(args.problem, args.position, args.distance);
+  auto problem =
+      gaitlab::make_benchmark(args.problem, args.objectives, args.position, args.distance);
   if (args.points == 0) throw gaitlab::InputError("--points must be at least 1, got 0");
   gaitlab::check_output_file(args.out, "--out", args.force);
   const auto front = problem->true_front(args.points);
@@ -30,7 +45,7 @@ void run(const TruefrontArgs& args) {
   t.comments.push_back("gaitlab truefront: analytic Pareto front of " + problem->name() + " (" +
                        std::to_string(info.size()) + " objectives), " +
                        std::to_string(front.size()) + " points (" + std::to_string(args.points) +
-                       " requested)");
+                       " requested)" + settings_words(*problem));
   std::string spec;
   for (auto& o : info) spec += (spec.empty() ? "" : ",") + o.name + ":min";
   t.comments.push_back("objectives: " + spec);
@@ -59,13 +74,18 @@ gaitlab::cli::Register reg{
     "truefront", "Write a sample of a benchmark problem's analytic Pareto front to CSV",
     [](CLI::App& app) {
       auto args = std::make_shared<TruefrontArgs>();
-      app.add_option("--problem", args->problem, "Benchmark problem, e.g. zdt1, dtlz2")->required();
+      app.add_option(
+             "--problem", args->problem,
+             "Benchmark problem: zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy")
+          ->required();
       gaitlab::cli::add_count(app, "--objectives", args->objectives,
-                              "Number of objectives (DTLZ; default 3)", 2,
+                              "Number of objectives (DTLZ, WFG, C-DTLZ; default 3)", 2,
                               gaitlab::cli::kMaxObjectives);
-      gaitlab::cli::add_count(app, "--points", args->points,
-                              "Number of points (DTLZ1-4: largest lattice <= N)", 1,
-                              gaitlab::cli::kMaxFrontPoints)
+      gaitlab::cli::add_wfg_parameters(app, args->position, args->distance);
+      gaitlab::cli::add_count(
+          app, "--points", args->points,
+          "Number of points (DTLZ1-4, WFG4-9: largest lattice <= N; WFG1-3, C2-DTLZ2: at most N)",
+          1, gaitlab::cli::kMaxFrontPoints)
           ->required();
       gaitlab::cli::add_out(app, args->out, "CSV file to write");
       app.add_flag("--force", args->force, "Replace an existing --out file");

@@ -1,5 +1,6 @@
 #include "apps/options.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -94,6 +95,25 @@ CLI::Validator regular_file() {
 CLI::Option* add_count(CLI::App& app, const std::string& flag, std::size_t& value,
                        const std::string& help, std::uint64_t lo, std::uint64_t hi) {
   return app.add_option(flag, value, help)->check(count_in(lo, hi));
+}
+
+void add_wfg_parameters(CLI::App& app, std::size_t& position, std::size_t& distance) {
+  add_count(app, "--position", position,
+            "WFG position parameter k, a multiple of M - 1 (default 2(M - 1)); WFG only", 1,
+            kMaxWfgParameter);
+  add_count(app, "--distance", distance,
+            "WFG distance parameter l (default 20; WFG2, WFG3: even); WFG only", 1,
+            kMaxWfgParameter);
+}
+
+void check_wfg_parameters(const std::string& problem, std::size_t position, std::size_t distance) {
+  std::string key = problem;
+  for (char& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (key.rfind("wfg", 0) == 0) return;
+  const char* flag = position != 0 ? "--position" : distance != 0 ? "--distance" : nullptr;
+  if (flag)
+    throw InputError(std::string(flag) + " applies only to the WFG problems (wfg1..wfg9), not '" +
+                     problem + "'");
 }
 
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed, const std::string& help) {

@@ -17,10 +17,11 @@ inline constexpr std::uint64_t kMaxEvaluations = 1000000000;
 inline constexpr std::uint64_t kMaxSeeds = 1000;     // runs per cell / training seeds
 inline constexpr std::uint64_t kMaxObjectives = 20;  // DTLZ objectives
 inline constexpr std::uint64_t kMaxFrontPoints = 1000000;
-inline constexpr double kMaxSimSeconds = 3600;  // simulated time of one rollout, s
-inline constexpr double kMaxCoordinate = 10;    // |x|, |y|, |z| of a foot point, m
-inline constexpr double kMaxAngle = 10;         // |joint angle| given to fk / ik, rad
-inline constexpr double kMaxWalkSpeed = 1;      // m/s, 4x the tripod space's upper bound
+inline constexpr std::uint64_t kMaxWfgParameter = 10000;  // WFG's k and l
+inline constexpr double kMaxSimSeconds = 3600;            // simulated time of one rollout, s
+inline constexpr double kMaxCoordinate = 10;              // |x|, |y|, |z| of a foot point, m
+inline constexpr double kMaxAngle = 10;                   // |joint angle| given to fk / ik, rad
+inline constexpr double kMaxWalkSpeed = 1;                // m/s, 4x the tripod space's upper bound
 // The others section (0.7 kg in the URDF); 99 kg is the documented weight test.
 inline constexpr double kMinOthersMass = 0.01, kMaxOthersMass = 100;  // kg
 
@@ -50,6 +51,12 @@ CLI::Option* add_urdf(CLI::App& app, std::string& urdf);
 // path is refused: it would mean the working folder.
 CLI::Option* add_out(CLI::App& app, std::string& out, const std::string& help,
                      bool required = true);
+// --position and --distance: WFG's k and l (0, not given: the problem's default k = 2(M - 1),
+// l = 20), for the commands that take --problem.
+void add_wfg_parameters(CLI::App& app, std::size_t& position, std::size_t& distance);
+// InputError naming the flag when --position or --distance is given for a problem that is not
+// WFG (wfg1..wfg9); the library checks the values themselves (multiple of M - 1, even l).
+void check_wfg_parameters(const std::string& problem, std::size_t position, std::size_t distance);
 // A file the command reads (checked with regular_file()).
 CLI::Option* add_input_file(CLI::App& app, const std::string& flag, std::string& path,
                             const std::string& help);

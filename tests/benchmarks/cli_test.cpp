@@ -47,6 +47,79 @@ TEST_F(Cli, TruefrontWritesTheSampledFront) {
   expect_input_error("truefront --problem zdt1 --points 0 --out " + path("x.csv"), "--points");
 }
 
+TEST_F(Cli, WfgFlagsReachTheProblemAndAreRefusedElsewhere) {
+  // --position / --distance set k and l: the file names them, and evaluate sees k + l variables.
+  Outcome r =
+      run("truefront --problem wfg3 --objectives 3 --position 4 --distance 2 --points 100 "
+          "--out " +
+          path("w.csv") + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CsvTable t = read_csv(path("w.csv"));
+  EXPECT_THAT(t.comments[0], ::testing::HasSubstr("wfg3 (3 objectives)"));
+  EXPECT_THAT(t.comments[0], ::testing::HasSubstr("k 4, l 2"));
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"f1", "f2", "f3"}));
+  {
+    std::ofstream in(path("z.csv"));
+    in << "1,2,3,4,5,6\n";  // k + l = 6 variables
+  }
+  r = run("evaluate --problem wfg3 --objectives 3 --position 4 --distance 2 --in " + path("z.csv") +
+          " --out " + path("f.csv"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CsvTable f = read_csv(path("f.csv"));
+  const Vector want = make_benchmark("wfg3", 3, 4, 2)->evaluate({1, 2, 3, 4, 5, 6}).objectives;
+  ASSERT_EQ(f.rows.size(), 1u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(f.number(0, i), want[i]);
+  // The default k, l = 4, 20 needs 24 variables: the 6-column file is refused.
+  expect_input_error("evaluate --problem wfg3 --in " + path("z.csv") + " --out " + path("g.csv"),
+                     "6 fields, expected 24");
+  r = run("indicators --front " + path("w.csv") +
+          " --problem wfg3 --objectives 3 --position 4 --distance 2 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["reference"], nlohmann::json::parse("[3, 5, 7]"));  // 2m + 1
+  EXPECT_LT(j["igd"].get<double>(), 0.2);
+  // Refused for other problems, for bad values, and without --problem; nothing is written.
+  expect_input_error("truefront --problem dtlz2 --position 4 --points 10 --out " + path("x.csv"),
+                     "--position applies only to the WFG problems (wfg1..wfg9), not 'dtlz2'");
+  expect_input_error(
+      "evaluate --problem zdt1 --distance 4 --in " + path("z.csv") + " --out " + path("x.csv"),
+      "--distance applies only to the WFG problems");
+  expect_input_error("indicators --front " + path("w.csv") + " --problem osy --distance 4",
+                     "--distance applies only to the WFG problems");
+  expect_input_error("indicators --front " + path("w.csv") + " --position 4",
+                     "--position needs --problem");
+  expect_input_error("truefront --problem wfg2 --distance 3 --points 10 --out " + path("x.csv"),
+                     "distance parameter l must be even, got 3");
+  expect_input_error(
+      "truefront --problem wfg1 --objectives 3 --position 3 --points 10 --out " + path("x.csv"),
+      "position parameter k must be a positive multiple of M - 1 = 2, got 3");
+  expect_input_error("truefront --problem wfg1 --position 0 --points 10 --out " + path("x.csv"),
+                     "--position");
+  EXPECT_FALSE(fs::exists(path("x.csv")));
+  EXPECT_THAT(run("truefront --help").out,
+              ::testing::HasSubstr("wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy"));
+}
+
+TEST_F(Cli, EvaluateWritesConstraintColumnsForConstrainedProblems) {
+  {
+    std::ofstream in(path("b.csv"));
+    in << "x0,x1\n0,3\n0,0\n";
+  }
+  const Outcome r = run("evaluate --problem bnh --in " + path("b.csv") + " --out " + path("e.csv"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const CsvTable t = read_csv(path("e.csv"));
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"f1", "f2", "g1", "g2", "feasible", "violation"}));
+  ASSERT_EQ(t.rows.size(), 2u);
+  // (0, 3): f = (36, 29), g1 = 0.36 broken, violation 0.36 / 1.36; (0, 0): g1 = 0, feasible.
+  EXPECT_EQ(t.number(0, 0), 36.0);
+  EXPECT_EQ(t.number(0, 2), 0.36);
+  EXPECT_EQ(t.rows[0][4], "0");
+  EXPECT_DOUBLE_EQ(t.number(0, 5), 0.36 / 1.36);
+  EXPECT_EQ(t.rows[1][4], "1");
+  EXPECT_EQ(t.number(1, 5), 0.0);
+  EXPECT_THAT(t.comments, ::testing::Contains(::testing::HasSubstr("met when g_j <= 0")));
+}
+
 TEST_F(Cli, IndicatorsOnTheZdt1Front) {
   ASSERT_EQ(run("truefront --problem zdt1 --points 100 --out " + path("t.csv")).code, 0);
   Outcome r = run("indicators --front " + path("t.csv") + " --problem zdt1 --json");
