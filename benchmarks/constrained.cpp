@@ -50,7 +50,12 @@ class Judged final : public BenchmarkProblem {
   std::vector<std::string> metric_names() const override { return raw_->metric_names(); }
   std::vector<Constraint> constraints() const override { return judged_.constraints(); }
   Vector default_reference() const override { return raw_->default_reference(); }
-  Evaluation evaluate(const Vector& x) const override { return judged_.evaluate(x); }
+  // The size is checked here: ConstrainedProblem turns the raw problem's exceptions into failed
+  // evaluations, and a wrong-sized vector is the caller's error.
+  Evaluation evaluate(const Vector& x) const override {
+    check_size(name(), x, dimension());
+    return judged_.evaluate(x);
+  }
   std::vector<Vector> true_front(std::size_t points) const override {
     return raw_->true_front(points);
   }

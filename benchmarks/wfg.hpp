@@ -1,7 +1,7 @@
 #pragma once
 // WFG1-WFG9: Huband, Hingston, Barone, While, "A review of multiobjective test problems and a
 // scalable test problem toolkit", IEEE TEC 10(5), 2006 (Table XIV and its transformations,
-// written as the authors' C++ toolkit computes them, including its clamping to [0, 1]; b_flat
+// as the authors' toolkit and pymoo compute them, with their clamping to [0, 1]; b_flat
 // is written piecewise and s_linear treats |y - A| <= 1e-15 as 0, so that rounding residues at
 // the optimum do not reach WFG1's b_poly(., 0.02), which turns 1e-16 into 0.48).
 // M >= 2 objectives, k position and l distance variables, z_i in [0, 2i] (i = 1..k+l);

@@ -55,6 +55,8 @@ TEST(Constrained, NamesConstraintsAndErrors) {
   EXPECT_EQ(make_benchmark("osy")->constraints().size(), 6u);
   EXPECT_EQ(make_benchmark("bnh")->constraints().size(), 2u);
   EXPECT_THROW(make_benchmark("bnh", 3), InputError);
+  EXPECT_THROW(make_benchmark("osy")->evaluate(Vector(5, 1.0)), InputError);
+  EXPECT_THROW(make_benchmark("c2-dtlz2")->evaluate(Vector(11, 0.5)), InputError);
   EXPECT_THROW(make_benchmark("c2-dtlz2", 1), InputError);
   EXPECT_THROW(make_benchmark("osy", 0, 4), InputError);  // k is WFG's
 }
