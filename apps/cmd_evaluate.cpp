@@ -15,7 +15,6 @@ namespace {
 
 struct EvaluateArgs {
   std::string problem;                     // benchmark name
-  std::size_t objectives = 0;              // 0: the problem's default
   std::size_t position = 0, distance = 0;  // WFG k and l, 0: default
   std::string in;                          // decision vectors, one per row
   std::string out;                         // objective values
@@ -32,8 +31,7 @@ bool same_file(const std::string& a, const std::string& b) {
 
 void run(const EvaluateArgs& args) {
   gaitlab::cli::check_wfg_parameters(args.problem, args.position, args.distance);
-  auto problem =
-      gaitlab::make_benchmark(args.problem, args.objectives, args.position, args.distance);
+  auto problem = gaitlab::make_benchmark(args.problem, 0, args.position, args.distance);
   if (same_file(args.in, args.out))
     throw gaitlab::InputError("--out '" + args.out +
                               "' is the input file; refusing to overwrite it");
@@ -131,11 +129,9 @@ gaitlab::cli::Register reg{
       auto args = std::make_shared<EvaluateArgs>();
       app.add_option(
              "--problem", args->problem,
-             "Benchmark problem: zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy")
+             "Benchmark problem: zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy; "
+             "NAME:M for a DTLZ, WFG or C-DTLZ problem with M objectives (default 3), e.g. dtlz2:5")
           ->required();
-      gaitlab::cli::add_count(app, "--objectives", args->objectives,
-                              "Number of objectives (DTLZ, WFG, C-DTLZ; default 3)", 2,
-                              gaitlab::cli::kMaxObjectives);
       gaitlab::cli::add_wfg_parameters(app, args->position, args->distance);
       gaitlab::cli::add_input_file(
           app, "--in", args->in,

@@ -15,9 +15,8 @@
 namespace {
 
 struct IndicatorArgs {
-  std::string front;           // CSV of objective vectors
-  std::string problem;         // benchmark whose true front the distance indicators need
-  std::size_t objectives = 0;  // 0: the problem's default
+  std::string front;    // CSV of objective vectors
+  std::string problem;  // benchmark whose true front the distance indicators need
   std::size_t position = 0, distance = 0;  // WFG k and l, 0: default
   std::string reference;   // "r1,r2,..." in the file's units and senses; empty: default
   bool normalise = false;  // map by the true front's ideal/nadir first (needs --problem)
@@ -106,15 +105,12 @@ void require_finite(double v, const char* indicator, const Front& front, const I
 
 void run(const IndicatorArgs& args) {
   std::unique_ptr<gaitlab::BenchmarkProblem> problem;
-  if (args.objectives != 0 && args.problem.empty())
-    throw gaitlab::InputError("--objectives " + std::to_string(args.objectives) +
-                              " needs --problem (the front file fixes its own count)");
   if ((args.position != 0 || args.distance != 0) && args.problem.empty())
     throw gaitlab::InputError(std::string(args.position != 0 ? "--position" : "--distance") +
                               " needs --problem (a WFG problem's k and l)");
   gaitlab::cli::check_wfg_parameters(args.problem, args.position, args.distance);
   if (!args.problem.empty())
-    problem = gaitlab::make_benchmark(args.problem, args.objectives, args.position, args.distance);
+    problem = gaitlab::make_benchmark(args.problem, 0, args.position, args.distance);
   if (args.normalise && !problem)
     throw gaitlab::InputError("--normalise needs --problem (it uses the true front's ideal/nadir)");
   Front front = read_front(args.front);
@@ -228,10 +224,7 @@ gaitlab::cli::Register reg{
           ->required();
       app.add_option("--problem", args->problem,
                      "Benchmark problem for the true-front indicators: zdt1-4, zdt6, dtlz1-7, "
-                     "wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy");
-      gaitlab::cli::add_count(app, "--objectives", args->objectives,
-                              "Number of objectives (DTLZ, WFG, C-DTLZ; default 3)", 2,
-                              gaitlab::cli::kMaxObjectives);
+                     "wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy; NAME:M for M objectives (dtlz2:5)");
       gaitlab::cli::add_wfg_parameters(app, args->position, args->distance);
       app.add_option(
           "--reference", args->reference,

@@ -4,8 +4,10 @@
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "apps/command.hpp"
+#include "benchmarks/problems.hpp"
 #include "core/error.hpp"
 #include "core/mpi.hpp"
 #include "objectives/objectives.hpp"
@@ -51,7 +53,11 @@ gaitlab::cli::Register reg{
       app.add_option("--gait", a->gait, "basic | tripod (the problem gait-<gait>)");
       app.add_option(
           "--problem", a->problem,
-          "Any problem: gait-basic, gait-tripod, sum-of-values, zdt1..zdt6, dtlz1..dtlz7");
+          "Any problem: gait-basic, gait-tripod, sum-of-values, zdt1..zdt6, dtlz1..dtlz7, "
+          "wfg1..wfg9, c1-dtlz1, c2-dtlz2, bnh, osy; NAME:M for a DTLZ, WFG or C-DTLZ problem "
+          "with M objectives (dtlz2:5)");
+      gaitlab::cli::add_wfg_parameters(app, a->job.problem_config.position,
+                                       a->job.problem_config.distance);
       gaitlab::cli::add_input_file(app, "--space", a->job.problem_config.space,
                                    "Parameter space file (TOML; gait problems only)");
       app.add_option(
@@ -59,9 +65,6 @@ gaitlab::cli::Register reg{
           "Gait objectives by name, each once: speed, lateral, rotation, gyro, fitness "
           "(default: fitness for ga and nlopt, all four others for nsga2, nsga3, moead, smsemoa "
           "and random)");
-      gaitlab::cli::add_count(app, "--dtlz-objectives", a->job.problem_config.objectives,
-                              "Number of objectives of a DTLZ problem", 2,
-                              gaitlab::cli::kMaxObjectives);
       gaitlab::cli::add_count(
           app, "--population", a->population,
           "Population size of ga, nsga2, nsga3, moead, smsemoa and random (default: the "
@@ -135,8 +138,11 @@ gaitlab::cli::Register reg{
           ignored("--space", "gait problems (not '" + job.problem + "')");
         if (!gait && !a->objectives.empty())
           ignored("--objectives", "gait problems (not '" + job.problem + "')");
-        if (job.problem_config.objectives && job.problem.rfind("dtlz", 0) != 0)
-          ignored("--dtlz-objectives", "DTLZ problems (not '" + job.problem + "')");
+        // NAME:M (dtlz2:5): stored as the name and M, as the experiment stores its runs.
+        if (split_problem_spec(job.problem).second) (void)make_problem(job.problem);  // takes M?
+        std::tie(job.problem, job.problem_config.objectives) = split_problem_spec(job.problem);
+        gaitlab::cli::check_wfg_parameters(job.problem, job.problem_config.position,
+                                           job.problem_config.distance);
         if (nlopt && a->population)
           ignored("--population", "ga, nsga2, nsga3, moead, smsemoa and random");
         if (!nlopt && !a->weights.empty())

@@ -13,7 +13,6 @@ namespace {
 
 struct TruefrontArgs {
   std::string problem;                     // benchmark name
-  std::size_t objectives = 0;              // 0: the problem's default
   std::size_t position = 0, distance = 0;  // WFG k and l, 0: default
   std::size_t points = 0;                  // requested sample size (> 0)
   std::string out;                         // CSV to write
@@ -35,8 +34,7 @@ std::string settings_words(const gaitlab::Problem& problem) {
 
 void run(const TruefrontArgs& args) {
   gaitlab::cli::check_wfg_parameters(args.problem, args.position, args.distance);
-  auto problem =
-      gaitlab::make_benchmark(args.problem, args.objectives, args.position, args.distance);
+  auto problem = gaitlab::make_benchmark(args.problem, 0, args.position, args.distance);
   if (args.points == 0) throw gaitlab::InputError("--points must be at least 1, got 0");
   gaitlab::check_output_file(args.out, "--out", args.force);
   const auto front = problem->true_front(args.points);
@@ -76,11 +74,9 @@ gaitlab::cli::Register reg{
       auto args = std::make_shared<TruefrontArgs>();
       app.add_option(
              "--problem", args->problem,
-             "Benchmark problem: zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy")
+             "Benchmark problem: zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy; "
+             "NAME:M for a DTLZ, WFG or C-DTLZ problem with M objectives (default 3), e.g. dtlz2:5")
           ->required();
-      gaitlab::cli::add_count(app, "--objectives", args->objectives,
-                              "Number of objectives (DTLZ, WFG, C-DTLZ; default 3)", 2,
-                              gaitlab::cli::kMaxObjectives);
       gaitlab::cli::add_wfg_parameters(app, args->position, args->distance);
       gaitlab::cli::add_count(
           app, "--points", args->points,

@@ -13,7 +13,15 @@ std::vector<std::string> problem_names() {
   return names;
 }
 
-std::unique_ptr<Problem> make_problem(const std::string& name, const ProblemConfig& config) {
+std::unique_ptr<Problem> make_problem(const std::string& spec, const ProblemConfig& config) {
+  const std::string name = split_problem_spec(spec).first;
+  for (auto& b : benchmark_names())
+    if (b == name) return make_benchmark(spec, config.objectives, config.position, config.distance);
+  if (name != spec)
+    throw InputError("problem '" + spec +
+                     "': NAME:M sets the objectives of a DTLZ, WFG or C-DTLZ "
+                     "problem; '" +
+                     name + "' has its own");
   if ((config.position != 0 || config.distance != 0) && name.rfind("wfg", 0) != 0)
     throw InputError(
         "the position and distance parameters (k, l) apply only to WFG problems, "
@@ -28,8 +36,6 @@ std::unique_ptr<Problem> make_problem(const std::string& name, const ProblemConf
                                                   config.rollout);
     }
   }
-  for (auto& b : benchmark_names())
-    if (b == name) return make_benchmark(name, config.objectives, config.position, config.distance);
   std::string list;
   for (auto& n : problem_names()) list += (list.empty() ? "" : ", ") + n;
   throw InputError("unknown problem '" + name + "' (valid: " + list + ")");

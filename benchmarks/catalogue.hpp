@@ -19,8 +19,9 @@ struct ProblemConfig {
   steve::RolloutOptions rollout;  // gait-*
 };
 
-// InputError listing the valid names when unknown.
-std::unique_ptr<Problem> make_problem(const std::string& name, const ProblemConfig& config = {});
+// `spec` is a name or "NAME:M" for a scalable benchmark (split_problem_spec in
+// benchmarks/problems.hpp). InputError listing the valid names when unknown.
+std::unique_ptr<Problem> make_problem(const std::string& spec, const ProblemConfig& config = {});
 std::vector<std::string> problem_names();
 
 }  // namespace gaitlab

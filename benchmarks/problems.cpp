@@ -357,8 +357,24 @@ std::vector<std::string> benchmark_names() {
   return names;
 }
 
-std::unique_ptr<BenchmarkProblem> make_benchmark(const std::string& name, std::size_t objectives,
+std::pair<std::string, std::size_t> split_problem_spec(const std::string& spec) {
+  const auto colon = spec.rfind(':');
+  if (colon == std::string::npos) return {spec, 0};
+  const std::string count = spec.substr(colon + 1);
+  std::size_t m = 0;
+  if (count.empty() || count.size() > 4 ||
+      count.find_first_not_of("0123456789") != std::string::npos || (m = std::stoul(count)) < 2)
+    throw InputError("problem '" + spec + "': expected NAME:M with M >= 2 objectives");
+  return {spec.substr(0, colon), m};
+}
+
+std::unique_ptr<BenchmarkProblem> make_benchmark(const std::string& spec, std::size_t objectives,
                                                  std::size_t position, std::size_t distance) {
+  const auto [name, m] = split_problem_spec(spec);
+  if (m != 0 && objectives != 0 && objectives != m)
+    throw InputError("problem '" + spec + "': " + std::to_string(m) + " objectives in its name, " +
+                     std::to_string(objectives) + " given besides");
+  if (m != 0) objectives = m;
   std::string key = name;
   for (char& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   const auto names = benchmark_names();

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/problem.hpp"
@@ -34,7 +35,8 @@ class BenchmarkProblem : public Problem {
   Vector reference_point() const override { return default_reference(); }  // all minimised
 };
 
-// `name` is case-insensitive ("zdt1", "DTLZ2", "WFG4"). objectives = 0 takes the default (2 for
+// `name` is case-insensitive ("zdt1", "DTLZ2", "WFG4") and may be "NAME:M" (split_problem_spec;
+// then `objectives` must be 0 or M). objectives = 0 takes the default (2 for
 // ZDT, bnh and osy, 3 for DTLZ, WFG, C-DTLZ); ZDT, bnh and osy accept only 2, the others any
 // M >= 2. position and distance are WFG's k and l (0: k = 2(M - 1), l = 20); nonzero for any
 // other problem is an InputError, as are unknown names and bad counts.
@@ -43,5 +45,10 @@ std::unique_ptr<BenchmarkProblem> make_benchmark(const std::string& name,
                                                  std::size_t position = 0,
                                                  std::size_t distance = 0);
 std::vector<std::string> benchmark_names();
+
+// A problem as every command names it: "NAME", or "NAME:M" for a scalable benchmark with M >= 2
+// objectives ("dtlz2:5", "wfg4:3"), the one way to give M. Returns the name and M (0: none
+// given); InputError when M is not a whole number >= 2.
+std::pair<std::string, std::size_t> split_problem_spec(const std::string& spec);
 
 }  // namespace gaitlab

@@ -75,13 +75,7 @@ std::string base_optimiser(const ExperimentOptions& o, const std::string& name) 
 
 // A grid problem "NAME" or "NAME:M" as the catalogue name and its objective count (0: default).
 std::pair<std::string, std::size_t> problem_spec(const std::string& spec) {
-  const auto colon = spec.rfind(':');
-  if (colon == std::string::npos) return {spec, 0};
-  const std::string count = spec.substr(colon + 1);
-  std::size_t m = 0;
-  if (!parse_count(count, m) || m < 2)
-    throw InputError("problem '" + spec + "': expected NAME:M with M >= 2 objectives");
-  return {spec.substr(0, colon), m};
+  return split_problem_spec(spec);
 }
 
 ProblemConfig problem_config(const ExperimentOptions& o, const std::string& problem,
@@ -499,20 +493,10 @@ void validate(const ExperimentOptions& o) {
     for (const auto& p : o.problems)
       if (!seen.insert(p).second) throw InputError("problems names '" + p + "' twice");
     for (const auto& p : o.problems)
-      if (const auto [name, m] = problem_spec(p); m > 0) {
+      if (problem_spec(p).second > 0) {
         if (o.problem_objects.count(p))
           throw InputError("problem '" + p + "': a problem object has its own objectives");
-        ProblemConfig c;
-        c.objectives = m;
-        std::size_t got = 0;
-        try {
-          got = make_problem(name, c)->objectives().size();
-        } catch (const InputError& e) {
-          throw InputError("problem '" + p + "': " + e.what());
-        }
-        if (got != m)
-          throw InputError("problem '" + p + "': '" + name + "' has " + std::to_string(got) +
-                           " objectives, not a number of your choice");
+        (void)make_problem(p);  // NAME:M for a problem that takes M
       }
   }
   for (const auto& p : o.problems)

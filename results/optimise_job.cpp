@@ -226,8 +226,10 @@ std::vector<std::pair<std::string, std::string>> job_fields(const OptimiseJob& j
       {"gait_objectives", objectives},
       {"space", p.space},
   };
-  // Only when given, so the configurations stored before settings existed still match.
+  // Only when given, so the configurations stored before these existed still match.
   if (!o.settings.empty()) fields.push_back({"optimiser_settings", settings_text(o.settings)});
+  if (p.position) fields.push_back({"wfg_position", std::to_string(p.position)});
+  if (p.distance) fields.push_back({"wfg_distance", std::to_string(p.distance)});
   return fields;
 }
 
@@ -263,6 +265,8 @@ std::string job_descriptor(const OptimiseJob& job, const Problem& problem) {
   toml::table t;
   t.insert("problem", job.problem);
   t.insert("dtlz_objectives", static_cast<std::int64_t>(job.problem_config.objectives));
+  t.insert("wfg_position", static_cast<std::int64_t>(job.problem_config.position));
+  t.insert("wfg_distance", static_cast<std::int64_t>(job.problem_config.distance));
   toml::array objectives, constraints;
   for (const auto& n : job.problem_config.gait_objectives) objectives.push_back(n);
   for (const auto& c : job.constraints) constraints.push_back(c);
@@ -283,6 +287,10 @@ std::unique_ptr<Problem> descriptor_problem(const std::string& descriptor) {
   job.problem = t["problem"].value_or(std::string());
   job.problem_config.objectives =
       static_cast<std::size_t>(t["dtlz_objectives"].value_or(std::int64_t{0}));
+  job.problem_config.position =
+      static_cast<std::size_t>(t["wfg_position"].value_or(std::int64_t{0}));
+  job.problem_config.distance =
+      static_cast<std::size_t>(t["wfg_distance"].value_or(std::int64_t{0}));
   job.problem_config.gait_objectives.clear();
   if (const auto* a = t["gait_objectives"].as_array())
     for (const auto& n : *a)

@@ -67,8 +67,8 @@ def test_benchmark_run_with_constraint_matches_the_cli(tmp_path, cli):
 
 
 def test_nlopt_weighted_sum_matches_the_cli(tmp_path, cli):
-    cli("optimise", "--optimiser", "nlopt:LN_BOBYQA", "--problem", "dtlz2", "--dtlz-objectives",
-        2, "--weights", "1,0.5", "--evaluations", 120, "--out", tmp_path / "cli")
+    cli("optimise", "--optimiser", "nlopt:LN_BOBYQA", "--problem", "dtlz2:2",
+        "--weights", "1,0.5", "--evaluations", 120, "--out", tmp_path / "cli")
     r = gaitlab.optimise(gaitlab.problem("dtlz2", objectives=2), "nlopt:LN_BOBYQA",
                          weights=[1, 0.5], evaluations=120, out=tmp_path / "py")
     assert r.criterion.startswith("weighted sum")

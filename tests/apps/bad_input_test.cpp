@@ -48,7 +48,8 @@ const std::vector<Row> kRows = {
     {"optimise --seed 4294967296 --out {out}", "--seed"},
     {"optimise --seed 0x10 --out {out}", "--seed"},
     {"optimise --threads -1 --out {out}", "--threads"},
-    {"optimise --problem dtlz2 --dtlz-objectives -1 --out {out}", "--dtlz-objectives"},
+    {"optimise --problem dtlz2:1 --out {out}", "dtlz2:1"},
+    {"optimise --problem dtlz2:-3 --out {out}", "dtlz2:-3"},
     // Optimiser settings: unknown keys, wrong kinds, out of range, on an optimiser without.
     {"optimise --problem zdt1 --optimiser nsga2 --set foo=1 --out {out}", "--set"},
     {"optimise --problem zdt1 --optimiser nsga2 --set eta_c --out {out}", "--set"},
@@ -78,7 +79,7 @@ const std::vector<Row> kRows = {
     {"truefront --problem zdt1 --points -1 --out {out}/t.csv", "--points"},
     {"truefront --problem zdt1 --points 1e9 --out {out}/t.csv", "--points"},
     {"truefront --problem zdt1 --points 1000001 --out {out}/t.csv", "--points"},
-    {"truefront --problem dtlz2 --objectives -1 --points 10 --out {out}/t.csv", "--objectives"},
+    {"truefront --problem dtlz2:x --points 10 --out {out}/t.csv", "dtlz2:x"},
     {"bench --rollouts -1", "--rollouts"},
     {"bench --seconds-per-case nan", "--seconds-per-case"},
     // Reals: NaN, inf and values outside the stated physical ranges.
@@ -125,7 +126,8 @@ const std::vector<Row> kRows = {
     // Options that do nothing for the chosen optimiser or problem, and duplicate objectives.
     {"optimise --problem zdt1 --space {dir}/free0.toml --out {out}", "--space"},
     {"optimise --problem zdt1 --objectives speed --out {out}", "--objectives"},
-    {"optimise --problem zdt1 --dtlz-objectives 3 --out {out}", "--dtlz-objectives"},
+    {"optimise --problem zdt1:3 --out {out}", "zdt1"},
+    {"optimise --problem gait-basic:3 --out {out}", "gait-basic:3"},
     {"optimise --optimiser ga --weights 1 --out {out}", "--weights"},
     {"optimise --optimiser nlopt:LN_BOBYQA --population 10 --out {out}", "--population"},
     {"optimise --optimiser random --around-start --out {out}", "--around-start"},

@@ -40,8 +40,7 @@ TEST_F(Cli, TruefrontWritesTheSampledFront) {
   EXPECT_EQ(t.columns, (std::vector<std::string>{"f1", "f2"}));
   ASSERT_EQ(t.rows.size(), 100u);
   EXPECT_DOUBLE_EQ(t.number(50, 1), 1.0 - std::sqrt(t.number(50, 0)));
-  EXPECT_EQ(run("truefront --problem dtlz2 --objectives 4 --points 50 --out " + path("d.csv")).code,
-            0);
+  EXPECT_EQ(run("truefront --problem dtlz2:4 --points 50 --out " + path("d.csv")).code, 0);
   EXPECT_EQ(read_csv(path("d.csv")).columns.size(), 4u);
   expect_input_error("truefront --problem nope --points 10 --out " + path("x.csv"), "'nope'");
   expect_input_error("truefront --problem zdt1 --points 0 --out " + path("x.csv"), "--points");
@@ -50,7 +49,7 @@ TEST_F(Cli, TruefrontWritesTheSampledFront) {
 TEST_F(Cli, WfgFlagsReachTheProblemAndAreRefusedElsewhere) {
   // --position / --distance set k and l: the file names them, and evaluate sees k + l variables.
   Outcome r =
-      run("truefront --problem wfg3 --objectives 3 --position 4 --distance 2 --points 100 "
+      run("truefront --problem wfg3:3 --position 4 --distance 2 --points 100 "
           "--out " +
           path("w.csv") + " --json");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -62,8 +61,8 @@ TEST_F(Cli, WfgFlagsReachTheProblemAndAreRefusedElsewhere) {
     std::ofstream in(path("z.csv"));
     in << "1,2,3,4,5,6\n";  // k + l = 6 variables
   }
-  r = run("evaluate --problem wfg3 --objectives 3 --position 4 --distance 2 --in " + path("z.csv") +
-          " --out " + path("f.csv"));
+  r = run("evaluate --problem wfg3:3 --position 4 --distance 2 --in " + path("z.csv") + " --out " +
+          path("f.csv"));
   ASSERT_EQ(r.code, 0) << r.err;
   const CsvTable f = read_csv(path("f.csv"));
   const Vector want = make_benchmark("wfg3", 3, 4, 2)->evaluate({1, 2, 3, 4, 5, 6}).objectives;
@@ -73,7 +72,7 @@ TEST_F(Cli, WfgFlagsReachTheProblemAndAreRefusedElsewhere) {
   expect_input_error("evaluate --problem wfg3 --in " + path("z.csv") + " --out " + path("g.csv"),
                      "6 fields, expected 24");
   r = run("indicators --front " + path("w.csv") +
-          " --problem wfg3 --objectives 3 --position 4 --distance 2 --json");
+          " --problem wfg3:3 --position 4 --distance 2 --json");
   ASSERT_EQ(r.code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["reference"], nlohmann::json::parse("[3, 5, 7]"));  // 2m + 1
@@ -90,9 +89,8 @@ TEST_F(Cli, WfgFlagsReachTheProblemAndAreRefusedElsewhere) {
                      "--position needs --problem");
   expect_input_error("truefront --problem wfg2 --distance 3 --points 10 --out " + path("x.csv"),
                      "distance parameter l must be even, got 3");
-  expect_input_error(
-      "truefront --problem wfg1 --objectives 3 --position 3 --points 10 --out " + path("x.csv"),
-      "position parameter k must be a positive multiple of M - 1 = 2, got 3");
+  expect_input_error("truefront --problem wfg1:3 --position 3 --points 10 --out " + path("x.csv"),
+                     "position parameter k must be a positive multiple of M - 1 = 2, got 3");
   expect_input_error("truefront --problem wfg1 --position 0 --points 10 --out " + path("x.csv"),
                      "--position");
   EXPECT_FALSE(fs::exists(path("x.csv")));
@@ -179,7 +177,9 @@ TEST_F(Cli, IndicatorsRejectBadInput) {
   expect_input_error("indicators" + front + " --reference 1.1,1.1,1.1", "expected 2");
   expect_input_error("indicators" + front + " --normalise", "--normalise needs --problem");
   expect_input_error("indicators --front " + path("missing.csv"), "--front: no file");
-  expect_input_error("indicators" + front + " --objectives 3", "--objectives 3 needs --problem");
+  // The objective count is part of the problem's name; --objectives is no flag here.
+  expect_input_error("indicators" + front + " --objectives 3", "--objectives");
+  expect_input_error("indicators" + front + " --problem zdt1:3", "zdt1 has exactly 2 objectives");
   for (const char* cmd : {"indicators", "evaluate", "truefront"}) {
     const Outcome help = run(std::string(cmd) + " --help");
     EXPECT_EQ(help.code, 0) << cmd;

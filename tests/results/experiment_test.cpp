@@ -290,7 +290,7 @@ TEST_F(Experiment, VariantsStandBesideTheirOptimiserAndEqualOptimiseSet) {
   EXPECT_EQ(cells,
             (std::set<std::string>{"zdt1 nsga2", "zdt1 nsga2-eta5", "dtlz2:4 nsga2",
                                    "dtlz2:4 nsga2-eta5", "dtlz2 nsga2", "dtlz2 nsga2-eta5"}));
-  ASSERT_EQ(run("optimise --problem dtlz2 --dtlz-objectives 4 --optimiser nsga2 --set eta_c=5 "
+  ASSERT_EQ(run("optimise --problem dtlz2:4 --optimiser nsga2 --set eta_c=5 "
                 "--set eta_m=5 --population 20 --evaluations 400 --seed 2 --quiet --out " +
                 path("o"))
                 .code,
@@ -360,7 +360,8 @@ TEST_F(Experiment, VariantsAndObjectiveCountsAreChecked) {
                      "variant 'v': nsga2: p_c");
   expect_input_error("experiment --problems zdt1 --optimisers v --variant v=cmaes" + out,
                      "unknown optimiser 'cmaes'");
-  expect_input_error("experiment --problems zdt1:3 --optimisers nsga2" + out, "zdt1:3");
+  expect_input_error("experiment --problems zdt1:3 --optimisers nsga2" + out,
+                     "zdt1 has exactly 2 objectives, not 3");
   expect_input_error("experiment --problems gait-basic:3 --optimisers nsga2" + out, "gait-basic:3");
   expect_input_error("experiment --problems dtlz2:x --optimisers nsga2" + out, "dtlz2:x");
   expect_input_error("experiment --problems dtlz2:3,dtlz2:3 --optimisers nsga2" + out, "twice");
