@@ -189,11 +189,23 @@ struct World::Impl {
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // index = link index
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // index = body index
   std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::unique_ptr<btStaticPlaneShape> ground_shape;
   std::unique_ptr<btCollisionObject> ground;
+  // Bodies: 0 is the root, body b > 0 is Bullet link b - 1. Every URDF link belongs to one body
+  // (its own, or with merge_fixed_links its nearest ancestor on a revolute joint, or the root).
+  std::vector<int> body_of;                  // per URDF link
+  std::vector<bool> alone;                   // per URDF link: the only link of its body
+  std::vector<Eigen::Isometry3d> in_com;     // per URDF link: its frame in its body's COM frame
+  std::vector<Eigen::Isometry3d> body_com;   // per body: COM frame (principal axes) in head frame
+  std::vector<double> body_mass;             // per body: URDF mass (massless helpers count 0)
+  std::vector<std::vector<int>> child_link;  // per body: URDF link of each compound child
+  // touching() of a merged link: its own shapes, placed as in its body's compound.
+  std::vector<std::unique_ptr<btCompoundShape>> query_shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> query;  // per URDF link; null when alone
+  std::vector<int> joint_link;                            // per revolute joint: Bullet link
   std::vector<double> targets;
   std::vector<double> setpoint;    // pd servo: slew-limited set point, rad
   std::vector<double> torque;      // N m applied by each servo in the last physics step
@@ -220,6 +232,27 @@ struct World::Impl {
   }
 };
 
+namespace {
+
+std::unique_ptr<btCollisionShape> make_shape(const MultiBodyModel::Collision& c) {
+  std::unique_ptr<btCollisionShape> shape;
+  switch (c.shape) {
+    case MultiBodyModel::Shape::box:
+      shape = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(c.size / 2)));
+      break;
+    case MultiBodyModel::Shape::cylinder:
+      shape = std::make_unique<btCylinderShapeZ>(btVector3(c.size.x(), c.size.y(), c.size.z() / 2));
+      break;
+    case MultiBodyModel::Shape::sphere:
+      shape = std::make_unique<btSphereShape>(c.size.x());
+      break;
+  }
+  shape->setMargin(0.001);
+  return shape;
+}
+
+}  // namespace
+
 World::World(const MultiBodyModel& model, const PhysicsOptions& options,
              const std::vector<std::string>& contact_links)
     : model_(model), options_(options), impl_(std::make_unique<Impl>()) {
@@ -241,81 +274,156 @@ World::World(const MultiBodyModel& model, const PhysicsOptions& options,
   s.world->getSolverInfo().m_numIterations = options.solver_iterations;
 
   const auto& links = model.links;
-  const int n = static_cast<int>(links.size()) - 1;
-  const auto& root = links[0];
-  s.body = std::make_unique<btMultiBody>(n, root.mass, bt(root.principal), false, false);
+  const std::size_t nl = links.size();
+  // Group the URDF links into bodies; `in_head` is a link's frame in its body's first link.
+  std::vector<int> head;  // per body: its first URDF link
+  std::vector<Eigen::Isometry3d> in_head(nl, Eigen::Isometry3d::Identity());
+  s.body_of.assign(nl, 0);
+  s.alone.assign(nl, true);
+  for (std::size_t i = 0; i < nl; ++i) {
+    const auto& l = links[i];
+    if (i == 0 || l.revolute || !options.merge_fixed_links) {
+      s.body_of[i] = static_cast<int>(head.size());
+      head.push_back(static_cast<int>(i));
+      continue;
+    }
+    s.body_of[i] = s.body_of[l.parent];
+    in_head[i] = in_head[l.parent] * l.parent_to_joint;
+    s.alone[i] = false;
+    s.alone[head[s.body_of[i]]] = false;
+  }
+  const int nb = static_cast<int>(head.size());
+  // Mass properties per body. A body of one link keeps that link's exactly (so merging nothing
+  // builds bit for bit the world of one Bullet link per URDF link).
+  s.body_com.assign(nb, Eigen::Isometry3d::Identity());
+  s.body_mass.assign(nb, 0.0);
+  std::vector<double> bullet_mass(nb, 0.0);
+  std::vector<Eigen::Vector3d> principal(nb, Eigen::Vector3d::Zero());
+  for (int b = 0; b < nb; ++b) {
+    const int h = head[b];
+    if (s.alone[h]) {
+      const auto& l = links[h];
+      s.body_mass[b] = l.mass;
+      s.body_com[b] = l.com;
+      bullet_mass[b] = l.mass > 0 ? l.mass : 1e-6;  // massless fixed helpers (e.g. sensor frames)
+      principal[b] = l.mass > 0 ? l.principal : Eigen::Vector3d::Constant(1e-12);
+      continue;
+    }
+    double m = 0;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < nl; ++i)
+      if (s.body_of[i] == b) {
+        m += links[i].mass;
+        c += links[i].mass * (in_head[i] * links[i].com).translation();
+      }
+    if (!(m > 0)) throw InputError("link '" + links[h].name + "' and its fixed links have no mass");
+    c /= m;
+    // Inertia about the joint body's COM: each link's principal inertia rotated into the head
+    // frame, plus the parallel-axis term.
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+    for (std::size_t i = 0; i < nl; ++i)
+      if (s.body_of[i] == b) {
+        const Eigen::Isometry3d com = in_head[i] * links[i].com;
+        const Eigen::Vector3d d = com.translation() - c;
+        inertia +=
+            com.linear() * links[i].principal.asDiagonal() * com.linear().transpose() +
+            links[i].mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+      }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig_solver(inertia);
+    Eigen::Matrix3d axes = eig_solver.eigenvectors();
+    if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
+    s.body_mass[b] = m;
+    bullet_mass[b] = m;
+    principal[b] = eig_solver.eigenvalues();
+    s.body_com[b].linear() = axes;
+    s.body_com[b].translation() = c;
+  }
+  s.in_com.resize(nl);
+  for (std::size_t i = 0; i < nl; ++i)
+    s.in_com[i] =
+        s.alone[i] ? links[i].com.inverse() : s.body_com[s.body_of[i]].inverse() * in_head[i];
+
+  s.body = std::make_unique<btMultiBody>(nb - 1, bullet_mass[0], bt(principal[0]), false, false);
   s.body->setHasSelfCollision(options.self_collision);
   s.body->setLinearDamping(0);
   s.body->setAngularDamping(0);
-  for (int i = 1; i <= n; ++i) {
-    const auto& l = links[i];
-    const auto& p = links[l.parent];
+  for (int b = 1; b < nb; ++b) {
+    const auto& l = links[head[b]];
+    const int pb = s.body_of[l.parent];
     // Bullet wants every frame at the link's COM with principal axes (URDF2Bullet's convention).
-    const Eigen::Isometry3d in_parent = p.com.inverse() * l.parent_to_joint;
-    const Eigen::Isometry3d child_com_inv = l.com.inverse();
+    const Eigen::Isometry3d in_parent =
+        s.alone[l.parent]
+            ? Eigen::Isometry3d(s.body_com[pb].inverse() * l.parent_to_joint)
+            : Eigen::Isometry3d(s.body_com[pb].inverse() * in_head[l.parent] * l.parent_to_joint);
+    const Eigen::Isometry3d child_com_inv = s.body_com[b].inverse();
     const Eigen::Quaterniond rot(
         Eigen::Matrix3d(child_com_inv.linear() * in_parent.linear().transpose()));
     const Eigen::Vector3d pivot_in_parent = in_parent.translation();
     const Eigen::Vector3d pivot_to_com = -child_com_inv.translation();
-    const double mass = l.mass > 0 ? l.mass : 1e-6;  // massless fixed helpers (e.g. sensor frames)
-    const Eigen::Vector3d inertia = l.mass > 0 ? l.principal : Eigen::Vector3d::Constant(1e-12);
     if (l.revolute) {
-      s.body->setupRevolute(i - 1, mass, bt(inertia), l.parent - 1, bt(rot),
+      s.body->setupRevolute(b - 1, bullet_mass[b], bt(principal[b]), pb - 1, bt(rot),
                             bt(Eigen::Vector3d(child_com_inv.linear() * l.axis)),
                             bt(pivot_in_parent), bt(pivot_to_com), true);
     } else {
-      s.body->setupFixed(i - 1, mass, bt(inertia), l.parent - 1, bt(rot), bt(pivot_in_parent),
-                         bt(pivot_to_com), true);
+      s.body->setupFixed(b - 1, bullet_mass[b], bt(principal[b]), pb - 1, bt(rot),
+                         bt(pivot_in_parent), bt(pivot_to_com), true);
     }
   }
   s.body->finalizeMultiDof();
   s.world->addMultiBody(s.body.get());
+  for (int j : model.joints) s.joint_link.push_back(s.body_of[j] - 1);
 
-  s.is_contact_link.assign(links.size(), false);
+  s.is_contact_link.assign(nl, false);
   for (auto& name : contact_links) {
     const int li = model.link_index(name);
     s.contact_links.push_back(li);
     s.is_contact_link[li] = true;
   }
   s.contact.assign(contact_links.size(), false);
-  s.ground_contact.assign(links.size(), false);
+  s.ground_contact.assign(nl, false);
 
+  // One compound per body, its children in URDF link order; child_link maps a contact's child
+  // index back to the URDF link.
   const int mask = kGroundGroup | (options.self_collision ? kRobotGroup : 0);
-  s.colliders.resize(links.size());
-  for (int i = 0; i <= n; ++i) {
+  std::vector<std::unique_ptr<btCompoundShape>> compounds(nb);
+  s.child_link.assign(nb, {});
+  s.query.resize(nl);
+  for (std::size_t i = 0; i < nl; ++i) {
     const auto& l = links[i];
-    if (l.collisions.empty()) continue;
-    auto compound = std::make_unique<btCompoundShape>();
+    const int b = s.body_of[i];
+    std::unique_ptr<btCompoundShape> own;
+    if (!s.alone[i] && !l.collisions.empty()) own = std::make_unique<btCompoundShape>();
     for (auto& c : l.collisions) {
-      std::unique_ptr<btCollisionShape> shape;
-      switch (c.shape) {
-        case MultiBodyModel::Shape::box:
-          shape = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(c.size / 2)));
-          break;
-        case MultiBodyModel::Shape::cylinder:
-          shape =
-              std::make_unique<btCylinderShapeZ>(btVector3(c.size.x(), c.size.y(), c.size.z() / 2));
-          break;
-        case MultiBodyModel::Shape::sphere:
-          shape = std::make_unique<btSphereShape>(c.size.x());
-          break;
-      }
-      shape->setMargin(0.001);
-      compound->addChildShape(bt(c.in_com), shape.get());
+      if (!compounds[b]) compounds[b] = std::make_unique<btCompoundShape>();
+      const btTransform t =
+          bt(s.alone[i] ? c.in_com : Eigen::Isometry3d(s.in_com[i] * l.com * c.in_com));
+      auto shape = make_shape(c);
+      compounds[b]->addChildShape(t, shape.get());
+      s.child_link[b].push_back(static_cast<int>(i));
+      if (own) own->addChildShape(t, shape.get());
       s.shapes.push_back(std::move(shape));
     }
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(s.body.get(), i - 1);
-    collider->setCollisionShape(compound.get());
+    if (own) {
+      s.query[i] = std::make_unique<btCollisionObject>();
+      s.query[i]->setCollisionShape(own.get());
+      s.query_shapes.push_back(std::move(own));
+    }
+  }
+  s.colliders.resize(nb);
+  for (int b = 0; b < nb; ++b) {
+    if (!compounds[b]) continue;
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(s.body.get(), b - 1);
+    collider->setCollisionShape(compounds[b].get());
     collider->setFriction(options.ground_friction);
     collider->setRestitution(0);
-    collider->setUserIndex(i);
-    s.shapes.push_back(std::move(compound));
+    collider->setUserIndex(b);
+    s.shapes.push_back(std::move(compounds[b]));
     s.world->addCollisionObject(collider.get(), kRobotGroup, mask);
-    if (i == 0)
+    if (b == 0)
       s.body->setBaseCollider(collider.get());
     else
-      s.body->getLink(i - 1).m_collider = collider.get();
-    s.colliders[i] = std::move(collider);
+      s.body->getLink(b - 1).m_collider = collider.get();
+    s.colliders[b] = std::move(collider);
   }
 
   s.ground_shape = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
@@ -326,15 +434,16 @@ World::World(const MultiBodyModel& model, const PhysicsOptions& options,
   s.ground->setUserIndex(-1);
   s.world->addCollisionObject(s.ground.get(), kGroundGroup, kRobotGroup);
 
-  for (int j : model.joints) {
-    const auto& l = links[j];
+  for (std::size_t k = 0; k < model.joints.size(); ++k) {
+    const auto& l = links[model.joints[k]];
     if (options.servo == PhysicsOptions::Servo::pd) continue;
-    auto motor = std::make_unique<btMultiBodyJointMotor>(s.body.get(), j - 1, 0.0, l.effort * s.dt);
+    const int bl = s.joint_link[k];
+    auto motor = std::make_unique<btMultiBodyJointMotor>(s.body.get(), bl, 0.0, l.effort * s.dt);
     s.world->addMultiBodyConstraint(motor.get());
     s.motors.push_back(std::move(motor));
     if (l.upper - l.lower < 1e3) {
       auto limit =
-          std::make_unique<btMultiBodyJointLimitConstraint>(s.body.get(), j - 1, l.lower, l.upper);
+          std::make_unique<btMultiBodyJointLimitConstraint>(s.body.get(), bl, l.lower, l.upper);
       s.world->addMultiBodyConstraint(limit.get());
       s.limits.push_back(std::move(limit));
     }
@@ -348,12 +457,12 @@ void World::reset(const Eigen::Isometry3d& base_pose, const std::vector<double>&
   auto& s = *impl_;
   if (q.size() != model_.joints.size())
     throw InputError("reset: expected " + std::to_string(model_.joints.size()) + " joint angles");
-  s.body->setBaseWorldTransform(bt(base_pose * model_.links[0].com));
+  s.body->setBaseWorldTransform(bt(base_pose * s.body_com[0]));
   s.body->setBaseVel(btVector3(0, 0, 0));
   s.body->setBaseOmega(btVector3(0, 0, 0));
   for (std::size_t k = 0; k < q.size(); ++k) {
-    s.body->setJointPos(model_.joints[k] - 1, q[k]);
-    s.body->setJointVel(model_.joints[k] - 1, 0);
+    s.body->setJointPos(s.joint_link[k], q[k]);
+    s.body->setJointVel(s.joint_link[k], 0);
   }
   s.targets = q;
   s.torque.assign(q.size(), 0.0);
@@ -375,7 +484,7 @@ void World::step_physics() {
   auto& s = *impl_;
   if (options_.servo == PhysicsOptions::Servo::pd) {
     for (std::size_t k = 0; k < model_.joints.size(); ++k) {
-      const int link = model_.joints[k] - 1;
+      const int link = s.joint_link[k];
       const auto& l = model_.links[model_.joints[k]];
       const double q = s.body->getJointPos(link);
       const double qd = s.body->getJointVel(link);
@@ -394,7 +503,7 @@ void World::step_physics() {
   }
   for (std::size_t k = 0; k < s.motors.size(); ++k) {
     const auto& l = model_.links[model_.joints[k]];
-    const double q = s.body->getJointPos(model_.joints[k] - 1);
+    const double q = s.body->getJointPos(s.joint_link[k]);
     const double target = std::clamp(s.targets[k], l.lower, l.upper);
     const double v = std::clamp(options_.servo_gain * (target - q), -l.velocity, l.velocity);
     s.motors[k]->setVelocityTarget(v, 1.0);
@@ -422,8 +531,15 @@ void World::step() {
     const int a = pm->getBody0()->getUserIndex();
     const int b = pm->getBody1()->getUserIndex();
     if (a != -1 && b != -1) continue;  // robot-robot (self-collision)
-    const int link = a == -1 ? b : a;
-    if (link < 0 || link >= static_cast<int>(s.is_contact_link.size())) continue;
+    const int body = a == -1 ? b : a;
+    if (body < 0 || body >= static_cast<int>(s.child_link.size())) continue;
+    // A compound's child algorithm has its own manifold: all its points name the same child.
+    const int child = a == -1 ? pm->getContactPoint(0).m_index1 : pm->getContactPoint(0).m_index0;
+    const auto& children = s.child_link[body];
+    const int link = children.size() == 1                                      ? children[0]
+                     : child >= 0 && child < static_cast<int>(children.size()) ? children[child]
+                                                                               : -1;
+    if (link < 0) continue;
     s.ground_contact[link] = true;
     if (s.is_contact_link[link]) {
       for (std::size_t k = 0; k < s.contact_links.size(); ++k)
@@ -437,22 +553,23 @@ void World::step() {
 Eigen::Isometry3d World::link_pose(int link) const {
   auto& s = *impl_;
   btTransform com;
-  if (link == 0) {
+  const int b = s.body_of.at(link);
+  if (b == 0) {
     com = s.body->getBaseWorldTransform();
   } else {
-    com.setOrigin(s.body->localPosToWorld(link - 1, btVector3(0, 0, 0)));
-    btMatrix3x3 r = s.body->localFrameToWorld(link - 1, btMatrix3x3::getIdentity());
+    com.setOrigin(s.body->localPosToWorld(b - 1, btVector3(0, 0, 0)));
+    btMatrix3x3 r = s.body->localFrameToWorld(b - 1, btMatrix3x3::getIdentity());
     com.setBasis(r);
   }
-  return eig(com) * model_.links[link].com.inverse();
+  return eig(com) * s.in_com[link];
 }
 
 Eigen::Vector3d World::centre_of_mass() const {
   auto& s = *impl_;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double mass = 0;
-  for (std::size_t i = 0; i < model_.links.size(); ++i) {
-    const double m = model_.links[i].mass;
+  for (std::size_t i = 0; i < s.body_mass.size(); ++i) {
+    const double m = s.body_mass[i];
     const btVector3 p = i == 0
                             ? s.body->getBasePos()
                             : s.body->localPosToWorld(static_cast<int>(i) - 1, btVector3(0, 0, 0));
@@ -476,8 +593,8 @@ Sensors World::sensors() const {
   out.qd.resize(nj);
   out.tau.resize(nj);
   for (std::size_t k = 0; k < nj; ++k) {
-    out.q[k] = s.body->getJointPos(model_.joints[k] - 1);
-    out.qd[k] = s.body->getJointVel(model_.joints[k] - 1);
+    out.q[k] = s.body->getJointPos(s.joint_link[k]);
+    out.qd[k] = s.body->getJointVel(s.joint_link[k]);
     out.tau[k] = s.torque[k];
   }
   out.contact = s.contact;
@@ -491,10 +608,10 @@ bool World::blown_up() const {
   if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) return true;
   if (!(v.length() < options_.max_speed)) return true;
   if (!(s.body->getBaseOmega().length() < 10 * options_.max_speed)) return true;
-  for (int j : model_.joints) {
-    const double qd = s.body->getJointVel(j - 1);
+  for (int j : s.joint_link) {
+    const double qd = s.body->getJointVel(j);
     if (!std::isfinite(qd) || std::abs(qd) > 10 * options_.max_speed) return true;
-    if (!std::isfinite(s.body->getJointPos(j - 1))) return true;
+    if (!std::isfinite(s.body->getJointPos(j))) return true;
   }
   return false;
 }
@@ -507,12 +624,20 @@ std::vector<std::pair<int, int>> World::touching(const std::vector<int>& links,
                                                  const std::vector<int>& group) const {
   auto& s = *impl_;
   if (group.size() != links.size()) throw InputError("World::touching: one group per link");
-  const int n = static_cast<int>(s.colliders.size());
+  const int n = static_cast<int>(s.body_of.size());
   std::vector<btCollisionObject*> obj(links.size(), nullptr);
   std::vector<btVector3> lo(links.size()), hi(links.size());
   for (std::size_t k = 0; k < links.size(); ++k) {
-    if (links[k] < 0 || links[k] >= n || !s.colliders[links[k]]) continue;
-    obj[k] = s.colliders[links[k]].get();
+    if (links[k] < 0 || links[k] >= n) continue;
+    const auto& collider = s.colliders[s.body_of[links[k]]];
+    if (s.alone[links[k]]) {
+      obj[k] = collider.get();
+    } else if (s.query[links[k]]) {
+      // A merged link: only its own shapes, where its body's collider has them.
+      obj[k] = s.query[links[k]].get();
+      obj[k]->setWorldTransform(collider->getWorldTransform());
+    }
+    if (!obj[k]) continue;
     obj[k]->getCollisionShape()->getAabb(obj[k]->getWorldTransform(), lo[k], hi[k]);
   }
   // A contact point at distance <= 0: the shapes touch (Bullet keeps its margins inside the box

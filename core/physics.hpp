@@ -27,6 +27,14 @@ struct PhysicsOptions {
   double gravity = 9.81;         // m/s^2, along -z
   double ground_friction = 1.0;  // Coulomb coefficient, ground and feet alike
   bool self_collision = false;   // off by default, as in the thesis (legs keep to sectors)
+  // Links on fixed joints (STEVE's feet, others_link, imu_link) become part of their parent's
+  // Bullet link: same total mass, centre of mass and inertia, and the same collision shapes (a
+  // compound), but 24 Bullet links instead of 34, so every articulated-body pass and every
+  // constraint row costs less (PyBullet's URDF_MERGE_FIXED_LINKS). Changes rounding, hence
+  // trajectories; false keeps one Bullet link per URDF link. Sensors, contacts, link poses and
+  // touching() are reported per URDF link either way. With self_collision on, a merged link
+  // never collides with its own parent body's other shapes.
+  bool merge_fixed_links = true;
   // Servo model (MG996R class): commanded joint velocity = gain * position error, saturated at
   // the URDF velocity limit; the motor's impulse per step is bounded by effort * dt, so the
   // servos are not infinitely strong.

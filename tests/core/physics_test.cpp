@@ -145,3 +145,98 @@ TEST(Physics, TouchingFindsCrossedLegsAndNothingWhenStanding) {
   EXPECT_TRUE(world.touching(links, std::vector<int>(links.size(), 0)).empty());
   EXPECT_THROW(world.touching(links, {0}), InputError);
 }
+
+namespace {
+PhysicsOptions unmerged() {
+  PhysicsOptions o;
+  o.merge_fixed_links = false;
+  return o;
+}
+}  // namespace
+
+TEST(Physics, MergedFixedLinksKeepEveryLinkPoseAndTheCentreOfMass) {
+  // Feet, others_link and imu_link merged into their parents' Bullet links: every URDF link's
+  // pose and the centre of mass are those of the world with one Bullet link per URDF link.
+  auto r = robot();
+  World merged(r->body(), PhysicsOptions{}, r->feet());
+  World plain(r->body(), unmerged(), r->feet());
+  std::mt19937_64 gen(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<double> q(24);
+    for (int l = 0; l < kLegCount; ++l)
+      for (int j = 0; j < 3; ++j) {
+        const auto& spec = r->kinematics().leg(l).joints[j];
+        q[r->joint(l, j)] = std::uniform_real_distribution<double>(spec.lower, spec.upper)(gen);
+      }
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation() << -0.1, 0.4, 0.3;
+    base.linear() =
+        Eigen::AngleAxisd(1.1, Eigen::Vector3d(-0.5, 0.2, 1).normalized()).toRotationMatrix();
+    merged.reset(base, q);
+    plain.reset(base, q);
+    for (std::size_t i = 0; i < r->body().links.size(); ++i) {
+      const int li = static_cast<int>(i);
+      EXPECT_LT((merged.link_pose(li).translation() - plain.link_pose(li).translation()).norm(),
+                1e-12)
+          << r->body().links[i].name;
+      EXPECT_LT((merged.link_pose(li).linear() - plain.link_pose(li).linear()).norm(), 1e-12)
+          << r->body().links[i].name;
+    }
+    EXPECT_LT((merged.centre_of_mass() - plain.centre_of_mass()).norm(), 1e-12);
+  }
+}
+
+TEST(Physics, MergedWorldReportsContactsPerUrdfLink) {
+  // A foot shares its Bullet link (and compound) with its tibia; others_link and imu_link share
+  // base_link's. Contacts are still reported per URDF link: standing, the eight feet touch and
+  // no tibia or body link does; lying on its belly, the body touches.
+  auto r = robot();
+  World world(r->body(), PhysicsOptions{}, r->feet());
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = r->standing_height() + 1e-3;
+  const auto q = r->standing_pose();
+  world.reset(base, q);
+  world.set_targets(q);
+  for (int k = 0; k < 100; ++k) world.step();
+  const auto s = world.sensors();
+  for (int l = 0; l < kLegCount; ++l) {
+    EXPECT_TRUE(s.contact[l]) << kLegNames[l];
+    EXPECT_TRUE(world.touches_ground(r->body().link_index(r->feet()[l])));
+    EXPECT_FALSE(world.touches_ground(r->body().link_index(kLegNames[l] + "_tibia")));
+  }
+  EXPECT_FALSE(world.body_touches_ground());
+  base.translation().z() = 0.03 + 1e-4;  // the base box's half height: resting on its belly
+  world.reset(base, std::vector<double>(24, 0.0));
+  world.set_targets(std::vector<double>(24, 0.0));
+  world.step();
+  EXPECT_TRUE(world.body_touches_ground());
+  EXPECT_TRUE(world.touches_ground(0));
+}
+
+TEST(Physics, MergedWorldFindsTheSameTouchingLegsAndStandsAsStill) {
+  auto r = robot();
+  World merged(r->body(), PhysicsOptions{}, r->feet());
+  World plain(r->body(), unmerged(), r->feet());
+  std::vector<int> links, group;
+  for (int l = 0; l < kLegCount; ++l)
+    for (auto* part : {"_coxa", "_femur", "_tibia", "_foot"}) {
+      links.push_back(r->body().link_index(kLegNames[l] + part));
+      group.push_back(l);
+    }
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = 0.5;
+  std::vector<double> q = r->standing_pose();
+  q[r->joint(0, kHipYaw)] = 0.65;  // L1 and L2 crossed (as in TouchingFindsCrossedLegs...)
+  q[r->joint(1, kHipYaw)] = -0.65;
+  merged.reset(base, q);
+  plain.reset(base, q);
+  const auto pairs = merged.touching(links, group);
+  ASSERT_FALSE(pairs.empty());
+  EXPECT_EQ(pairs, plain.touching(links, group));
+  // Standing 5 s: the merged robot stands as still and as high as the unmerged one.
+  const auto a = run_stand(*r, 5.0), b = run_stand(*r, 5.0, unmerged());
+  EXPECT_FALSE(a.blown_up);
+  EXPECT_LT(a.drift_m, 1e-3);
+  EXPECT_NEAR(a.final_body_height_m, b.final_body_height_m, 1e-5);
+  EXPECT_NEAR(a.max_joint_torque_nm, b.max_joint_torque_nm, 1e-3);
+}
