@@ -46,9 +46,9 @@ void BM_RolloutTripodNoLegContact(benchmark::State& state) {
   rollout(state, "tripod", false);
 }
 
-std::unique_ptr<gaitlab::World> standing_world() {
-  auto w =
-      std::make_unique<gaitlab::World>(robot().body(), gaitlab::PhysicsOptions{}, robot().feet());
+std::unique_ptr<gaitlab::World> standing_world(
+    const gaitlab::PhysicsOptions& physics = gaitlab::PhysicsOptions{}) {
+  auto w = std::make_unique<gaitlab::World>(robot().body(), physics, robot().feet());
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = robot().standing_height() + 1e-3;
   const auto q = robot().standing_pose();
@@ -67,16 +67,17 @@ void BM_WorldBuild(benchmark::State& state) {
 // One control period (PhysicsOptions::substeps physics steps). The world is rebuilt every 720
 // steps (one 5 s rollout), untimed, so the timing covers the settling phase as a rollout does.
 template <bool kPhysicsOnly>
-void world_step(benchmark::State& state) {
-  const gaitlab::PhysicsOptions physics;
+void world_step(benchmark::State& state, bool merge_fixed_links = true) {
+  gaitlab::PhysicsOptions physics;
+  physics.merge_fixed_links = merge_fixed_links;
   const long per_world =
       std::lround(5.0 / physics.control_period) * (kPhysicsOnly ? physics.substeps : 1);
-  auto w = standing_world();
+  auto w = standing_world(physics);
   long n = 0;
   for (auto _ : state) {
     if (n++ == per_world) {
       state.PauseTiming();
-      w = standing_world();
+      w = standing_world(physics);
       n = 1;
       state.ResumeTiming();
     }
@@ -92,6 +93,11 @@ void BM_WorldStep(benchmark::State& state) {
 }
 void BM_WorldStepPhysics(benchmark::State& state) {
   world_step<true>(state);
+}
+// The same with one Bullet link per URDF link (34 instead of 24): the difference is what merging
+// the fixed links saves.
+void BM_WorldStepPhysicsUnmerged(benchmark::State& state) {
+  world_step<true>(state, false);
 }
 
 // One leg-leg contact query as run_walk makes it every control step: the 32 leg links of the
@@ -130,3 +136,4 @@ BENCHMARK(BM_PlanOverlapCheck)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WorldStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepPhysics)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStepPhysicsUnmerged)->Unit(benchmark::kMicrosecond);
