@@ -33,8 +33,10 @@ struct PhysicsOptions {
   // constraint row costs less (PyBullet's URDF_MERGE_FIXED_LINKS). Changes rounding, hence
   // trajectories; false keeps one Bullet link per URDF link. Sensors, contacts, link poses and
   // touching() are reported per URDF link either way. With self_collision on, a merged link
-  // never collides with its own parent body's other shapes.
-  bool merge_fixed_links = true;
+  // never collides with its own parent body's other shapes. Off by default until the thesis
+  // table is regenerated with it: it moves the trained walks' figures (trained basic slip
+  // 0.349 -> 0.376), so turning it on is a physics change, not a speed-up alone.
+  bool merge_fixed_links = false;
   // Servo model (MG996R class): commanded joint velocity = gain * position error, saturated at
   // the URDF velocity limit; the motor's impulse per step is bounded by effort * dt, so the
   // servos are not infinitely strong.

@@ -152,13 +152,19 @@ PhysicsOptions unmerged() {
   o.merge_fixed_links = false;
   return o;
 }
+
+PhysicsOptions merged_options() {
+  PhysicsOptions o;
+  o.merge_fixed_links = true;
+  return o;
+}
 }  // namespace
 
 TEST(Physics, MergedFixedLinksKeepEveryLinkPoseAndTheCentreOfMass) {
   // Feet, others_link and imu_link merged into their parents' Bullet links: every URDF link's
   // pose and the centre of mass are those of the world with one Bullet link per URDF link.
   auto r = robot();
-  World merged(r->body(), PhysicsOptions{}, r->feet());
+  World merged(r->body(), merged_options(), r->feet());
   World plain(r->body(), unmerged(), r->feet());
   std::mt19937_64 gen(11);
   for (int trial = 0; trial < 20; ++trial) {
@@ -191,7 +197,7 @@ TEST(Physics, MergedWorldReportsContactsPerUrdfLink) {
   // base_link's. Contacts are still reported per URDF link: standing, the eight feet touch and
   // no tibia or body link does; lying on its belly, the body touches.
   auto r = robot();
-  World world(r->body(), PhysicsOptions{}, r->feet());
+  World world(r->body(), merged_options(), r->feet());
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = r->standing_height() + 1e-3;
   const auto q = r->standing_pose();
@@ -215,7 +221,7 @@ TEST(Physics, MergedWorldReportsContactsPerUrdfLink) {
 
 TEST(Physics, MergedWorldFindsTheSameTouchingLegsAndStandsAsStill) {
   auto r = robot();
-  World merged(r->body(), PhysicsOptions{}, r->feet());
+  World merged(r->body(), merged_options(), r->feet());
   World plain(r->body(), unmerged(), r->feet());
   std::vector<int> links, group;
   for (int l = 0; l < kLegCount; ++l)
@@ -234,7 +240,7 @@ TEST(Physics, MergedWorldFindsTheSameTouchingLegsAndStandsAsStill) {
   ASSERT_FALSE(pairs.empty());
   EXPECT_EQ(pairs, plain.touching(links, group));
   // Standing 5 s: the merged robot stands as still and as high as the unmerged one.
-  const auto a = run_stand(*r, 5.0), b = run_stand(*r, 5.0, unmerged());
+  const auto a = run_stand(*r, 5.0, merged_options()), b = run_stand(*r, 5.0, unmerged());
   EXPECT_FALSE(a.blown_up);
   EXPECT_LT(a.drift_m, 1e-3);
   EXPECT_NEAR(a.final_body_height_m, b.final_body_height_m, 1e-5);
