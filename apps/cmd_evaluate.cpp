@@ -127,12 +127,9 @@ gaitlab::cli::Register reg{
     "Evaluate a benchmark problem (ZDT/DTLZ/WFG/constrained) at decision vectors from a CSV",
     [](CLI::App& app) {
       auto args = std::make_shared<EvaluateArgs>();
-      app.add_option(
-             "--problem", args->problem,
-             "Benchmark problem: zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy; "
-             "NAME:M for a DTLZ, WFG or C-DTLZ problem with M objectives (default 3), e.g. dtlz2:5")
+      gaitlab::cli::add_benchmark_problem(app, args->problem, args->position, args->distance,
+                                          "Benchmark problem")
           ->required();
-      gaitlab::cli::add_wfg_parameters(app, args->position, args->distance);
       gaitlab::cli::add_input_file(
           app, "--in", args->in,
           "CSV of decision vectors: columns x0..x{n-1} (or x.x0.. as in front.csv), "

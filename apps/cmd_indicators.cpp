@@ -222,10 +222,8 @@ gaitlab::cli::Register reg{
           "Front CSV: all columns minimised objectives, or a gaitlab front file whose "
           "'# objectives: name:min,name:max' line names them")
           ->required();
-      app.add_option("--problem", args->problem,
-                     "Benchmark problem for the true-front indicators: zdt1-4, zdt6, dtlz1-7, "
-                     "wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy; NAME:M for M objectives (dtlz2:5)");
-      gaitlab::cli::add_wfg_parameters(app, args->position, args->distance);
+      gaitlab::cli::add_benchmark_problem(app, args->problem, args->position, args->distance,
+                                          "Benchmark problem for the true-front indicators");
       app.add_option(
           "--reference", args->reference,
           "Hypervolume reference r1,r2,... in the file's units and senses; must be "

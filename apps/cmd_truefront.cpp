@@ -72,12 +72,9 @@ gaitlab::cli::Register reg{
     "truefront", "Write a sample of a benchmark problem's analytic Pareto front to CSV",
     [](CLI::App& app) {
       auto args = std::make_shared<TruefrontArgs>();
-      app.add_option(
-             "--problem", args->problem,
-             "Benchmark problem: zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy; "
-             "NAME:M for a DTLZ, WFG or C-DTLZ problem with M objectives (default 3), e.g. dtlz2:5")
+      gaitlab::cli::add_benchmark_problem(app, args->problem, args->position, args->distance,
+                                          "Benchmark problem")
           ->required();
-      gaitlab::cli::add_wfg_parameters(app, args->position, args->distance);
       gaitlab::cli::add_count(
           app, "--points", args->points,
           "Number of points (DTLZ1-4, WFG4-9: largest lattice <= N; WFG1-3, C2-DTLZ2: at most N)",

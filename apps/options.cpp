@@ -107,6 +107,17 @@ void add_wfg_parameters(CLI::App& app, std::size_t& position, std::size_t& dista
             kMaxWfgParameter);
 }
 
+CLI::Option* add_benchmark_problem(CLI::App& app, std::string& problem, std::size_t& position,
+                                   std::size_t& distance, const std::string& purpose) {
+  CLI::Option* option = app.add_option(
+      "--problem", problem,
+      purpose +
+          ": zdt1-4, zdt6, dtlz1-7, wfg1-9, c1-dtlz1, c2-dtlz2, bnh, osy; NAME:M for a DTLZ, WFG "
+          "or C-DTLZ problem with M objectives (default 3), e.g. dtlz2:5");
+  add_wfg_parameters(app, position, distance);
+  return option;
+}
+
 void check_wfg_parameters(const std::string& problem, std::size_t position, std::size_t distance) {
   std::string key = problem;
   for (char& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));

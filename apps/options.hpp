@@ -54,6 +54,10 @@ CLI::Option* add_out(CLI::App& app, std::string& out, const std::string& help,
 // --position and --distance: WFG's k and l (0, not given: the problem's default k = 2(M - 1),
 // l = 20), for the commands that take --problem.
 void add_wfg_parameters(CLI::App& app, std::size_t& position, std::size_t& distance);
+// --problem NAME[:M] of a benchmark command (truefront, evaluate, indicators; `purpose` starts its
+// help), with the WFG --position/--distance beside it.
+CLI::Option* add_benchmark_problem(CLI::App& app, std::string& problem, std::size_t& position,
+                                   std::size_t& distance, const std::string& purpose);
 // InputError naming the flag when --position or --distance is given for a problem that is not
 // WFG (wfg1..wfg9); the library checks the values themselves (multiple of M - 1, even l).
 void check_wfg_parameters(const std::string& problem, std::size_t position, std::size_t distance);

@@ -10,6 +10,7 @@
 #include "benchmarks/benchmark_util.hpp"
 #include "core/error.hpp"
 #include "core/hypervolume.hpp"
+#include "core/pareto.hpp"
 #include "core/reference_directions.hpp"
 
 namespace gaitlab {
@@ -147,16 +148,6 @@ void for_grid(std::size_t dims, std::size_t per_axis, Fn fn) {
     while (i < dims && ++idx[i] == per_axis) idx[i++] = 0;
     if (i == dims) return;
   }
-}
-
-// True when a weakly dominates b and differs from it.
-bool dominates(const Vector& a, const Vector& b) {
-  bool strict = false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i] > b[i]) return false;
-    strict = strict || a[i] < b[i];
-  }
-  return strict;
 }
 
 // The non-dominated points of `sample(per_axis)` (a grid of `dims` axes), with per_axis the

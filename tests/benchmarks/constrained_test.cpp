@@ -11,6 +11,7 @@
 #include "core/constrained_problem.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
+#include "core/pareto.hpp"
 #include "core/rng.hpp"
 #include "optimisers/nsga2.hpp"
 
@@ -24,15 +25,6 @@ double house_violation(const Vector& g) {
   for (double x : g)
     if (x > 0) v += x / (x + 1);
   return v;
-}
-
-bool dominates(const Vector& a, const Vector& b) {
-  bool strict = false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i] > b[i]) return false;
-    strict = strict || a[i] < b[i];
-  }
-  return strict;
 }
 
 TEST(Constrained, NamesConstraintsAndErrors) {
