@@ -90,6 +90,30 @@ std::vector<double> time_own(const std::function<double()>& one, double budget_s
   return out;
 }
 
+// Wall times of whole runs of `optimiser` on `problem` through the run driver (one thread, into
+// DIR/run under the temporary folder `dir`), checkpointing by `checkpoint_seconds`
+// (RunOptions: 0 every generation).
+std::vector<double> time_run(const gaitlab::Optimiser& optimiser, const gaitlab::Problem& problem,
+                             const std::string& dir, std::size_t generations,
+                             double checkpoint_seconds, double budget_s) {
+  using namespace gaitlab;
+  namespace fs = std::filesystem;
+  return time_own(
+      [&] {
+        fs::remove_all(fs::path(dir) / "run");
+        Evaluator evaluator(1);
+        RunOptions ro;
+        ro.generations = generations;
+        ro.out_dir = (fs::path(dir) / "run").string();
+        ro.quiet = true;
+        ro.checkpoint_seconds = checkpoint_seconds;
+        const auto t0 = Clock::now();
+        (void)run_optimisation(optimiser, problem, evaluator, ro);
+        return seconds_since(t0);
+      },
+      budget_s);
+}
+
 // Process CPU time (user + system), s: per-rollout CPU cost shows whether two threads slow each
 // other down, apart from whether the machine had two free cores for them.
 double cpu_seconds() {
@@ -135,20 +159,8 @@ nlohmann::ordered_json nsga2_overhead(double budget_s) {
   nlohmann::ordered_json j{{"problem", "zdt1"}, {"population", 100}, {"generations", kGenerations}};
   // 1: every generation; 0: RunOptions' default cadence (one checkpoint per second).
   for (std::size_t every : {1u, 0u}) {
-    const auto t = time_own(
-        [&] {
-          fs::remove_all(fs::path(tmpl) / "run");
-          Evaluator evaluator(1);
-          RunOptions ro;
-          ro.generations = kGenerations;
-          ro.out_dir = (fs::path(tmpl) / "run").string();
-          ro.quiet = true;
-          if (every == 1) ro.checkpoint_seconds = 0;
-          const auto t0 = Clock::now();
-          (void)run_optimisation(nsga2, *zdt1, evaluator, ro);
-          return seconds_since(t0);
-        },
-        budget_s);
+    const auto t = time_run(nsga2, *zdt1, tmpl, kGenerations,
+                            every == 1 ? 0.0 : RunOptions{}.checkpoint_seconds, budget_s);
     j[every == 1 ? "ms_per_generation_checkpoint_every_generation"
                  : "ms_per_generation_checkpoint_default"] = 1e3 * median(t) / double(kGenerations);
   }
@@ -157,7 +169,8 @@ nlohmann::ordered_json nsga2_overhead(double budget_s) {
 }
 
 // The master's own work per generation against population size: NSGA-II on ZDT1 (evaluations
-// of microseconds) through the run driver, one thread, checkpoint every generation: sorting,
+// of microseconds) through the run driver, one thread, checkpoints at the default cadence (one
+// per second; a gait run's generations take seconds, so it checkpoints every one): sorting,
 // crowding, variation, history and checkpoint writes, what rank 0 does while workers wait.
 nlohmann::ordered_json master_scaling(double budget_s) {
   using namespace gaitlab;
@@ -171,19 +184,8 @@ nlohmann::ordered_json master_scaling(double budget_s) {
     Nsga2Options o;
     o.population = population;
     const Nsga2 nsga2(o);
-    const auto t = time_own(
-        [&] {
-          fs::remove_all(fs::path(tmpl) / "run");
-          Evaluator evaluator(1);
-          RunOptions ro;
-          ro.generations = kGenerations;
-          ro.out_dir = (fs::path(tmpl) / "run").string();
-          ro.quiet = true;
-          const auto t0 = Clock::now();
-          (void)run_optimisation(nsga2, *zdt1, evaluator, ro);
-          return seconds_since(t0);
-        },
-        budget_s);
+    const auto t =
+        time_run(nsga2, *zdt1, tmpl, kGenerations, RunOptions{}.checkpoint_seconds, budget_s);
     rows.push_back({{"population", population},
                     {"ms_per_generation", 1e3 * median(t) / double(kGenerations + 1)}});
   }

@@ -14,14 +14,6 @@ namespace gaitlab {
 
 namespace {
 
-void check_dims(const std::vector<Vector>& points, std::size_t d, const char* what) {
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (points[i].size() != d)
-      throw InputError(std::string(what) + ": point " + std::to_string(i + 1) + " has " +
-                       std::to_string(points[i].size()) + " objectives, expected " +
-                       std::to_string(d));
-}
-
 double distance(const Vector& a, const Vector& b) {
   double s = 0;
   for (std::size_t c = 0; c < a.size(); ++c) s += (a[c] - b[c]) * (a[c] - b[c]);

@@ -12,6 +12,14 @@
 
 namespace gaitlab {
 
+void check_dims(const std::vector<Vector>& points, std::size_t d, const char* what) {
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (points[i].size() != d)
+      throw InputError(std::string(what) + ": point " + std::to_string(i + 1) + " has " +
+                       std::to_string(points[i].size()) + " objectives, expected " +
+                       std::to_string(d));
+}
+
 namespace {
 
 // Points stored flat, row-major, `d` coordinates each: the recursion builds many small sets.
@@ -21,14 +29,6 @@ struct Flat {
   std::size_t size() const { return d ? v.size() / d : 0; }
   const double* at(std::size_t i) const { return v.data() + i * d; }
 };
-
-void check_dims(const std::vector<Vector>& points, std::size_t d, const char* what) {
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (points[i].size() != d)
-      throw InputError(std::string(what) + ": point " + std::to_string(i + 1) + " has " +
-                       std::to_string(points[i].size()) + " objectives, expected " +
-                       std::to_string(d));
-}
 
 // Weak dominance a <= b in every coordinate.
 bool weakly_dominates(const double* a, const double* b, std::size_t d) {

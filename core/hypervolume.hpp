@@ -8,6 +8,10 @@
 
 namespace gaitlab {
 
+// InputError "<what>: point i has n objectives, expected d" for the first point (1-based) of
+// another length; the check every function on objective vectors here (and the indicators) makes.
+void check_dims(const std::vector<Vector>& points, std::size_t d, const char* what);
+
 // The mutually non-dominated subset of `points` (dominated points and duplicates removed), in
 // lexicographic order.
 std::vector<Vector> nondominated(const std::vector<Vector>& points);

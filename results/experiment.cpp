@@ -73,15 +73,10 @@ std::string base_optimiser(const ExperimentOptions& o, const std::string& name) 
   return it == o.variants.end() ? name : it->second.optimiser;
 }
 
-// A grid problem "NAME" or "NAME:M" as the catalogue name and its objective count (0: default).
-std::pair<std::string, std::size_t> problem_spec(const std::string& spec) {
-  return split_problem_spec(spec);
-}
-
 ProblemConfig problem_config(const ExperimentOptions& o, const std::string& problem,
                              const std::string& optimiser) {
   ProblemConfig c;
-  c.objectives = problem_spec(problem).second;
+  c.objectives = split_problem_spec(problem).second;
   if (gait_problem(problem) && scalar_optimiser(base_optimiser(o, optimiser)))
     c.gait_objectives = {"fitness"};
   return c;
@@ -345,7 +340,7 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
     job.problem_object = it->second.problem;
     job.constraints = it->second.constraints;
   } else {
-    job.problem = problem_spec(c.problem).first;
+    job.problem = split_problem_spec(c.problem).first;
   }
   job.constraints.insert(job.constraints.end(), o.constraints.begin(), o.constraints.end());
   job.optimiser_config.population = o.population;  // objective 0 for ga / nlopt (default)
@@ -373,7 +368,8 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
 std::shared_ptr<const Problem> grid_problem(const ExperimentOptions& o, const std::string& name) {
   const auto it = o.problem_objects.find(name);
   if (it != o.problem_objects.end()) return it->second.problem;
-  return make_problem(problem_spec(name).first, problem_config(o, name, o.optimisers.front()));
+  return make_problem(split_problem_spec(name).first,
+                      problem_config(o, name, o.optimisers.front()));
 }
 
 // The indicator space of `name` as run_experiment sets it up.
@@ -485,7 +481,7 @@ void validate(const ExperimentOptions& o) {
     // NAME:M: the catalogue name must be known and take M objectives.
     std::vector<std::string> bases;  // each once: dtlz2:3 and dtlz2:5 share one
     for (const auto& p : o.problems)
-      if (const std::string b = problem_spec(p).first;
+      if (const std::string b = split_problem_spec(p).first;
           std::find(bases.begin(), bases.end(), b) == bases.end())
         bases.push_back(b);
     check_list(bases, problems, "problems");
@@ -493,7 +489,7 @@ void validate(const ExperimentOptions& o) {
     for (const auto& p : o.problems)
       if (!seen.insert(p).second) throw InputError("problems names '" + p + "' twice");
     for (const auto& p : o.problems)
-      if (problem_spec(p).second > 0) {
+      if (split_problem_spec(p).second > 0) {
         if (o.problem_objects.count(p))
           throw InputError("problem '" + p + "': a problem object has its own objectives");
         (void)make_problem(p);  // NAME:M for a problem that takes M
@@ -505,9 +501,9 @@ void validate(const ExperimentOptions& o) {
       } catch (const InputError& e) {
         throw InputError("constraint on problem '" + p + "': " + e.what());
       }
-  std::vector<std::string> optimisers = optimiser_names();
+  const std::vector<std::string> known = optimiser_names();
+  std::vector<std::string> optimisers = known;
   for (const auto& [name, v] : o.variants) {
-    const auto known = optimiser_names();
     if (std::find(known.begin(), known.end(), name) != known.end())
       throw InputError("variant '" + name + "' has the name of an optimiser; give it its own");
     if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWX"

@@ -233,6 +233,15 @@ std::vector<std::pair<std::string, std::string>> job_fields(const OptimiseJob& j
   return fields;
 }
 
+namespace {
+// Problem::settings() as a TOML table: the stored configuration's and the MPI descriptor's.
+toml::table problem_settings(const Problem& problem) {
+  toml::table settings;
+  for (const auto& [k, v] : problem.settings()) settings.insert(k, v);
+  return settings;
+}
+}  // namespace
+
 std::string job_config(const OptimiseJob& job, const Problem& problem) {
   toml::table t;
   for (const auto& [k, v] : job_fields(job)) t.insert(k, v);
@@ -240,9 +249,7 @@ std::string job_config(const OptimiseJob& job, const Problem& problem) {
   toml::array objectives;
   for (auto& o : problem.objectives()) objectives.push_back(o.name);
   t.insert("objectives", objectives);
-  toml::table settings;
-  for (const auto& [k, v] : problem.settings()) settings.insert(k, v);
-  t.insert("problem_settings", settings);
+  t.insert("problem_settings", problem_settings(problem));
   std::ostringstream o;
   o << toml::toml_formatter(t, toml::format_flags::none);
   return o.str();
@@ -273,9 +280,7 @@ std::string job_descriptor(const OptimiseJob& job, const Problem& problem) {
   t.insert("gait_objectives", objectives);
   t.insert("space", job.problem_config.space);
   t.insert("constraints", constraints);
-  toml::table settings;
-  for (const auto& [k, v] : problem.settings()) settings.insert(k, v);
-  t.insert("problem_settings", settings);
+  t.insert("problem_settings", problem_settings(problem));
   std::ostringstream o;
   o << toml::toml_formatter(t, toml::format_flags::none);
   return o.str();
