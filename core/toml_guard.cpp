@@ -30,7 +30,7 @@ std::string toml_unsafe_text(std::string_view text) {
     const char c = text[i];
     if (in_value && value_terminator(c)) in_value = false;
     const bool opens = !in_value && (ascii_space(prev) || prev == '=' || prev == '[' ||
-                                     prev == '{' || prev == ',');
+                                     prev == '{' || prev == ',' || prev == '.');
     prev = c;
     if (!in_value && (c == '"' || c == '\'')) {
       // handled below when it opens a string; otherwise a quote starts or continues a token

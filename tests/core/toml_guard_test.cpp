@@ -35,6 +35,11 @@ TEST(TomlGuard, RejectsNonAsciiWhereTomlppTestsForWhitespace) {
   EXPECT_EQ(toml_unsafe_text(
                 "k=\"\xc3\xa9\"\na = [\n \"\xc3\xa9\", '\xc2\xa7']\nt = { b = \"\xc3\xa9\" }\n"),
             "");
+  // A quoted part of a dotted key is a string too (found fourth): `"mm&.&x = "` is a key to
+  // toml++, so the U+FCBF after it is outside any string.
+  EXPECT_EQ(toml_unsafe_text("\"\".\"mm\".\"mm&.&x = \"\xef\xb2\xbf"
+                             "1n'\"\n"),
+            "line 1: a non-ASCII character outside a string or comment");
   // A string that ended: what follows is outside it again.
   EXPECT_FALSE(toml_unsafe_text("s = \"a\\\"b\" \xc3\xa9\n").empty());
   EXPECT_FALSE(toml_unsafe_text("s = '''a''''' \xc3\xa9\n").empty());
@@ -44,6 +49,7 @@ TEST(TomlGuard, AcceptsNonAsciiInStringsAndComments) {
   EXPECT_EQ(toml_unsafe_text("# 90\xc2\xb0 turn\n"), "");
   EXPECT_EQ(toml_unsafe_text("d = \"caf\xc3\xa9 \\\" \xc2\xa7\"\n"), "");
   EXPECT_EQ(toml_unsafe_text("d = 'caf\xc3\xa9'\n\"\xc3\xa9\" = 1\n"), "");
+  EXPECT_EQ(toml_unsafe_text("a.\"\xc3\xa9\".'\xc2\xa7' = 1\n"), "");  // quoted dotted-key parts
   EXPECT_EQ(toml_unsafe_text("d = \"\"\"\n\xc2\xa7 \\\\ \"\" \xc3\xa9\"\"\"\n"), "");
   EXPECT_EQ(toml_unsafe_text("d = '''\n\\\n\xc2\xa7'''\n"), "");  // no escapes in literal strings
   // The repository's own TOML files pass.
