@@ -67,7 +67,7 @@ void BM_WorldBuild(benchmark::State& state) {
 // One control period (PhysicsOptions::substeps physics steps). The world is rebuilt every 720
 // steps (one 5 s rollout), untimed, so the timing covers the settling phase as a rollout does.
 template <bool kPhysicsOnly>
-void world_step(benchmark::State& state, bool merge_fixed_links = false) {
+void world_step(benchmark::State& state, bool merge_fixed_links = true) {
   gaitlab::PhysicsOptions physics;
   physics.merge_fixed_links = merge_fixed_links;
   const long per_world =
@@ -94,10 +94,10 @@ void BM_WorldStep(benchmark::State& state) {
 void BM_WorldStepPhysics(benchmark::State& state) {
   world_step<true>(state);
 }
-// The same with the fixed links merged into their parents (24 Bullet links instead of 34; not
-// the default, see PhysicsOptions::merge_fixed_links): the difference is what merging saves.
-void BM_WorldStepPhysicsMerged(benchmark::State& state) {
-  world_step<true>(state, true);
+// The same with one Bullet link per URDF link (34 instead of the default's 24, see
+// PhysicsOptions::merge_fixed_links): the difference is what merging saves.
+void BM_WorldStepPhysicsUnmerged(benchmark::State& state) {
+  world_step<true>(state, false);
 }
 
 // One leg-leg contact query as run_walk makes it every control step: the 32 leg links of the
@@ -136,4 +136,4 @@ BENCHMARK(BM_PlanOverlapCheck)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WorldStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepPhysics)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_WorldStepPhysicsMerged)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStepPhysicsUnmerged)->Unit(benchmark::kMicrosecond);

@@ -413,7 +413,12 @@ World::World(const MultiBodyModel& model, const PhysicsOptions& options,
   for (int b = 0; b < nb; ++b) {
     if (!compounds[b]) continue;
     auto collider = std::make_unique<btMultiBodyLinkCollider>(s.body.get(), b - 1);
-    collider->setCollisionShape(compounds[b].get());
+    // A body of one shape placed exactly at its COM frame (STEVE's coxa and femur boxes) takes
+    // the shape itself: a compound of one child costs a compound algorithm per ground pair
+    // every step for the same contacts. Any other body keeps its compound.
+    const bool bare = compounds[b]->getNumChildShapes() == 1 &&
+                      compounds[b]->getChildTransform(0) == btTransform::getIdentity();
+    collider->setCollisionShape(bare ? compounds[b]->getChildShape(0) : compounds[b].get());
     collider->setFriction(options.ground_friction);
     collider->setRestitution(0);
     collider->setUserIndex(b);

@@ -30,13 +30,13 @@ struct PhysicsOptions {
   // Links on fixed joints (STEVE's feet, others_link, imu_link) become part of their parent's
   // Bullet link: same total mass, centre of mass and inertia, and the same collision shapes (a
   // compound), but 24 Bullet links instead of 34, so every articulated-body pass and every
-  // constraint row costs less (PyBullet's URDF_MERGE_FIXED_LINKS). Changes rounding, hence
-  // trajectories; false keeps one Bullet link per URDF link. Sensors, contacts, link poses and
+  // contact row's response (O(links) each, Bullet's largest cost per step) costs less, and no
+  // 1e-6 kg helper link (imu_link is massless in the URDF) sits in the articulated-body
+  // recursion (PyBullet's URDF_MERGE_FIXED_LINKS). false keeps one Bullet link per URDF link:
+  // the same model, other rounding, so other trajectories. Sensors, contacts, link poses and
   // touching() are reported per URDF link either way. With self_collision on, a merged link
-  // never collides with its own parent body's other shapes. Off by default until the thesis
-  // table is regenerated with it: it moves the trained walks' figures (trained basic slip
-  // 0.349 -> 0.376), so turning it on is a physics change, not a speed-up alone.
-  bool merge_fixed_links = false;
+  // never collides with its own parent body's other shapes.
+  bool merge_fixed_links = true;
   // Servo model (MG996R class): commanded joint velocity = gain * position error, saturated at
   // the URDF velocity limit; the motor's impulse per step is bounded by effort * dt, so the
   // servos are not infinitely strong.
