@@ -156,22 +156,18 @@ std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
     for (std::size_t i = 0; i < batch.size(); ++i) todo[i] = i;
   }
 
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < todo.size();) {
-      const std::size_t i = todo[k];
-      try {
-        out[i] = problem.evaluate(batch[i]);
-      } catch (const std::exception& e) {
-        out[i] = Evaluation{};
-        out[i].objectives.assign(problem.objectives().size(), 0.0);
-        out[i].feasible = false;
-        out[i].reason = e.what();
-        out[i].violation = 1.0;
-      }
+  auto work = [&](std::size_t k) {
+    const std::size_t i = todo[k];
+    try {
+      out[i] = problem.evaluate(batch[i]);
+    } catch (const std::exception& e) {
+      out[i] = Evaluation{};
+      out[i].objectives.assign(problem.objectives().size(), 0.0);
+      out[i].feasible = false;
+      out[i].reason = e.what();
+      out[i].violation = 1.0;
     }
   };
-  const unsigned n = std::min<std::size_t>(threads_, std::max<std::size_t>(1, todo.size()));
   // A batched problem: the points to evaluate in one call, on this thread.
   auto run_batch = [&] {
     std::vector<Vector> points;
@@ -195,11 +191,8 @@ std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
     if (!todo.empty()) run_batch();
   } else if (remote_ == &problem && mpi::active()) {
     if (!todo.empty()) mpi::evaluate_remote(descriptor_, requested_threads_, batch, todo, out);
-  } else if (n <= 1) {
-    work();
   } else {
-    std::vector<std::jthread> pool;
-    for (unsigned t = 0; t < n; ++t) pool.emplace_back(work);
+    run_concurrently(todo.size(), threads_, work);
   }
 
   if (cached) {
@@ -213,6 +206,33 @@ std::vector<Evaluation> Evaluator::evaluate(const Problem& problem,
   }
   count_ += batch.size();
   return out;
+}
+
+void run_concurrently(std::size_t n, unsigned threads,
+                      const std::function<void(std::size_t)>& task) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned t = static_cast<unsigned>(std::min<std::size_t>(threads, n));
+  if (t <= 1) {
+    for (std::size_t k = 0; k < n; ++k) task(k);
+    return;
+  }
+  std::vector<std::exception_ptr> errors(n);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned i = 0; i < t; ++i)
+      pool.emplace_back([&] {
+        for (std::size_t k; !failed.load() && (k = next.fetch_add(1)) < n;) try {
+            task(k);
+          } catch (...) {
+            errors[k] = std::current_exception();
+            failed.store(true);
+          }
+      });
+  }
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace gaitlab

@@ -12,6 +12,7 @@
 // answered from the cache, so simulated = count() - cache_hits() over the cache's life.
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,5 +72,14 @@ class Evaluator {
   mutable std::size_t hits_ = 0;
   std::unique_ptr<Cache> cache_;
 };
+
+// Whole tasks side by side, for callers with independent jobs (gaitlab table's optimisation
+// runs): task(0) .. task(n - 1) on min(threads, n) threads (0: all hardware threads), each task
+// on one thread, started in index order. Once a task has thrown, no further task starts; the
+// exception of the lowest-numbered task that threw is rethrown after the running ones end.
+// Every task numbered below it has run, so the caller sees the exception a loop in index order
+// would have met first, whatever the scheduling. threads <= 1 is that loop, on this thread.
+void run_concurrently(std::size_t n, unsigned threads,
+                      const std::function<void(std::size_t)>& task);
 
 }  // namespace gaitlab

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 #include <thread>
@@ -19,6 +20,8 @@
 #include "core/constrained_problem.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/evaluator.hpp"
+#include "core/mpi.hpp"
 #include "core/pareto.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
@@ -258,28 +261,6 @@ TableResult run_table(const TableOptions& o) {
   // A kept --work folder makes the table resumable: a job whose run folder already holds a
   // checkpoint continues from it (results/run: byte-identical to an uninterrupted run, and a
   // finished run costs nothing); a folder of a different configuration is refused.
-  Progress* live = nullptr;  // the table's progress line, once it exists
-  std::size_t jobs_done = 0;
-  auto run_in_work = [&](OptimiseJob job) {
-    job.resume = !temp_work && fs::exists(job.out + "/checkpoint");
-    if (live) {  // progress inside the job too: an honest job runs 1,240 rollouts
-      const std::size_t g_limit =
-          job.generations ? job.generations : (job.evaluations ? 0 : std::size_t{10});
-      const std::string what =
-          job.optimiser + " " + job.problem + " seed " + std::to_string(job.seed);
-      job.on_generation = [&live, &jobs_done, &result, g_limit, e_limit = job.evaluations, what](
-                              std::size_t g, std::size_t e, const Population&) {
-        const double fg = g_limit ? double(g) / double(g_limit) : 0.0;
-        const double fe = e_limit ? double(e) / double(e_limit) : 0.0;
-        live->report_partial(jobs_done, std::max(fg, fe), result.evaluations + e,
-                             "in " + what + ": generation " + std::to_string(g));
-      };
-    }
-    auto out = run_job(job);
-    result.resumed_jobs += out.run.resumed;
-    result.job_seconds += out.run.elapsed_s;
-    return out;
-  };
   // A job of the table: `optimiser` on gait `gait` with seed `s`, in work/<name>-<gait>/seed<s>.
   auto table_job = [&](const std::string& optimiser, const std::string& name,
                        const std::string& gait, std::size_t s) {
@@ -287,27 +268,116 @@ TableResult run_table(const TableOptions& o) {
     job.optimiser = optimiser;
     job.problem = "gait-" + gait;
     job.seed = s;
-    job.threads = o.threads;
     job.out = work + "/" + name + "-" + gait + "/seed" + std::to_string(s);
     job.quiet = true;
     return job;
   };
   fs::create_directories(o.out + "/params");
 
-  // Jobs: per gait, GA and NSGA-II for every seed, then one BOBYQA refinement.
+  // Jobs: per gait, GA and NSGA-II for every seed (and the honest NSGA-II runs), then one BOBYQA
+  // refinement.
   const std::vector<std::string> gaits{"basic", "tripod"};
   const std::size_t ga_evals = 10 + 6 * o.generations;  // 4 elites are not re-evaluated
   // NSGA-II (population 10) gets exactly the GA's rollout budget; its last generation is truncated
   // to what is left (results/run.hpp), so even one GA generation leaves it a generation to run.
   const std::size_t nsga_generations = (ga_evals - 10 + 9) / 10;
+  auto ga_job = [&](const std::string& gait, std::size_t s) {
+    OptimiseJob job = table_job("ga", "ga", gait, s);
+    job.problem_config.gait_objectives = {"fitness"};
+    job.generations = o.generations;
+    return job;
+  };
+  auto nsga2_job = [&](const std::string& gait, std::size_t s) {
+    OptimiseJob job = table_job("nsga2", "nsga2", gait, s);
+    job.optimiser_config.population = 10;
+    // Deb's uniform initial population (with the default walk as one member): starting
+    // around the default, as the GA does, explores less and finds slower fronts here.
+    job.evaluations = ga_evals;
+    return job;
+  };
+  // Honest rows: speed, maximised under the honesty constraints and the thesis's trained
+  // rotation and gyro as caps, which is the question of issue 12 (how fast can a walk go that
+  // does not slide, roll or leave its sectors?). By NSGA-II (Deb's constraint-domination): the
+  // thesis GA's uniform reset stalls within 5% of the preset's fitness under these bounds, and
+  // NSGA-II on eq. (19) stalled there too, and so did population 20 on speed (seed 1: 0.053
+  // m/s after 400 rollouts, where population 40 reaches 0.086 m/s in 1,240).
+  auto honest_job = [&](const std::string& gait, std::size_t s) {
+    OptimiseJob job = table_job("nsga2", "honest", gait, s);
+    job.problem_config.gait_objectives = {"speed"};
+    job.optimiser_config.population = o.honest_population;
+    job.generations = o.honest_generations;
+    job.constraints = honest_constraints(gait);
+    return job;
+  };
   ProgressOptions po;
   po.label = "job";
   po.total = gaits.size() * ((o.honest ? 3 : 2) * o.seeds) + 1;
   po.quiet = o.quiet;
   Progress progress(po);
-  live = &progress;
+  std::mutex progress_mutex;  // the jobs report from their own threads
   std::size_t job_count = 0;
 
+  // Every optimisation run but the refinement is independent of the others, so they run side by
+  // side, one thread each, the longest (honest) first so that no long job starts last; each
+  // run's files and figures do not depend on its thread count (core/evaluator.hpp), so the table
+  // is the same as with one job after another. Under mpirun they run one after another with each
+  // batch spread over the ranks (the MPI layer serves one caller at a time).
+  // A kept --work folder makes the table resumable: a job whose run folder already holds a
+  // checkpoint continues from it (results/run: byte-identical to an uninterrupted run, and a
+  // finished run costs nothing); a folder of a different configuration is refused.
+  std::vector<OptimiseJob> jobs;
+  if (o.honest)
+    for (const auto& gait : gaits)
+      for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s)
+        jobs.push_back(honest_job(gait, s));
+  for (const auto& gait : gaits)
+    for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
+      jobs.push_back(ga_job(gait, s));
+      jobs.push_back(nsga2_job(gait, s));
+    }
+  const unsigned side_by_side =
+      mpi::active() ? 1u
+                    : static_cast<unsigned>(std::min<std::size_t>(result.threads, jobs.size()));
+  const unsigned job_threads =
+      mpi::active() ? o.threads : std::max(1u, result.threads / side_by_side);
+  std::vector<double> running(jobs.size(), 0.0);  // done fraction of each running job
+  std::size_t evaluations_done = 0;
+  auto run_in_work = [&](OptimiseJob job, std::size_t slot) {
+    job.resume = !temp_work && fs::exists(job.out + "/checkpoint");
+    job.threads = job_threads;
+    // Progress inside the jobs too: an honest job runs 1,240 rollouts.
+    const std::size_t g_limit =
+        job.generations ? job.generations : (job.evaluations ? 0 : std::size_t{10});
+    const std::string what =
+        job.optimiser + " " + job.problem + " seed " + std::to_string(job.seed);
+    job.on_generation = [&, g_limit, e_limit = job.evaluations, what, slot](
+                            std::size_t g, std::size_t e, const Population&) {
+      const double fg = g_limit ? double(g) / double(g_limit) : 0.0;
+      const double fe = e_limit ? double(e) / double(e_limit) : 0.0;
+      std::lock_guard lock(progress_mutex);
+      running[slot] = std::min(1.0, std::max(fg, fe));
+      double sum = 0;
+      for (double f : running) sum += f;
+      progress.report_partial(job_count, sum, evaluations_done + e,
+                              "in " + what + ": generation " + std::to_string(g));
+    };
+    auto out = run_job(job);
+    std::lock_guard lock(progress_mutex);
+    running[slot] = 0;
+    result.resumed_jobs += out.run.resumed;
+    result.job_seconds += out.run.elapsed_s;
+    evaluations_done += out.run.evaluations;
+    progress.report(++job_count, evaluations_done, what + ": " + out.best_text);
+    return out;
+  };
+  std::vector<OptimiseOutcome> outcomes(jobs.size());
+  run_concurrently(jobs.size(), side_by_side,
+                   [&](std::size_t k) { outcomes[k] = run_in_work(jobs[k], k); });
+  auto outcome_of = [&](const OptimiseJob& job) -> OptimiseOutcome& {
+    for (std::size_t k = 0; k < jobs.size(); ++k)
+      if (jobs[k].out == job.out) return outcomes[k];
+    throw std::logic_error("gaitlab table: no job wrote " + job.out);
+  };
   std::vector<TableRow> rows, honest_rows;
   const auto robot = steve::Robot::load();  // the honest ladders and the physics cross-checks
   std::string median_ga_best;               // trained basic best.toml, for the refinement
@@ -332,16 +402,10 @@ TableResult run_table(const TableOptions& o) {
     // Trained rows: the thesis GA per seed.
     std::vector<OptimiseOutcome> ga;
     for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-      OptimiseJob job = table_job("ga", "ga", gait, s);
-      job.problem_config.gait_objectives = {"fitness"};
-      job.generations = o.generations;
-      ga.push_back(run_in_work(job));
+      ga.push_back(std::move(outcome_of(ga_job(gait, s))));
       if (!ga.back().has_best)
         throw std::runtime_error("GA on " + gait + " found no feasible walk");
       result.evaluations += ga.back().run.evaluations;
-      progress.report(jobs_done = ++job_count, result.evaluations,
-                      "ga " + gait + " seed " + std::to_string(s) + " best fitness " +
-                          fmt(ga.back().best_value, 1));
     }
     std::vector<std::size_t> order(ga.size());
     std::iota(order.begin(), order.end(), 0);
@@ -373,12 +437,7 @@ TableResult run_table(const TableOptions& o) {
         "eq. (19)"};
     front_csv.columns = {"seed", "speed", "lateral", "rotation", "gyro", "fitness", "slip_ratio"};
     for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-      OptimiseJob job = table_job("nsga2", "nsga2", gait, s);
-      job.optimiser_config.population = 10;
-      // Deb's uniform initial population (with the default walk as one member): starting
-      // around the default, as the GA does, explores less and finds slower fronts here.
-      job.evaluations = ga_evals;
-      const auto out = run_in_work(job);
+      const auto& out = outcome_of(nsga2_job(gait, s));
       result.evaluations += out.run.evaluations;
       ps.evaluations = out.run.evaluations;
       const Population nd = non_dominated_feasible(out.run.population, out.problem->objectives());
@@ -412,9 +471,6 @@ TableResult run_table(const TableOptions& o) {
       ps.dominating_seeds += dominates;
       ps.fitter_seeds += fitter;
       fronts.push_back(front);
-      progress.report(jobs_done = ++job_count, result.evaluations,
-                      "nsga2 " + gait + " seed " + std::to_string(s) + " front " +
-                          std::to_string(front.size()));
     }
     ps.hv_nsga2 = quartiles(hv_n).median;
     ps.hv_ga = quartiles(hv_g).median;
@@ -449,28 +505,13 @@ TableResult run_table(const TableOptions& o) {
           ps.fastest = f;
     }
 
-    // Honest rows: speed, maximised under the honesty constraints and the thesis's trained
-    // rotation and gyro as caps, which is the question of issue 12 (how fast can a walk go that
-    // does not slide, roll or leave its sectors?). By NSGA-II (Deb's constraint-domination): the
-    // thesis GA's uniform reset stalls within 5% of the preset's fitness under these bounds, and
-    // NSGA-II on eq. (19) stalled there too, and so did population 20 on speed (seed 1: 0.053
-    // m/s after 400 rollouts, where population 40 reaches 0.086 m/s in 1,240).
+    // The honest rows (honest_job).
     if (o.honest) {
       const auto constraints = honest_constraints(gait);
       std::vector<OptimiseOutcome> runs;
       for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-        OptimiseJob job = table_job("nsga2", "honest", gait, s);
-        job.problem_config.gait_objectives = {"speed"};
-        job.optimiser_config.population = o.honest_population;
-        job.generations = o.honest_generations;
-        job.constraints = constraints;
-        runs.push_back(run_in_work(job));
+        runs.push_back(std::move(outcome_of(honest_job(gait, s))));
         result.evaluations += runs.back().run.evaluations;
-        progress.report(
-            jobs_done = ++job_count, result.evaluations,
-            "honest " + gait + " seed " + std::to_string(s) +
-                (runs.back().has_best ? " best speed " + fmt(runs.back().best_value, 4) + " m/s"
-                                      : std::string(" no walk meets the constraints")));
       }
       // The row is the fastest honest walk over the seeds: the question is how fast a walk can
       // go that meets the constraints, and the search is seed-bound (on the basic gait most
@@ -516,45 +557,41 @@ TableResult run_table(const TableOptions& o) {
   result.rows = rows;
   result.rows.insert(result.rows.end(), honest_rows.begin(), honest_rows.end());
 
-  // BOBYQA refinement of the trained basic GA best.
-  {
-    OptimiseJob job;
-    job.optimiser = "nlopt:LN_BOBYQA";
-    job.problem = "gait-basic";
-    job.problem_config.gait_objectives = {"fitness"};
-    job.evaluations = o.refine_evaluations;  // one NLopt run of this many rollouts
-    job.start = median_ga_best;
-    job.threads = o.threads;
-    job.out = work + "/bobyqa-basic";
-    job.quiet = true;
-    const auto out = run_in_work(job);
-    result.evaluations += out.run.evaluations;
-    result.refine_start = median_ga_fitness;
-    result.refine_gain = out.best_value - median_ga_fitness;
-    result.refine_evaluations = out.run.evaluations;
-    progress.report(jobs_done = ++job_count, result.evaluations,
-                    "bobyqa refinement gain " + fmt(result.refine_gain, 2));
-  }
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  // The physics cross-check of every row's walk (see TableRow): its servo chatter, and its
+  // BOBYQA refinement of the trained basic GA best (one NLopt run: one point at a time), beside
+  // the physics cross-check of every row's walk (see TableRow): its servo chatter, and its
   // figures at 4 sub-steps.
-  {
-    for (auto& r : result.rows) {
-      const std::string params = o.out + "/params/" + r.outcome + ".toml";
-      if (!fs::exists(params)) continue;  // an honest row no seed found
-      const auto p = steve::load_walk_params(params);
-      r.torque_reversals = steve::count_torque_reversals(*robot, p).reversals;
-      r.chatters = r.torque_reversals > kChatterReversals;
-      steve::RolloutOptions fine;
-      fine.physics.substeps = 4;
-      const auto w = steve::run_walk(*robot, p, fine);
-      r.speed_4 = w.speed_mps;
-      r.rotation_4 = w.rotation_deg;
-      r.gyro_4 = w.gyro_deg;
-      result.evaluations += 2;
+  std::vector<std::size_t> checked;  // rows with a walk (an honest row no seed found has none)
+  for (std::size_t i = 0; i < result.rows.size(); ++i)
+    if (fs::exists(o.out + "/params/" + result.rows[i].outcome + ".toml")) checked.push_back(i);
+  run_concurrently(checked.size() + 1, mpi::active() ? 1u : result.threads, [&](std::size_t k) {
+    if (k == 0) {
+      OptimiseJob job;
+      job.optimiser = "nlopt:LN_BOBYQA";
+      job.problem = "gait-basic";
+      job.problem_config.gait_objectives = {"fitness"};
+      job.evaluations = o.refine_evaluations;  // one NLopt run of this many rollouts
+      job.start = median_ga_best;
+      job.out = work + "/bobyqa-basic";
+      job.quiet = true;
+      const auto out = run_in_work(job, 0);
+      result.refine_start = median_ga_fitness;
+      result.refine_gain = out.best_value - median_ga_fitness;
+      result.refine_evaluations = out.run.evaluations;
+      return;
     }
-  }
+    auto& r = result.rows[checked[k - 1]];
+    const auto p = steve::load_walk_params(o.out + "/params/" + r.outcome + ".toml");
+    r.torque_reversals = steve::count_torque_reversals(*robot, p).reversals;
+    r.chatters = r.torque_reversals > kChatterReversals;
+    steve::RolloutOptions fine;
+    fine.physics.substeps = 4;
+    const auto w = steve::run_walk(*robot, p, fine);
+    r.speed_4 = w.speed_mps;
+    r.rotation_4 = w.rotation_deg;
+    r.gyro_4 = w.gyro_deg;
+  });
+  result.evaluations += result.refine_evaluations + 2 * checked.size();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // Outcomes marked on the Pareto plot.
   CsvTable marks;

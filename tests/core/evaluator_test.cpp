@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
@@ -222,3 +224,56 @@ TEST(Evaluator, ABatchedProblemsExceptionPropagatesAndLeavesNoHalfFilledCacheEnt
 
 }  // namespace
 }  // namespace gaitlab
+
+TEST(RunConcurrently, EveryTaskRunsOnceOnTheThreadsGiven) {
+  for (unsigned threads : {0u, 1u, 2u, 5u}) {
+    std::vector<std::atomic<int>> runs(37);
+    std::atomic<int> busy{0}, most{0};
+    gaitlab::run_concurrently(runs.size(), threads, [&](std::size_t k) {
+      const int now = ++busy;
+      for (int seen = most.load(); now > seen && !most.compare_exchange_weak(seen, now);) {
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      ++runs[k];
+      --busy;
+    });
+    for (auto& r : runs) EXPECT_EQ(r.load(), 1) << threads;
+    if (threads == 1) {
+      EXPECT_EQ(most.load(), 1);
+    }
+    EXPECT_LE(
+        most.load(),
+        static_cast<int>(threads ? threads : std::max(1u, std::thread::hardware_concurrency())));
+  }
+  gaitlab::run_concurrently(0, 2, [](std::size_t) { FAIL() << "no task to run"; });
+}
+
+TEST(RunConcurrently, TheLowestNumberedFailureIsRethrownAndLaterTasksDoNotStart) {
+  // Tasks 7 and 20 throw. Whatever the scheduling, 7's exception is the one seen (as in a loop),
+  // every task before it ran, and once one has thrown no new task starts: far fewer than all
+  // (the tasks after 20 take 1 ms each, so the bound leaves room for a thread's preemption).
+  for (unsigned threads : {1u, 2u, 4u}) {
+    std::vector<std::atomic<int>> runs(400);
+    try {
+      gaitlab::run_concurrently(runs.size(), threads, [&](std::size_t k) {
+        ++runs[k];
+        if (k > 20) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        if (k == 20) throw std::runtime_error("task 20");
+        if (k == 7) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));  // 20 may throw first
+          throw std::runtime_error("task 7");
+        }
+      });
+      ADD_FAILURE() << "nothing thrown";
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "task 7") << threads;
+    }
+    for (std::size_t k = 0; k < 7; ++k) EXPECT_EQ(runs[k].load(), 1) << k;
+    int started = 0;
+    for (auto& r : runs) started += r.load();
+    EXPECT_LT(started, 200) << threads;
+    if (threads == 1) {
+      EXPECT_EQ(started, 8);
+    }
+  }
+}

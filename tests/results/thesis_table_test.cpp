@@ -174,3 +174,49 @@ TEST(ThesisTable, RefusesBeforeAnyJobWhenNoInterpreterCanPlot) {
 
 }  // namespace
 }  // namespace gaitlab
+
+TEST(ThesisTable, JobsSideBySideGiveTheTableOfOneJobAfterAnother) {
+  // On 2 threads the table runs its optimisation jobs (and the refinement beside the physics
+  // cross-checks) side by side, one thread each; on 1 thread one after another. Every file but
+  // table.md's wall-time line is the same byte for byte.
+  auto table = [](unsigned threads) {
+    const auto out = gaitlab::testing::temp_path("table-threads" + std::to_string(threads));
+    fs::remove_all(out);
+    TableOptions o;
+    o.out = out.string();
+    o.seeds = 2;
+    o.generations = 1;
+    o.refine_evaluations = 4;
+    o.honest_population = 4;
+    o.honest_generations = 1;
+    o.plot = false;
+    o.quiet = true;
+    o.threads = threads;
+    const auto r = run_table(o);
+    EXPECT_EQ(r.threads, threads);
+    return out;
+  };
+  const auto one = table(1), two = table(2);
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::size_t compared = 0;
+  for (const auto& e : fs::recursive_directory_iterator(one)) {
+    if (!e.is_regular_file()) continue;
+    const auto rel = fs::relative(e.path(), one);
+    ASSERT_TRUE(fs::exists(two / rel)) << rel;
+    std::string a = bytes(e.path()), b = bytes(two / rel);
+    if (rel == "table.md") {  // line 3 names the wall time and the thread count
+      auto drop_line3 = [](std::string& s) {
+        const auto l2 = s.find('\n', s.find('\n') + 1);
+        s.erase(l2, s.find('\n', l2 + 1) - l2);
+      };
+      drop_line3(a);
+      drop_line3(b);
+    }
+    EXPECT_EQ(a, b) << rel;
+    ++compared;
+  }
+  EXPECT_GE(compared, 9u);  // table.md, table.csv, outcomes.csv, two fronts, four or more params
+}
