@@ -66,6 +66,9 @@ std::vector<std::pair<std::string, std::string>> GaitProblem::settings() const {
   return {{"space", space_.describe()},
           {"rollout_seconds", format_double(rollout_.seconds)},
           {"physics_substeps", std::to_string(rollout_.physics.substeps)},
+          // A run made with one Bullet link per URDF link (before 2026-12-16) lacks this line, so
+          // its --resume is refused rather than continued on other physics.
+          {"physics_merge_fixed_links", rollout_.physics.merge_fixed_links ? "true" : "false"},
           {"preset", to_toml(preset_)}};
 }
 
