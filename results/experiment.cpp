@@ -14,9 +14,11 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "benchmarks/catalogue.hpp"
 #include "benchmarks/indicators.hpp"
@@ -25,6 +27,7 @@
 #include "core/constrained_problem.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/evaluator.hpp"
 #include "core/mpi.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
@@ -329,7 +332,8 @@ std::vector<Cell> grid_cells(const ExperimentOptions& o) {
 // on_generation (optional): called after each generation with (generation, evaluations).
 bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
               std::size_t& evaluations,
-              const std::function<void(std::size_t, std::size_t)>& on_generation = {}) {
+              const std::function<void(std::size_t, std::size_t)>& on_generation = {},
+              unsigned threads = 0) {
   OptimiseJob job;
   job.optimiser = base_optimiser(o, c.optimiser);
   if (const auto v = o.variants.find(c.optimiser); v != o.variants.end())
@@ -347,7 +351,7 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
   job.generations = o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
   job.evaluations = o.evaluations;
   job.seed = c.seed;
-  job.threads = o.threads;
+  job.threads = threads ? threads : o.threads;
   job.out = c.dir.string();
   job.quiet = true;
   job.resume = fs::exists(c.dir / "checkpoint" / "state.toml");
@@ -734,25 +738,46 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
                static_cast<std::size_t>(r["evaluations"].value_or(int64_t{0})));
     });
   } else {
-    for (std::size_t i : to_run) {
+    // More runs than threads: the runs side by side, one thread each (a run's files do not
+    // depend on its thread count, core/evaluator.hpp), else one after another with all of them.
+    // A problem written in Python evaluates its batches on the calling thread with the GIL held,
+    // so such a grid keeps one run at a time.
+    const unsigned total =
+        o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+    const unsigned side_by_side =
+        o.problem_objects.empty()
+            ? static_cast<unsigned>(std::min<std::size_t>(total, to_run.size()))
+            : 1u;
+    const unsigned run_threads = side_by_side > 1 ? std::max(1u, total / side_by_side) : o.threads;
+    std::mutex progress_mutex;                        // runs report from their own threads
+    std::vector<double> running(to_run.size(), 0.0);  // done fraction of each running run
+    run_concurrently(to_run.size(), side_by_side, [&](std::size_t k) {
+      const std::size_t i = to_run[k];
       const Cell& c = cells[i];
       // Progress inside the run too: a gait run can take minutes between two runs' lines.
       const std::string what = c.problem + " " + c.optimiser + " seed " + std::to_string(c.seed);
       const std::size_t gens =
           o.generations ? o.generations : std::max<std::size_t>(o.evaluations, 1);
-      auto in_run = [&](std::size_t g, std::size_t e) {
+      auto in_run = [&, k, what](std::size_t g, std::size_t e) {
         if (!progress) return;
         const double f = o.generations
                              ? double(g) / double(gens)
                              : double(e) / double(std::max<std::size_t>(o.evaluations, 1));
-        progress->report_partial(step, f, e,
+        std::lock_guard lock(progress_mutex);
+        running[k] = std::min(1.0, f);
+        double sum = 0;
+        for (double r : running) sum += r;
+        progress->report_partial(step, sum, e,
                                  "in " + what + ": generation " + std::to_string(g) +
                                      (o.generations ? "/" + std::to_string(o.generations) : ""));
       };
       std::size_t evaluations = 0;
-      const bool resumed = run_cell(o, c, info.at(c.problem).space, evaluations, in_run);
+      const bool resumed =
+          run_cell(o, c, info.at(c.problem).space, evaluations, in_run, run_threads);
+      std::lock_guard lock(progress_mutex);
+      running[k] = 0;
       finished(i, resumed, evaluations);
-    }
+    });
   }
 
   if (sharded) return result;  // the summary needs every run: a run without --shard merges

@@ -83,7 +83,10 @@ struct ExperimentOptions {
   std::string baseline;        // default "": the first optimiser; else one of `optimisers`
   std::string preset;          // default "": none; "deb2002" adds the Deb et al. 2002 comparison
   std::size_t truth_points = 500;  // default 500 (Deb 2002): true-front sample size, >= 2
-  unsigned threads = 0;  // default 0 (all cores): Evaluator threads; results never depend on it
+  // default 0 (all cores): threads for the grid's runs; with more runs to go than threads, the
+  // runs go side by side, one thread each (a Python problem's grid: one run at a time, all
+  // threads for its Evaluator). Results never depend on it.
+  unsigned threads = 0;
   std::string out;       // experiment folder, created if absent; must not be empty
   // default 0 / 0 (no shard): run only the shard_index-th (1-based) of shard_count slices of the
   // grid (cells i with i % shard_count == shard_index - 1, grid order), for job arrays without

@@ -199,6 +199,20 @@ TEST_F(Experiment, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(without_seconds(a), without_seconds(b));
   for (const char* f : {"history.csv", "summary.csv", "summary.md", "experiment.toml"})
     EXPECT_EQ(slurp(path(std::string("t1/") + f)), slurp(path(std::string("t2/") + f))) << f;
+  // On 2 threads the 30 runs went two at a time, one thread each: every run's files are those
+  // of the runs made one after another, but for the wall times in history.csv and the
+  // checkpoint's state.toml (elapsed_s) and the lock files (the process that held them).
+  std::size_t files = 0;
+  for (auto& e : fs::recursive_directory_iterator(path("t1/runs"))) {
+    const auto name = e.path().filename();
+    if (!e.is_regular_file() || name == "history.csv" || name == "state.toml" ||
+        name == "gaitlab.lock")
+      continue;
+    const fs::path other = path("t2/runs") / fs::relative(e.path(), path("t1/runs"));
+    EXPECT_EQ(slurp(e.path()), slurp(other)) << other;
+    ++files;
+  }
+  EXPECT_GE(files, 30u * 3u);
 }
 
 TEST_F(Experiment, ResumeRunsOnlyWhatIsMissing) {
