@@ -10,6 +10,7 @@
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/paths.hpp"
 #include "core/toml_guard.hpp"
 
 namespace gaitlab {
@@ -233,7 +234,12 @@ Vector ParamSpace::encode(const std::map<std::string, double>& values) const {
 
 std::string ParamSpace::describe() const {
   std::ostringstream o;
-  o << "source = \"" << source << "\"\nbase = \"" << base << "\"\n";
+  // A space shipped with gaitlab is named from the data root (robots/steve/spaces/basic.toml),
+  // so a run's stored configuration does not depend on where the tree or the install lies and
+  // a run started by build/gaitlab resumes under an installed gaitlab; any other path as given.
+  const std::string root = data_root().dir + "/";
+  const std::string name = source.rfind(root, 0) == 0 ? source.substr(root.size()) : source;
+  o << "source = \"" << name << "\"\nbase = \"" << base << "\"\n";
   for (auto& g : genes)
     o << "# " << g.name << " " << (g.integer ? "int" : "float") << " " << format_double(g.value)
       << " [" << format_double(g.lower) << ", " << format_double(g.upper) << "] "

@@ -51,7 +51,9 @@ struct ParamSpace {
   std::map<std::string, double> decode(const Vector& x) const;
   // The decision vector of a full assignment (e.g. a params file); fixed genes are ignored.
   Vector encode(const std::map<std::string, double>& values) const;
-  // Canonical text of the space, for the run's configuration in checkpoints.
+  // Canonical text of the space, for the run's configuration in checkpoints: every gene with
+  // its value, bounds and free/fixed, and the file it came from (relative to the data root for
+  // the spaces gaitlab ships).
   std::string describe() const;
 };
 

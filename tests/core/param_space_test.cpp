@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "core/paths.hpp"
 #include "tests/temp_path.hpp"
 
 using namespace gaitlab;
@@ -166,4 +167,20 @@ TEST(ParamSpace, RejectsMalformedAndMissingFiles) {
   EXPECT_THROW(load("x = 1\n"), InputError);
   EXPECT_THROW(ParamSpace::load("/nonexistent.toml", [](auto&) { return 0.0; }, kKnown, {}),
                InputError);
+}
+
+TEST(ParamSpace, DescribesAShippedSpaceFromTheDataRootAndAnyOtherAsGiven) {
+  // A run's stored configuration holds describe(): it must not name the folder the tree or the
+  // install lies in, or a run would not resume from another clone or under an installed gaitlab.
+  const std::string text = "base = \"x\"\n[[parameter]]\nname = \"a\"\nlower = 0\nupper = 1\n";
+  auto defaults = [](const std::string&) { return 0.5; };
+  const auto shipped = ParamSpace::parse(text, data_root().dir + "/robots/steve/spaces/t.toml",
+                                         defaults, kKnown, {"A", "B"});
+  EXPECT_EQ(shipped.describe().rfind("source = \"robots/steve/spaces/t.toml\"\n", 0), 0u)
+      << shipped.describe();
+  const auto other = ParamSpace::parse(text, "/elsewhere/t.toml", defaults, kKnown, {"A", "B"});
+  EXPECT_EQ(other.describe().rfind("source = \"/elsewhere/t.toml\"\n", 0), 0u);
+  // Only the name differs: the genes are described alike.
+  EXPECT_EQ(shipped.describe().substr(shipped.describe().find('\n')),
+            other.describe().substr(other.describe().find('\n')));
 }
