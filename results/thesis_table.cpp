@@ -682,8 +682,13 @@ TableResult run_table(const TableOptions& o) {
      << (o.honest ? " --honest-population " + std::to_string(o.honest_population) +
                         " --honest-generations " + std::to_string(o.honest_generations)
                   : std::string(" --no-honest"))
-     << "` in " << fmt(result.seconds, 1) << " s of wall time on " << result.threads
-     << " threads: " << result.evaluations << " rollouts of 5 s ("
+     << "` in " << fmt(result.seconds, 1) << " s of wall time on "
+     << (mpi::active() ? std::to_string(mpi::size() - 1) + " MPI worker ranks (" +
+                             (o.threads ? std::to_string(o.threads) + " threads each"
+                                        : std::string("all of each rank's CPUs")) +
+                             ")"
+                       : std::to_string(result.threads) + " threads")
+     << ": " << result.evaluations << " rollouts of 5 s ("
      << fmt(result.evaluations * 5.0 / 60.0, 0)
      << " min of simulated walking; the thesis ran every rollout in real time in Webots)";
   if (result.resumed_jobs)
