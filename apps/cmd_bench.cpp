@@ -25,6 +25,7 @@
 #include "core/physics.hpp"
 #include "core/progress.hpp"
 #include "optimisers/nsga2.hpp"
+#include "optimisers/registry.hpp"
 #include "results/optimise_job.hpp"
 #include "robots/steve/gait_problem.hpp"
 #include "robots/steve/robot.hpp"
@@ -249,6 +250,7 @@ nlohmann::ordered_json run_bench(const Args& a) {
     j["master"] = master_scaling(budget);
     return j;
   }
+  if (a.evaluations > 0) make_optimiser(a.optimiser, {});  // an unknown name fails before timing
   ProgressOptions po;
   po.label = "stage";
   po.total = a.evaluations > 0 ? 6 : 5;
@@ -364,7 +366,17 @@ nlohmann::ordered_json run_bench(const Args& a) {
     };
     const double rss_before = max_rss_mb();
     const auto t0 = Clock::now();
-    const auto out = run_job(job);
+    OptimiseOutcome out;
+    try {
+      out = run_job(job);
+    } catch (const InputError& e) {  // e.g. a budget below the optimiser's first batch
+      fs::remove_all(dir);
+      throw InputError("--evaluations " + std::to_string(a.evaluations) + " with --optimiser " +
+                       a.optimiser + ": " + e.what());
+    } catch (...) {
+      fs::remove_all(dir);
+      throw;
+    }
     const double wall = seconds_since(t0);
     j["optimise"] = {{"optimiser", a.optimiser},
                      {"problem", job.problem},

@@ -82,6 +82,7 @@ const std::vector<Row> kRows = {
     {"truefront --problem dtlz2:x --points 10 --out {out}/t.csv", "dtlz2:x"},
     {"bench --rollouts -1", "--rollouts"},
     {"bench --seconds-per-case nan", "--seconds-per-case"},
+    {"bench --evaluations 20 --optimiser nope", "nope"},
     // Reals: NaN, inf and values outside the stated physical ranges.
     {"walk --speed nan --trace {out}/trace.csv", "--speed"},
     {"walk --speed 1e308 --trace {out}/trace.csv", "--speed"},
