@@ -70,7 +70,8 @@ gaitlab::cli::Register reg{
       gaitlab::cli::add_out(app, a->options.out, "Experiment folder");
       gaitlab::cli::add_threads(
           app, a->options.threads,
-          "Threads (0: all cores): runs side by side, one thread each, when the grid has more runs than threads, else all of them for each run; results never depend on it");
+          "Threads (0: all cores): runs side by side, one thread each, when the grid has more runs "
+          "than threads, else all of them for each run; results never depend on it");
       app.add_option("--baseline", a->options.baseline,
                      "Optimiser the rank-sum tests compare against (default: the first)");
       app.add_option("--preset", a->preset,

@@ -87,7 +87,7 @@ struct ExperimentOptions {
   // runs go side by side, one thread each (a Python problem's grid: one run at a time, all
   // threads for its Evaluator). Results never depend on it.
   unsigned threads = 0;
-  std::string out;       // experiment folder, created if absent; must not be empty
+  std::string out;  // experiment folder, created if absent; must not be empty
   // default 0 / 0 (no shard): run only the shard_index-th (1-based) of shard_count slices of the
   // grid (cells i with i % shard_count == shard_index - 1, grid order), for job arrays without
   // MPI. A shard writes its run folders and experiment.toml only; the summary files come from
