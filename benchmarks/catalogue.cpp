@@ -3,7 +3,7 @@
 #include "benchmarks/problems.hpp"
 #include "benchmarks/sum_of_values.hpp"
 #include "core/error.hpp"
-#include "robots/steve/gait_problem.hpp"
+#include "objectives/gait_problem.hpp"
 
 namespace gaitlab {
 

@@ -1,5 +1,5 @@
 // libFuzzer target for core/param_space.hpp's space-file parser (ParamSpace::parse), with STEVE's
-// gene names, legs and defaults as robots/steve/gait_problem.cpp passes them. An InputError is
+// gene names, legs and defaults as objectives/gait_problem.cpp passes them. An InputError is
 // the documented outcome; on success the space must decode its own default and bounds.
 #include <cstddef>
 #include <cstdint>

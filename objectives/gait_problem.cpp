@@ -1,4 +1,4 @@
-#include "robots/steve/gait_problem.hpp"
+#include "objectives/gait_problem.hpp"
 
 #include <filesystem>
 #include <sstream>
