@@ -9,6 +9,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -116,10 +117,13 @@ bool is_gait(const std::string& name) {
 
 CatalogueProblem make_catalogue(const std::string& name, std::size_t objectives,
                                 const std::optional<std::vector<std::string>>& gait_objectives,
-                                const std::string& space, std::optional<double> seconds) {
+                                const std::string& space, std::optional<double> seconds,
+                                std::size_t position, std::size_t distance) {
   CatalogueProblem c;
   c.name = name;
   c.config.objectives = objectives;
+  c.config.position = position;
+  c.config.distance = distance;
   if (gait_objectives) {
     c.config.gait_objectives = *gait_objectives;
     c.gait_objectives_given = true;
@@ -130,8 +134,15 @@ CatalogueProblem make_catalogue(const std::string& name, std::size_t objectives,
   if (!gait && (gait_objectives || !space.empty() || seconds))
     throw InputError("gait_objectives, space and seconds apply to gait problems only, not '" +
                      name + "'");
-  if (objectives && name.rfind("dtlz", 0) != 0)
-    throw InputError("objectives applies to DTLZ problems only, not '" + name + "'");
+  // The benchmarks check their own counts (make_benchmark: ZDT, bnh and osy have 2, DTLZ, WFG
+  // and C-DTLZ any M >= 2); the other problems would ignore them.
+  const auto benchmarks = benchmark_names();
+  if (objectives && std::find(benchmarks.begin(), benchmarks.end(),
+                              split_problem_spec(name).first) == benchmarks.end())
+    throw InputError(
+        "objectives applies to the benchmark problems (DTLZ, WFG, C-DTLZ take any "
+        "M >= 2), not '" +
+        name + "'");
   {
     py::gil_scoped_release nogil;  // a gait problem loads the robot
     c.problem = make_problem(name, c.config);
@@ -189,7 +200,7 @@ struct RunProblem {
 RunProblem run_problem(const py::object& p) {
   RunProblem r;
   if (py::isinstance<py::str>(p))
-    r.catalogue = make_catalogue(p.cast<std::string>(), 0, std::nullopt, "", std::nullopt);
+    r.catalogue = make_catalogue(p.cast<std::string>(), 0, std::nullopt, "", std::nullopt, 0, 0);
   else if (py::isinstance<CatalogueProblem>(p))
     r.catalogue = p.cast<CatalogueProblem>();
   else
@@ -521,15 +532,18 @@ PYBIND11_MODULE(_gaitlab, m) {
             if (points < 2) throw InputError("points must be >= 2");
             return matrix(b->true_front(points), c.problem->objectives().size());
           },
-          py::arg("points") = 500, "A sample of the analytic Pareto front (ZDT/DTLZ), minimised")
+          py::arg("points") = 500,
+          "A sample of the Pareto front (the benchmarks: analytic, or sampled for WFG), minimised")
       .def("__repr__",
            [](const CatalogueProblem& c) { return "gaitlab.problem('" + c.name + "')"; });
 
   m.def("problem", &make_catalogue, py::arg("name"), py::arg("objectives") = 0,
         py::arg("gait_objectives") = py::none(), py::arg("space") = "",
-        py::arg("seconds") = py::none(),
-        "A catalogue problem: zdt1..zdt6, dtlz1..dtlz7 (objectives = M), sum-of-values, "
-        "gait-basic, gait-tripod (gait_objectives, space file, rollout seconds).");
+        py::arg("seconds") = py::none(), py::arg("position") = 0, py::arg("distance") = 0,
+        "A catalogue problem (problem_names()): zdt1..zdt6, dtlz1..dtlz7, wfg1..wfg9, c1-dtlz1, "
+        "c2-dtlz2, bnh, osy, sum-of-values, gait-basic, gait-tripod. objectives = M (or the name "
+        "'dtlz2:5') for DTLZ, WFG and C-DTLZ; position, distance: WFG's k and l (0: k = 2(M - 1), "
+        "l = 20); gait_objectives, space file and rollout seconds for the gait problems.");
 
   m.def("_experiment", &experiment, py::arg("problems"), py::arg("optimisers"), py::arg("seeds"),
         py::arg("evaluations"), py::arg("generations"), py::arg("population"), py::arg("baseline"),

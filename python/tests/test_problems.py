@@ -35,6 +35,15 @@ def test_dtlz_objectives_and_true_front():
     np.testing.assert_allclose(np.sum(truth ** 2, axis=1), 1.0, rtol=1e-12)  # the unit sphere
 
 
+def test_wfg_and_constrained_problems_take_their_settings():
+    # Any scalable benchmark takes M (as the CLI's NAME:M does), WFG also k and l.
+    p = gaitlab.problem("wfg4", objectives=5, position=8, distance=10)
+    assert len(p.objectives) == 5 and len(p.lower) == 18
+    assert len(gaitlab.problem("wfg4:5").objectives) == 5
+    assert len(gaitlab.problem("c2-dtlz2", objectives=4).objectives) == 4
+    assert gaitlab.problem("wfg2", objectives=3).true_front(50).shape[1] == 3
+
+
 def test_gait_problem_evaluates_its_default_walk():
     p = gaitlab.problem("gait-basic", gait_objectives=["speed", "gyro"], seconds=1.0)
     assert [o[:2] for o in p.objectives] == [("speed", "max"), ("gyro", "min")]
@@ -48,8 +57,12 @@ def test_gait_problem_evaluates_its_default_walk():
 def test_bad_input_is_input_error():
     with pytest.raises(gaitlab.InputError, match="unknown problem 'zdt9'"):
         gaitlab.problem("zdt9")
-    with pytest.raises(ValueError, match="objectives applies to DTLZ"):  # InputError is one
+    with pytest.raises(ValueError, match="zdt1 has exactly 2 objectives"):  # InputError is one
         gaitlab.problem("zdt1", objectives=3)
+    with pytest.raises(gaitlab.InputError, match="objectives applies to the benchmark problems"):
+        gaitlab.problem("sum-of-values", objectives=3)
+    with pytest.raises(gaitlab.InputError, match="position"):
+        gaitlab.problem("zdt1", position=3)
     with pytest.raises(gaitlab.InputError, match="X has 2 columns"):
         gaitlab.problem("zdt1").evaluate(np.zeros((1, 2)))
     with pytest.raises(gaitlab.InputError, match="2-D array"):
