@@ -25,13 +25,16 @@ struct Args {
 void write_trace(const std::string& path, const gaitlab::steve::RolloutResult& r) {
   using namespace gaitlab;
   CsvTable t;
-  t.comments = {"gaitlab walk trace: one row per control step (5/720 s)",
-                "units: t_s s; base_* m (world); roll/pitch/yaw rad (yaw unwrapped); gyro_* rad/s "
-                "(body frame); contact_* 0/1 foot button; q_* rad; tau_* N m"};
+  t.comments = {
+      "gaitlab walk trace: one row per control step (5/720 s)",
+      "units: t_s s; base_* m (world); roll/pitch/yaw rad (yaw unwrapped); gyro_* rad/s "
+      "(body frame); contact_* 0/1 foot button; stance_* 0/1 the controller's phase (1: stance, "
+      "as slip_ratio counts it); q_* rad; tau_* N m"};
   t.columns = {"t_s",       "base_x_m", "base_y_m",     "base_z_m",     "roll_rad",
                "pitch_rad", "yaw_rad",  "gyro_x_radps", "gyro_y_radps", "gyro_z_radps"};
   const char* joints[] = {"hip_yaw", "hip_pitch", "knee"};
   for (auto& l : steve::kLegNames) t.columns.push_back("contact_" + l);
+  for (auto& l : steve::kLegNames) t.columns.push_back("stance_" + l);
   for (auto& l : steve::kLegNames)
     for (auto* j : joints) t.columns.push_back("q_" + l + "_" + j + "_rad");
   for (auto& l : steve::kLegNames)
@@ -42,6 +45,7 @@ void write_trace(const std::string& path, const gaitlab::steve::RolloutResult& r
     for (int i = 0; i < 3; ++i) cells.push_back(format_double(row.rpy[i]));
     for (int i = 0; i < 3; ++i) cells.push_back(format_double(row.gyro[i]));
     for (bool c : row.contact) cells.push_back(c ? "1" : "0");
+    for (bool c : row.stance) cells.push_back(c ? "1" : "0");
     for (double v : row.q) cells.push_back(format_double(v));
     for (double v : row.tau) cells.push_back(format_double(v));
     t.rows.push_back(std::move(cells));

@@ -797,9 +797,35 @@ class Trace:
                              (self.path, leg, bad[0]))
         return [v == "1" for v in vals]
 
+    def controller_stance(self, leg):
+        """The controller's phase per row (True: stance) from column stance_<leg>, or None for a
+        trace written before gaitlab recorded it."""
+        if "stance_" + leg not in self.table.columns:
+            return None
+        vals = self.table.strings("stance_" + leg)
+        bad = [v for v in vals if v not in ("0", "1")]
+        if bad:
+            raise InputError("'%s', column 'stance_%s': '%s' is not 0 or 1" %
+                             (self.path, leg, bad[0]))
+        return [v == "1" for v in vals]
+
     def stance_phases(self, leg):
-        """[(first row, last row)] of each run of rows in contact (stance = foot contact)."""
+        """[(first row, last row)] of each run of rows in contact (the gait diagram's stance:
+        the foot's button pressed)."""
+        return self._runs(self.contact(leg))
+
+    def slip_phases(self, leg):
+        """[(first row, last row)] of each run of rows with the foot in contact while the
+        controller has the leg in stance, as slip_ratio counts them (a foot dragged along the
+        ground in swing is not standing); contact alone for a trace without stance_ columns."""
         c = self.contact(leg)
+        phase = self.controller_stance(leg)
+        if phase is not None:
+            c = [a and b for a, b in zip(c, phase)]
+        return self._runs(c)
+
+    @staticmethod
+    def _runs(c):
         out, start = [], None
         for i, on in enumerate(c + [False]):
             if on and start is None:
@@ -1057,13 +1083,14 @@ def foot_positions(tr, urdf, legs):
 
 
 def stance_slip(tr, feet, legs):
-    """[(leg, start s, end s, rows, slip m)]: per stance phase, the foot's horizontal travel
-    summed over consecutive rows in contact (0 for a planted foot)."""
+    """[(leg, start s, end s, rows, slip m)]: per stance phase (Trace.slip_phases: in contact
+    and in the controller's stance), the foot's horizontal travel summed over its consecutive
+    rows (0 for a planted foot)."""
     import numpy as np
     out = []
     for leg in legs:
         f = feet[leg]
-        for first, last in tr.stance_phases(leg):
+        for first, last in tr.slip_phases(leg):
             d = np.diff(f[first:last + 1, :2], axis=0)
             slip = float(np.sum(np.hypot(d[:, 0], d[:, 1]))) if len(d) else 0.0
             s, e = tr.span(first, last)
@@ -1081,7 +1108,8 @@ def cmd_slip(a):
     phases = stance_slip(tr, feet, legs)
     if a.table:
         lines = ["# gaitlab foot slip per stance phase of '%s': horizontal travel of the foot "
-                 "sphere's centre (URDF forward kinematics) summed over rows in contact" %
+                 "sphere's centre (URDF forward kinematics) summed over rows in contact and in "
+                 "the controller's stance (stance_<leg>; contact alone in an older trace)" %
                  os.path.basename(tr.path),
                  "# units: leg -; start_s s; end_s s; rows count; slip_m m",
                  "leg,start_s,end_s,rows,slip_m"]

@@ -174,6 +174,7 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
                    {}};
       for (int l = 0; l < kLegCount; ++l) {
         row.contact[l] = s.contact[l];
+        row.stance[l] = controller.stance()[l];
         for (int j = 0; j < 3; ++j) {
           row.q.push_back(s.q[robot.joint(l, j)]);
           row.tau.push_back(s.tau[robot.joint(l, j)]);

@@ -38,6 +38,9 @@ struct TraceRow {
   Eigen::Vector3d gyro;  // rad/s, body frame
   std::array<bool, kLegCount> contact;
   std::vector<double> q, tau;  // 24 each, leg order L1..R4 x (hip yaw, hip pitch, knee)
+  // The controller's phase of each leg in this step (true: stance), as slip_ratio counts it: a
+  // foot counts towards slip while in contact and in stance, not while dragged in swing.
+  std::array<bool, kLegCount> stance{};
 };
 
 struct RolloutResult {

@@ -574,21 +574,26 @@ LEGS = ["L1", "L2", "L3", "L4", "R1", "R2", "R3", "R4"]
 DT = 5.0 / 720.0
 
 
-def write_trace(path, rows=60, period=None, move=0.001):
+def write_trace(path, rows=60, period=None, move=0.001, stance=None):
     """A synthetic 'gaitlab walk --trace' file: the base moves `move` m along x per row, the
     joints stay at 0 (so each foot moves with the base), and leg k is in contact while
-    (row // period[k]) is even; the attitude is constant. Returns the expected stance phases
-    per leg."""
+    (row // period[k]) is even; the attitude is constant. stance(row) gives the stance_<leg>
+    columns (the controller's phase, every leg alike); None writes none, as traces before
+    them. Returns the expected contact phases per leg."""
     period = period or {leg: 6 + k for k, leg in enumerate(LEGS)}
     cols = ["t_s", "base_x_m", "base_y_m", "base_z_m", "roll_rad", "pitch_rad", "yaw_rad",
             "gyro_x_radps", "gyro_y_radps", "gyro_z_radps"]
     cols += ["contact_" + l for l in LEGS]
+    if stance:
+        cols += ["stance_" + l for l in LEGS]
     cols += ["q_%s_%s_rad" % (l, j) for l in LEGS for j in ("hip_yaw", "hip_pitch", "knee")]
     cols += ["tau_%s_%s_Nm" % (l, j) for l in LEGS for j in ("hip_yaw", "hip_pitch", "knee")]
     data, phases = [], {l: [] for l in LEGS}
     for r in range(rows):
         row = [(r + 1) * DT, move * r, 0.0, 0.1 + 0.001 * (r % 3), 0.01, -0.02, 0.3, 0, 0, 0]
         row += [1 if (r // period[l]) % 2 == 0 else 0 for l in LEGS]
+        if stance:
+            row += [1 if stance(r) else 0] * len(LEGS)
         row += [0.0] * 24
         row += [1.0 if r == 5 else 0.2] * 24  # every torque at its limit in one row of 60
         data.append(row)
@@ -717,6 +722,37 @@ class TraceFiguresTest(unittest.TestCase):
         for ax, leg in zip(figs[0].axes, LEGS):
             bars = [p for p in ax.patches]
             self.assertEqual(len(bars), len(self.phases[leg]), leg)
+
+    def test_slip_counts_the_controllers_stance_only(self):
+        # Every foot down for all 60 rows, but the controller swings every leg in rows 20-29
+        # (a foot dragged along in swing): slip counts rows 0-19 and 30-59, as slip_ratio does,
+        # while the gait diagram's phases (the button) stay one run per leg.
+        trace = self.out("stance.csv")
+        write_trace(trace, period={l: 100 for l in LEGS}, stance=lambda r: not 20 <= r < 30)
+        table = self.out("stance_slip.csv")
+        self.assertEqual(in_process("slip", "--trace", trace, "--table", table, "--out",
+                                    self.out("stance.png"))[0], 0)
+        with open(table) as f:
+            rows = [l.split(",") for l in f.read().splitlines()[3:]]
+        self.assertEqual(len(rows), 2 * len(LEGS))
+        for leg, start, end, n, slip in rows:
+            self.assertIn(int(n), (20, 30))
+            self.assertAlmostEqual(float(slip), 0.001 * (int(n) - 1), places=12)
+        sys.path.insert(0, os.path.join(SOURCE, "tools"))
+        import plot_front
+        self.assertEqual(plot_front.Trace(trace).stance_phases("L1"), [(0, 59)])
+        bad = self.out("badstance.csv")
+        write_trace(bad, stance=lambda r: True)
+        with open(bad) as f:
+            lines = f.read().splitlines()
+        cells = lines[5].split(",")
+        cells[18] = "2"  # stance_L1 (10 state columns, 8 contact columns, then stance)
+        lines[5] = ",".join(cells)
+        with open(bad, "w") as f:
+            f.write("\n".join(lines) + "\n")
+        r = run_here("slip", "--trace", bad, "--out", self.out("bad.png"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("column 'stance_L1'", r.stderr)
 
     def test_slip_feet_on_the_ground_in_a_real_walk(self):
         binary = os.environ.get("GAITLAB_BINARY", os.path.join(SOURCE, "build", "gaitlab"))
