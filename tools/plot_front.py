@@ -789,25 +789,22 @@ class Trace:
         if not self.dt > 0:
             raise InputError("'%s': cannot tell the control step from column 't_s'" % path)
 
-    def contact(self, leg):
-        vals = self.table.strings("contact_" + leg)
+    def _flags(self, column):
+        vals = self.table.strings(column)
         bad = [v for v in vals if v not in ("0", "1")]
         if bad:
-            raise InputError("'%s', column 'contact_%s': '%s' is not 0 or 1" %
-                             (self.path, leg, bad[0]))
+            raise InputError("'%s', column '%s': '%s' is not 0 or 1" % (self.path, column, bad[0]))
         return [v == "1" for v in vals]
+
+    def contact(self, leg):
+        return self._flags("contact_" + leg)
 
     def controller_stance(self, leg):
         """The controller's phase per row (True: stance) from column stance_<leg>, or None for a
         trace written before gaitlab recorded it."""
         if "stance_" + leg not in self.table.columns:
             return None
-        vals = self.table.strings("stance_" + leg)
-        bad = [v for v in vals if v not in ("0", "1")]
-        if bad:
-            raise InputError("'%s', column 'stance_%s': '%s' is not 0 or 1" %
-                             (self.path, leg, bad[0]))
-        return [v == "1" for v in vals]
+        return self._flags("stance_" + leg)
 
     def stance_phases(self, leg):
         """[(first row, last row)] of each run of rows in contact (the gait diagram's stance:
