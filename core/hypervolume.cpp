@@ -156,6 +156,32 @@ double stair_insert(std::vector<std::pair<double, double>>& stair, double qx, do
   return area;
 }
 
+// The 3-D volume of p's box [p, ref] that the points of s not skipped leave uncovered: up in f3
+// over them in the presorted f3 order `by3` (max(p3, r3) keeps it), the uncovered part of p's
+// (f1, f2) box times each slab's height, stopping once one covers p's corner. `stair` is scratch
+// (either stair_insert staircase); skip(j) leaves point j out.
+template <class Stair, class Skip>
+double exclusive3(const Flat& s, const std::vector<std::size_t>& by3, const double* p,
+                  const double* ref, Stair& stair, Skip skip) {
+  const double box = (ref[0] - p[0]) * (ref[1] - p[1]);
+  stair.clear();
+  double covered = 0, z = p[2], excl = 0;
+  bool full = false;
+  for (std::size_t k = 0; k < by3.size() && !full; ++k) {
+    if (skip(by3[k])) continue;
+    const double* r = s.at(by3[k]);
+    const double qz = std::max(p[2], r[2]);
+    if (qz >= ref[2]) break;
+    excl += (box - covered) * (qz - z);
+    z = qz;
+    const double qx = std::max(p[0], r[0]), qy = std::max(p[1], r[1]);
+    covered += stair_insert(stair, qx, qy, ref);
+    full = qx == p[0] && qy == p[1];  // r covers p's whole (f1, f2) box from here up
+  }
+  if (!full) excl += (box - covered) * (ref[2] - z);
+  return excl;
+}
+
 // WFG with 4 objectives left (the 3-D base case), the points given in f4 order (`by4`) and in f3
 // order (`by3`), ascending, as indices into s: the exclusive 3-D volume of each point p over the
 // points before it in f4 is swept directly (HV4D's scheme, Guerreiro, Fonseca, Emmerich 2012):
@@ -173,23 +199,8 @@ double wfg4_sorted(const Flat& s, const std::vector<std::size_t>& by4,
     const double* p = s.at(by4[i]);
     const double height = ref[3] - p[3];
     if (height <= 0) continue;
-    const double box = (ref[0] - p[0]) * (ref[1] - p[1]);
-    stair.clear();
-    double covered = 0, z = p[2], excl = 0;
-    bool full = false;
-    for (std::size_t k = 0; k < n && !full; ++k) {
-      if (rank4[by3[k]] >= i) continue;
-      const double* r = s.at(by3[k]);
-      const double qz = std::max(p[2], r[2]);
-      if (qz >= ref[2]) break;
-      excl += (box - covered) * (qz - z);
-      z = qz;
-      const double qx = std::max(p[0], r[0]), qy = std::max(p[1], r[1]);
-      covered += stair_insert(stair, qx, qy, ref);
-      full = qx == p[0] && qy == p[1];  // r covers p's whole (f1, f2) box from here up
-    }
-    if (!full) excl += (box - covered) * (ref[2] - z);
-    volume += height * excl;
+    volume +=
+        height * exclusive3(s, by3, p, ref, stair, [&](std::size_t j) { return rank4[j] >= i; });
   }
   return volume;
 }
@@ -353,26 +364,8 @@ void contributions3(const Flat& s, const double* ref, std::vector<double>& out) 
   const std::vector<std::size_t> by3 = order_by(s, 2);
   std::vector<std::pair<double, double>> stair;
   stair.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double* p = s.at(i);
-    const double box = (ref[0] - p[0]) * (ref[1] - p[1]);
-    stair.clear();
-    double covered = 0, z = p[2], excl = 0;
-    bool full = false;
-    for (std::size_t k = 0; k < n && !full; ++k) {
-      if (by3[k] == i) continue;
-      const double* r = s.at(by3[k]);
-      const double qz = std::max(p[2], r[2]);
-      if (qz >= ref[2]) break;
-      excl += (box - covered) * (qz - z);
-      z = qz;
-      const double qx = std::max(p[0], r[0]), qy = std::max(p[1], r[1]);
-      covered += stair_insert(stair, qx, qy, ref);
-      full = qx == p[0] && qy == p[1];  // r covers p's whole (f1, f2) box from here up
-    }
-    if (!full) excl += (box - covered) * (ref[2] - z);
-    out[i] = excl;
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    out[i] = exclusive3(s, by3, s.at(i), ref, stair, [&](std::size_t j) { return j == i; });
 }
 
 // The points of `q` that no other weakly dominates (and, when two boxes tie in volume, possibly a
