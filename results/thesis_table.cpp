@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <sstream>
@@ -258,17 +259,17 @@ TableResult run_table(const TableOptions& o) {
   }
   folder.claim();
   if (temp_work) fs::remove_all(work);
-  // A kept --work folder makes the table resumable: a job whose run folder already holds a
-  // checkpoint continues from it (results/run: byte-identical to an uninterrupted run, and a
-  // finished run costs nothing); a folder of a different configuration is refused.
   // A job of the table: `optimiser` on gait `gait` with seed `s`, in work/<name>-<gait>/seed<s>.
+  auto job_dir = [&](const std::string& name, const std::string& gait, std::size_t s) {
+    return work + "/" + name + "-" + gait + "/seed" + std::to_string(s);
+  };
   auto table_job = [&](const std::string& optimiser, const std::string& name,
                        const std::string& gait, std::size_t s) {
     OptimiseJob job;
     job.optimiser = optimiser;
     job.problem = "gait-" + gait;
     job.seed = s;
-    job.out = work + "/" + name + "-" + gait + "/seed" + std::to_string(s);
+    job.out = job_dir(name, gait, s);
     job.quiet = true;
     return job;
   };
@@ -301,12 +302,14 @@ TableResult run_table(const TableOptions& o) {
   // thesis GA's uniform reset stalls within 5% of the preset's fitness under these bounds, and
   // NSGA-II on eq. (19) stalled there too, and so did population 20 on speed (seed 1: 0.053
   // m/s after 400 rollouts, where population 40 reaches 0.086 m/s in 1,240).
+  std::map<std::string, std::vector<std::string>> constraints_of;  // per gait
+  for (const auto& gait : gaits) constraints_of[gait] = honest_constraints(gait);
   auto honest_job = [&](const std::string& gait, std::size_t s) {
     OptimiseJob job = table_job("nsga2", "honest", gait, s);
     job.problem_config.gait_objectives = {"speed"};
     job.optimiser_config.population = o.honest_population;
     job.generations = o.honest_generations;
-    job.constraints = honest_constraints(gait);
+    job.constraints = constraints_of.at(gait);
     return job;
   };
   ProgressOptions po;
@@ -373,10 +376,13 @@ TableResult run_table(const TableOptions& o) {
   std::vector<OptimiseOutcome> outcomes(jobs.size());
   run_concurrently(jobs.size(), side_by_side,
                    [&](std::size_t k) { outcomes[k] = run_in_work(jobs[k], k); });
-  auto outcome_of = [&](const OptimiseJob& job) -> OptimiseOutcome& {
+  // The outcome of job `name` (ga, nsga2, honest) on `gait` with seed `s`, found by its folder.
+  auto outcome_of = [&](const std::string& name, const std::string& gait,
+                        std::size_t s) -> OptimiseOutcome& {
+    const std::string dir = job_dir(name, gait, s);
     for (std::size_t k = 0; k < jobs.size(); ++k)
-      if (jobs[k].out == job.out) return outcomes[k];
-    throw std::logic_error("gaitlab table: no job wrote " + job.out);
+      if (jobs[k].out == dir) return outcomes[k];
+    throw std::logic_error("gaitlab table: no job wrote " + dir);
   };
   std::vector<TableRow> rows, honest_rows;
   const auto robot = steve::Robot::load();  // the honest ladders and the physics cross-checks
@@ -402,7 +408,7 @@ TableResult run_table(const TableOptions& o) {
     // Trained rows: the thesis GA per seed.
     std::vector<OptimiseOutcome> ga;
     for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-      ga.push_back(std::move(outcome_of(ga_job(gait, s))));
+      ga.push_back(std::move(outcome_of("ga", gait, s)));
       if (!ga.back().has_best)
         throw std::runtime_error("GA on " + gait + " found no feasible walk");
       result.evaluations += ga.back().run.evaluations;
@@ -437,7 +443,7 @@ TableResult run_table(const TableOptions& o) {
         "eq. (19)"};
     front_csv.columns = {"seed", "speed", "lateral", "rotation", "gyro", "fitness", "slip_ratio"};
     for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-      const auto& out = outcome_of(nsga2_job(gait, s));
+      const auto& out = outcome_of("nsga2", gait, s);
       result.evaluations += out.run.evaluations;
       ps.evaluations = out.run.evaluations;
       const Population nd = non_dominated_feasible(out.run.population, out.problem->objectives());
@@ -507,10 +513,10 @@ TableResult run_table(const TableOptions& o) {
 
     // The honest rows (honest_job).
     if (o.honest) {
-      const auto constraints = honest_constraints(gait);
+      const auto& constraints = constraints_of.at(gait);
       std::vector<OptimiseOutcome> runs;
       for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s) {
-        runs.push_back(std::move(outcome_of(honest_job(gait, s))));
+        runs.push_back(std::move(outcome_of("honest", gait, s)));
         result.evaluations += runs.back().run.evaluations;
       }
       // The row is the fastest honest walk over the seeds: the question is how fast a walk can
