@@ -21,6 +21,32 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
       ->capture_default_str();
   add_sim_seconds(app, o.seconds);
   add_urdf(app, o.urdf);
+  add_physics_options(app, o.physics);
+}
+
+void add_physics_options(CLI::App& app, PhysicsChoice& o) {
+  add_count(app, "--substeps", o.substeps,
+            "Physics steps per control step (5/720 s); default " + std::to_string(o.substeps), 1,
+            PhysicsOptions::kMaxSubsteps);
+  app.add_option("--servo", o.servo,
+                 "Servo model: implicit_damping (damping solved with the contacts), implicit_pd "
+                 "(backward Euler), explicit_pd or motor (core/physics.hpp)")
+      ->capture_default_str();
+  app.add_option("--kp", o.kp, "Servo stiffness, N m/rad (pd servos)")
+      ->check(real_in(0.01, 1e4, "N m/rad"))
+      ->capture_default_str();
+  app.add_option("--kd", o.kd, "Servo damping, N m s/rad (pd servos)")
+      ->check(real_in(0, 100, "N m s/rad"))
+      ->capture_default_str();
+}
+
+PhysicsOptions physics_options(const PhysicsChoice& o) {
+  PhysicsOptions p;
+  p.substeps = static_cast<int>(o.substeps);
+  p.servo = servo_from_name(o.servo, "--servo");
+  p.kp = o.kp;
+  p.kd = o.kd;
+  return p;
 }
 
 void check_walk_options(const WalkOptions& o) {
@@ -42,6 +68,7 @@ steve::WalkParams walk_params(const WalkOptions& o, const steve::Robot& robot,
 steve::RolloutOptions rollout_options(const WalkOptions& o) {
   steve::RolloutOptions opt;
   opt.seconds = o.seconds;
+  opt.physics = physics_options(o.physics);
   opt.rotation_path =
       o.rotation_path == "twist" ? steve::RotationPath::twist : steve::RotationPath::circle;
   return opt;

@@ -12,6 +12,18 @@
 
 namespace gaitlab::cli {
 
+// The physics a walk runs on: sub-steps per control step and the servo model (--substeps,
+// --servo, --kp, --kd), shared by every command that runs walks (walk, replay, converge,
+// table); PhysicsOptions' defaults where not given.
+struct PhysicsChoice {
+  std::size_t substeps = PhysicsOptions{}.substeps;
+  std::string servo = servo_name(PhysicsOptions{}.servo);
+  double kp = PhysicsOptions{}.kp, kd = PhysicsOptions{}.kd;
+};
+void add_physics_options(CLI::App& app, PhysicsChoice& o);
+// PhysicsOptions with the choice applied; InputError naming --servo for an unknown servo.
+PhysicsOptions physics_options(const PhysicsChoice& o);
+
 struct WalkOptions {
   std::string gait = "basic";
   double direction = NAN, speed = NAN, turn = NAN;  // NaN: not given (validators refuse NaN)
@@ -19,9 +31,11 @@ struct WalkOptions {
   std::string rotation_path = "circle";
   std::string urdf = steve::default_urdf_path();
   CLI::Option* gait_option = nullptr;  // set by add_walk_options: was --gait given?
+  PhysicsChoice physics;
 };
 
-// Adds --gait, --direction, --speed, --turn, --rotation-path, --seconds and --urdf.
+// Adds --gait, --direction, --speed, --turn, --rotation-path, --seconds, --urdf and the
+// physics options.
 void add_walk_options(CLI::App& app, WalkOptions& o);
 // Checks what the validators cannot (--rotation-path's name); InputError naming the flag.
 void check_walk_options(const WalkOptions& o);

@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "core/error.hpp"
@@ -26,13 +27,60 @@ bool PhysicsOptions::valid(std::string* why) const {
   };
   if (!(control_period > 0) || !std::isfinite(control_period))
     return fail("control_period must be > 0 s, got " + std::to_string(control_period));
-  if (substeps < 1) return fail("substeps must be >= 1, got " + std::to_string(substeps));
+  if (substeps < 1 || substeps > kMaxSubsteps)
+    return fail("substeps must be in 1.." + std::to_string(kMaxSubsteps) + ", got " +
+                std::to_string(substeps));
   if (solver_iterations < 1)
     return fail("solver_iterations must be >= 1, got " + std::to_string(solver_iterations));
   if (!(ground_friction >= 0))
     return fail("ground_friction must be >= 0, got " + std::to_string(ground_friction));
   if (!(servo_gain > 0)) return fail("servo_gain must be > 0, got " + std::to_string(servo_gain));
+  if (!(kp > 0) || !std::isfinite(kp)) return fail("kp must be > 0, got " + std::to_string(kp));
+  if (!(kd >= 0) || !std::isfinite(kd)) return fail("kd must be >= 0, got " + std::to_string(kd));
+  if (servo == Servo::implicit_damping && !(kd > 0))
+    return fail("the implicit_damping servo needs kd > 0");
+  if (!(solver_residual >= 0) || !std::isfinite(solver_residual))
+    return fail("solver_residual must be >= 0, got " + std::to_string(solver_residual));
   return true;
+}
+
+const char* servo_name(PhysicsOptions::Servo servo) {
+  switch (servo) {
+    case PhysicsOptions::Servo::implicit_damping:
+      return "implicit_damping";
+    case PhysicsOptions::Servo::implicit_pd:
+      return "implicit_pd";
+    case PhysicsOptions::Servo::explicit_pd:
+      return "explicit_pd";
+    case PhysicsOptions::Servo::motor:
+      return "motor";
+  }
+  return "?";
+}
+
+PhysicsOptions::Servo servo_from_name(const std::string& name, const std::string& flag) {
+  for (auto s : {PhysicsOptions::Servo::implicit_damping, PhysicsOptions::Servo::implicit_pd,
+                 PhysicsOptions::Servo::explicit_pd, PhysicsOptions::Servo::motor})
+    if (name == servo_name(s)) return s;
+  throw InputError(flag + " must be implicit_damping, implicit_pd, explicit_pd or motor, got '" +
+                   name + "'");
+}
+
+std::string PhysicsOptions::servo_description() const {
+  char buf[160];
+  if (servo == Servo::motor)
+    std::snprintf(buf, sizeof buf, "motor gain=%.9g 1/s", servo_gain);
+  else
+    std::snprintf(buf, sizeof buf, "%s kp=%.9g kd=%.9g N m/rad, N m s/rad", servo_name(servo), kp,
+                  kd);
+  return buf;
+}
+
+std::string PhysicsOptions::solver_description() const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "iterations=%d residual=%.9g (N s)^2", solver_iterations,
+                solver_residual);
+  return buf;
 }
 
 namespace {
@@ -181,6 +229,99 @@ double MultiBodyModel::total_mass() const {
   return m;
 }
 
+namespace {
+
+// A PD servo of one joint as a soft row of Bullet's constraint solve, beside the contacts, so
+// the joint's effective inertia is the whole articulated body's (feet down or not) and the row's
+// impulse bound (effort x dt) is the torque clamp. With the spring taken at q + theta dt qd'
+// (theta 0: at the step's start; 1: at its end, backward Euler, the stable PD of Tan, Liu and
+// Turk 2011) and the damping at the step's end velocity qd', tau = kp (s - q - theta dt qd') -
+// kd qd' gives an impulse lambda = dt tau that satisfies
+//   qd' + lambda / (dt k) = kp (s - q) / k,   k = theta kp dt + kd,
+// a velocity row with constraint force mixing 1 / (dt k) (ODE's ERP/CFM form of a
+// spring-damper). theta = 1 is stable at any step but damps the body's fast modes numerically
+// (the basic walk's gyro -20% at the default step against a 4x finer one); theta = 0, the
+// default servo, keeps the spring explicit (stable while (kp a) dt^2 < 4 + 2 kd a dt, a the
+// joint's inverse inertia: 1.5 < 10 for STEVE's knee at twice the default stiffness) and
+// converges (robots/steve/README.md, "Servo integration"). The row is filled here rather than
+// by btMultiBodyJointMotor, whose fill also works through a zero Jacobian for the parent side:
+// one response column M^-1 J^T per servo instead of two, and a one-sided row in the solve.
+class ImplicitServo : public btMultiBodyConstraint {
+ public:
+  ImplicitServo(btMultiBody* body, int link, double kp, double kd, double theta, double max_impulse)
+      : btMultiBodyConstraint(body, nullptr, link, -1, 1, true,
+                              MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR),
+        kp_(kp),
+        kd_(kd),
+        theta_(theta) {
+    m_maxAppliedImpulse = max_impulse;
+    finalizeMultiDof();  // sizes m_data, where the solver writes the applied impulse back
+  }
+  void set_setpoint(double s) { setpoint_ = s; }
+  void finalizeMultiDof() override {
+    allocateJacobiansMultiDof();
+    m_numDofsFinalized = m_jacSizeBoth;
+  }
+  int getIslandIdA() const override {
+    const auto* c = m_bodyA->getLink(m_linkA).m_collider;
+    return c ? c->getIslandTag() : m_bodyA->getBaseCollider()->getIslandTag();
+  }
+  int getIslandIdB() const override { return getIslandIdA(); }
+  void debugDraw(btIDebugDraw*) override {}
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    btMultiBody* body = m_bodyA;
+    const int ndof = body->getNumDofs() + 6;
+    const int dof = 6 + body->getLink(m_linkA).m_dofOffset;
+    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
+    row = btMultiBodySolverConstraint();
+    row.m_multiBodyA = body;
+    row.m_linkA = m_linkA;
+    row.m_deltaVelAindex = body->getCompanionId();
+    if (row.m_deltaVelAindex < 0) {
+      row.m_deltaVelAindex = data.m_deltaVelocities.size();
+      body->setCompanionId(row.m_deltaVelAindex);
+      data.m_deltaVelocities.resize(data.m_deltaVelocities.size() + ndof);
+    }
+    row.m_jacAindex = data.m_jacobians.size();
+    data.m_jacobians.resize(row.m_jacAindex + ndof);
+    data.m_deltaVelocitiesUnitImpulse.resize(row.m_jacAindex + ndof);
+    btScalar* jac = &data.m_jacobians[row.m_jacAindex];
+    std::fill(jac, jac + ndof, btScalar(0));
+    jac[dof] = 1;
+    btScalar* response = &data.m_deltaVelocitiesUnitImpulse[row.m_jacAindex];
+    body->calcAccelerationDeltasMultiDof(jac, response, data.scratch_r, data.scratch_v);
+    const double dt = info.m_timeStep;
+    const double k = kp_ * theta_ * dt + kd_;
+    const double target_velocity = kp_ * (setpoint_ - body->getJointPos(m_linkA)) / k;
+    const double cfm = 1.0 / (dt * k);
+    // Sequential impulses on a soft row: d lambda = (v* - J v - cfm lambda) / (J M^-1 J^T + cfm).
+    row.m_jacDiagABInv = 1.0 / (response[dof] + cfm);
+    row.m_rhs = (target_velocity - body->getVelocityVector()[dof]) * row.m_jacDiagABInv;
+    row.m_cfm = cfm * row.m_jacDiagABInv;
+    row.m_lowerLimit = -m_maxAppliedImpulse;
+    row.m_upperLimit = m_maxAppliedImpulse;
+    row.m_appliedImpulse = 0;
+    row.m_appliedPushImpulse = 0;
+    row.m_rhsPenetration = 0;
+    row.m_friction = 0;
+    row.m_orgConstraint = this;
+    row.m_orgDofIndex = 0;
+    // The joint axis in world frame, for Bullet's constraint-force write-back (joint feedback).
+    const btVector3 axis = quatRotate(body->getLink(m_linkA).m_cachedWorldTransform.getRotation(),
+                                      body->getLink(m_linkA).m_axes[0].m_topVec);
+    row.m_contactNormal1.setZero();
+    row.m_contactNormal2.setZero();
+    row.m_relpos1CrossNormal = axis;
+    row.m_relpos2CrossNormal = -axis;
+  }
+
+ private:
+  double kp_, kd_, theta_, setpoint_ = 0;
+};
+
+}  // namespace
+
 struct World::Impl {
   btDefaultCollisionConfiguration* config = nullptr;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
@@ -190,7 +331,8 @@ struct World::Impl {
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // index = body index
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       // motor servos
+  std::vector<std::unique_ptr<ImplicitServo>> servos;               // solved servos, per joint
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::unique_ptr<btStaticPlaneShape> ground_shape;
   std::unique_ptr<btCollisionObject> ground;
@@ -209,6 +351,7 @@ struct World::Impl {
   std::vector<double> targets;
   std::vector<double> setpoint;    // pd servo: slew-limited set point, rad
   std::vector<double> torque;      // N m applied by each servo in the last physics step
+  long reversals = 0;              // torque_reversals()
   std::vector<int> contact_links;  // link indices
   std::vector<bool> is_contact_link;
   std::vector<bool> contact;
@@ -218,6 +361,7 @@ struct World::Impl {
   ~Impl() {
     if (world) {
       for (auto& m : motors) world->removeMultiBodyConstraint(m.get());
+      for (auto& m : servos) world->removeMultiBodyConstraint(m.get());
       for (auto& l : limits) world->removeMultiBodyConstraint(l.get());
       for (auto& c : colliders)
         if (c) world->removeCollisionObject(c.get());
@@ -272,6 +416,7 @@ World::World(const MultiBodyModel& model, const PhysicsOptions& options,
                                                        s.solver.get(), s.config);
   s.world->setGravity(btVector3(0, 0, -options.gravity));
   s.world->getSolverInfo().m_numIterations = options.solver_iterations;
+  s.world->getSolverInfo().m_leastSquaresResidualThreshold = options.solver_residual;
 
   const auto& links = model.links;
   const std::size_t nl = links.size();
@@ -441,8 +586,16 @@ World::World(const MultiBodyModel& model, const PhysicsOptions& options,
 
   for (std::size_t k = 0; k < model.joints.size(); ++k) {
     const auto& l = links[model.joints[k]];
-    if (options.servo == PhysicsOptions::Servo::pd) continue;
     const int bl = s.joint_link[k];
+    if (options.servo == PhysicsOptions::Servo::explicit_pd) continue;
+    if (options.solved_servo()) {
+      const double theta = options.servo == PhysicsOptions::Servo::implicit_pd ? 1.0 : 0.0;
+      auto servo = std::make_unique<ImplicitServo>(s.body.get(), bl, options.kp, options.kd, theta,
+                                                   l.effort * s.dt);
+      s.world->addMultiBodyConstraint(servo.get());
+      s.servos.push_back(std::move(servo));
+      continue;
+    }
     auto motor = std::make_unique<btMultiBodyJointMotor>(s.body.get(), bl, 0.0, l.effort * s.dt);
     s.world->addMultiBodyConstraint(motor.get());
     s.motors.push_back(std::move(motor));
@@ -471,6 +624,7 @@ void World::reset(const Eigen::Isometry3d& base_pose, const std::vector<double>&
   }
   s.targets = q;
   s.torque.assign(q.size(), 0.0);
+  s.reversals = 0;
   s.setpoint = q;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
@@ -487,22 +641,45 @@ void World::set_targets(const std::vector<double>& q_target) {
 
 void World::step_physics() {
   auto& s = *impl_;
-  if (options_.servo == PhysicsOptions::Servo::pd) {
+  const std::vector<double> before = s.torque;
+  step_servos_and_physics();
+  for (std::size_t k = 0; k < s.torque.size(); ++k) {
+    const double half = 0.5 * model_.links[model_.joints[k]].effort;
+    if ((s.torque[k] > half && before[k] < -half) || (s.torque[k] < -half && before[k] > half))
+      ++s.reversals;
+  }
+}
+
+long World::torque_reversals() const {
+  return impl_->reversals;
+}
+
+void World::step_servos_and_physics() {
+  auto& s = *impl_;
+  if (options_.servo != PhysicsOptions::Servo::motor) {
+    const bool implicit = options_.solved_servo();
     for (std::size_t k = 0; k < model_.joints.size(); ++k) {
       const int link = s.joint_link[k];
       const auto& l = model_.links[model_.joints[k]];
-      const double q = s.body->getJointPos(link);
-      const double qd = s.body->getJointVel(link);
       // The servo's set point slews towards the target at its velocity limit.
       const double target = std::clamp(s.targets[k], l.lower, l.upper);
       const double step = l.velocity * s.dt;
       s.setpoint[k] += std::clamp(target - s.setpoint[k], -step, step);
+      if (implicit) {
+        s.servos[k]->set_setpoint(s.setpoint[k]);
+        continue;
+      }
+      const double q = s.body->getJointPos(link);
+      const double qd = s.body->getJointVel(link);
       double tau = options_.kp * (s.setpoint[k] - q) - options_.kd * qd;
       tau = std::clamp(tau, -l.effort, l.effort);
       s.torque[k] = tau;
       s.body->addJointTorque(link, tau);
     }
     s.world->stepSimulation(s.dt, 0, s.dt);
+    if (implicit)
+      for (std::size_t k = 0; k < s.servos.size(); ++k)
+        s.torque[k] = s.servos[k]->getAppliedImpulse(0) / s.dt;
     time_ += s.dt;
     return;
   }

@@ -3,6 +3,7 @@
 // btMultiBody builder is ours. Model vs state, as in MuJoCo: MultiBodyModel is the immutable
 // description (parsed once, shared by every worker); World is one rollout's Bullet state.
 #include <Eigen/Geometry>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -19,14 +20,19 @@ struct PhysicsOptions {
   // One control step: one unit of the thesis's 360-unit leg cycle; a 5 s rollout spans two
   // cycles, so one unit is 5/720 s. The controller runs once per unit.
   double control_period = 5.0 / 720.0;
-  // Physics steps per control step: dt = 3.47 ms. The explicit PD servo is stable there for
-  // STEVE's lightest link (tibia + foot, ~3e-4 kg m^2 about the knee: kp dt^2 / I ~ 0.3); see
-  // robots/steve/README.md for the standing figures at 1, 2 and 4 sub-steps.
+  // Physics steps per control step: dt = 3.47 ms. `gaitlab converge` runs a walk at 2x and 4x
+  // this to show that its figures do not depend on it.
   int substeps = 2;
-  int solver_iterations = 10;    // Bullet's sequential-impulse iterations per step
-  double gravity = 9.81;         // m/s^2, along -z
-  double ground_friction = 1.0;  // Coulomb coefficient, ground and feet alike
-  bool self_collision = false;   // off by default, as in the thesis (legs keep to sectors)
+  static constexpr int kMaxSubsteps = 64;
+  // Bullet's sequential-impulse iterations per step, at most: the solve stops early once no
+  // row's impulse changes by more than sqrt(solver_residual) N s in an iteration. 10 fixed
+  // iterations (Bullet's default) leave the friction of sliding feet unconverged: 5 of 20
+  // random basic walks converged in the step against 11 with these (benchmarks/README.md).
+  int solver_iterations = 50;
+  double solver_residual = 1e-6;  // (N s)^2
+  double gravity = 9.81;          // m/s^2, along -z
+  double ground_friction = 1.0;   // Coulomb coefficient, ground and feet alike
+  bool self_collision = false;    // off by default, as in the thesis (legs keep to sectors)
   // Links on fixed joints (STEVE's feet, others_link, imu_link) become part of their parent's
   // Bullet link: same total mass, centre of mass and inertia, and the same collision shapes (a
   // compound), but 24 Bullet links instead of 34, so every articulated-body pass and every
@@ -37,20 +43,43 @@ struct PhysicsOptions {
   // touching() are reported per URDF link either way. With self_collision on, a merged link
   // never collides with its own parent body's other shapes.
   bool merge_fixed_links = true;
-  // Servo model (MG996R class): commanded joint velocity = gain * position error, saturated at
-  // the URDF velocity limit; the motor's impulse per step is bounded by effort * dt, so the
-  // servos are not infinitely strong.
-  enum class Servo { pd, motor };
-  // pd: explicit torque-limited PD (fast; needs dt well under the servo's time constant);
-  // motor: Bullet's implicit btMultiBodyJointMotor velocity constraint.
-  Servo servo = Servo::pd;
+  // Servo model (MG996R class): a set point slews towards the target at the URDF velocity
+  // limit (the datasheet's 0.17 s/60 deg), and the servo pushes the joint towards it with
+  // torque kp (set point - q) - kd qd, clamped at the URDF effort (1.0 N m).
+  //  implicit_damping (default): the damping solved with the contacts at the step's end
+  //    velocity, the spring from the step's start (core/physics.cpp, ImplicitServo): stable
+  //    and converged at the default step (`gaitlab converge`).
+  //  implicit_pd: spring and damping both at the step's end (backward Euler, Tan, Liu and Turk
+  //    2011's stable PD): stable at any step, but damps the body's fast modes numerically.
+  //  explicit_pd: the law from the step's start state as a joint torque; at this stiffness
+  //    it chatters at the default step (the tibia's small inertia about the knee).
+  //  motor: Bullet's btMultiBodyJointMotor velocity servo, velocity servo_gain x error.
+  enum class Servo { implicit_damping, implicit_pd, explicit_pd, motor };
+  Servo servo = Servo::implicit_damping;
+  bool solved_servo() const {
+    return servo == Servo::implicit_damping || servo == Servo::implicit_pd;
+  }
   double servo_gain = 40.0;  // 1/s, motor servo: velocity per rad of error
-  double kp = 8.0;           // N m / rad, pd servo stiffness
-  double kd = 0.08;          // N m s / rad, pd servo damping
+  // Stiffness from the servo: full stall torque (1.0 N m) at 2 deg of error, the proportional
+  // band of a digital hobby servo (robots/steve/README.md, "Servo stiffness").
+  double kp = 1.0 / (2.0 * M_PI / 180.0);  // N m / rad
+  // Damping from the motor: stall torque over no-load speed (1.0 N m / 6 rad/s), the slope of a
+  // DC motor's torque-speed line.
+  double kd = 1.0 / 6.0;  // N m s / rad
   // Rollouts blow up when a link moves faster than this: a failed evaluation, not a crash.
   double max_speed = 50.0;  // m/s
   bool valid(std::string* why) const;
+  // The servo model in one line (its law and constants), as a run's stored configuration
+  // holds it: "implicit_pd kp=28.6479 kd=0.166667 N m/rad, N m s/rad".
+  std::string servo_description() const;
+  // The constraint solve in one line: "iterations=50 residual=1e-06 (N s)^2".
+  std::string solver_description() const;
 };
+
+// Servo law names as the CLI and files spell them: implicit_pd, explicit_pd, motor.
+const char* servo_name(PhysicsOptions::Servo servo);
+// InputError naming `flag` for an unknown name.
+PhysicsOptions::Servo servo_from_name(const std::string& name, const std::string& flag);
 
 // Immutable description of a URDF tree as Bullet needs it (COM frames, principal inertias).
 struct MultiBodyModel {
@@ -117,6 +146,9 @@ class World {
   // World pose of a link frame (not its COM frame).
   Eigen::Isometry3d link_pose(int link) const;
   Eigen::Vector3d centre_of_mass() const;
+  // Physics steps since reset() in which a servo's torque jumped from beyond +half its effort
+  // to beyond -half, or back (summed over joints): an explicit servo chattering at its step.
+  long torque_reversals() const;
   // True once any state went NaN or a link exceeded options.max_speed.
   bool blown_up() const;
   // True when a non-contact link (e.g. the body) touched the ground in the last control step.
@@ -134,6 +166,7 @@ class World {
   const MultiBodyModel& model() const { return model_; }
 
  private:
+  void step_servos_and_physics();
   struct Impl;
   const MultiBodyModel& model_;
   PhysicsOptions options_;

@@ -69,6 +69,10 @@ std::vector<std::pair<std::string, std::string>> GaitProblem::settings() const {
           // A run made with one Bullet link per URDF link (before 2026-12-16) lacks this line, so
           // its --resume is refused rather than continued on other physics.
           {"physics_merge_fixed_links", rollout_.physics.merge_fixed_links ? "true" : "false"},
+          // Added with the solved servo (2026-12-21): a run on the explicit PD lacks them, so
+          // its --resume is refused, as is a change of servo, stiffness or solver.
+          {"physics_servo", rollout_.physics.servo_description()},
+          {"physics_solver", rollout_.physics.solver_description()},
           {"preset", to_toml(preset_)}};
 }
 

@@ -31,7 +31,8 @@ class GaitProblem : public Problem {
   std::vector<std::string> metric_names() const override;
   Vector default_point() const override { return space_.default_point(); }
   Evaluation evaluate(const Vector& x) const override;
-  // space, rollout_seconds, physics_substeps, physics_merge_fixed_links and the preset walk.
+  // space, rollout_seconds, physics_substeps, physics_merge_fixed_links, physics_servo,
+  // physics_solver and the preset walk.
   std::vector<std::pair<std::string, std::string>> settings() const override;
   // Walk parameters (robots/steve/walk.hpp to_toml) of x, loadable by `gaitlab walk --params`.
   std::string point_file(const Vector& x, const std::string& comment) const override;

@@ -199,6 +199,7 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
     }
   }
   r.seconds = k * dt;
+  r.torque_reversals = world.torque_reversals();
   const Eigen::Vector2d d = (s.base_position - start).head<2>();
   const Eigen::Vector2d u(std::cos(params.direction), std::sin(params.direction));
   r.forward_m = d.dot(u);

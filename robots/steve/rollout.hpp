@@ -82,6 +82,7 @@ struct RolloutResult {
   double max_sector_deg = 0;
   bool left_sector = false;
   double max_torque_nm = 0;      // largest servo torque seen
+  long torque_reversals = 0;     // World::torque_reversals over the rollout (servo chatter)
   double min_body_height_m = 0;  // lowest base height seen
   std::vector<TraceRow> trace;
 };
