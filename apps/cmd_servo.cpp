@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "apps/command.hpp"
+#include "apps/walk_options.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "robots/steve/servo_response.hpp"
@@ -16,7 +17,7 @@ namespace {
 struct Args {
   std::string leg = "L1";
   double knee_deg = NAN;
-  std::size_t substeps = gaitlab::PhysicsOptions{}.substeps;
+  gaitlab::cli::PhysicsChoice physics;
   std::string walk;    // gait preset whose walk is checked for chatter ("" = none)
   std::string params;  // walk parameters over the preset
   std::string urdf = gaitlab::steve::default_urdf_path();
@@ -66,11 +67,9 @@ gaitlab::cli::Register reg{
           ->capture_default_str();
       app.add_option("--knee-deg", a->knee_deg,
                      "Knee of the stepped leg, deg, within the joint's limits; default: its lower "
-                     "limit (fully folded). Past about -60 deg the servos chatter in the air")
+                     "limit (fully folded)")
           ->check(gaitlab::cli::real_in(-180, 180, "deg"));
-      gaitlab::cli::add_count(app, "--substeps", a->substeps,
-                              "Physics steps per 5/720 s control step, for every figure", 1, 16)
-          ->capture_default_str();
+      gaitlab::cli::add_physics_options(app, a->physics);
       auto* walk_option =
           app.add_option("--walk", a->walk,
                          "Also count servo torque reversals in a 5 s walk of this gait preset "
@@ -83,7 +82,7 @@ gaitlab::cli::Register reg{
       app.callback([a, walk_option] {
         using namespace gaitlab;
         steve::ServoResponseOptions o;
-        o.physics.substeps = static_cast<int>(a->substeps);
+        o.physics = cli::physics_options(a->physics);
         try {
           o.leg = steve::SteveModel::leg_index(a->leg);
         } catch (const InputError& e) {
@@ -171,9 +170,9 @@ gaitlab::cli::Register reg{
         }
         auto ms = [](double s) { return std::isfinite(s) ? s * 1e3 : NAN; };
         std::printf(
-            "servo model: PD kp %.3g N m/rad, kd %.3g N m s/rad, effort %.3g N m, "
-            "velocity %.3g rad/s (sample %.2f ms)\n",
-            r.kp, r.kd, r.effort_nm, r.velocity_radps, r.sample_s * 1e3);
+            "servo model: %s, effort %.3g N m, velocity %.3g rad/s (sample %.2f ms)\n",
+            o.physics.servo_description().c_str(), r.effort_nm, r.velocity_radps,
+            r.sample_s * 1e3);
         std::printf("  %s in the air, knee %.1f deg: torque span before the step %.3f N m%s\n",
                     a->leg.c_str(), r.knee_rad * 180 / M_PI, r.up.hold_torque_span_nm,
                     r.up.hold_torque_span_nm > 0.1 ? "  (CHATTERS)" : "");

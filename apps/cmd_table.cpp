@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
+#include "apps/walk_options.hpp"
 #include "core/error.hpp"
 #include "results/thesis_table.hpp"
 
@@ -20,6 +21,7 @@ gaitlab::cli::Register reg{
       auto json = std::make_shared<bool>(false);
       auto no_plot = std::make_shared<bool>(false);
       auto no_honest = std::make_shared<bool>(false);
+      auto physics = std::make_shared<gaitlab::cli::PhysicsChoice>();
       gaitlab::cli::add_out(app, o->out, "Output folder", false);
       gaitlab::cli::add_count(app, "--seeds", o->seeds, "Training seeds per gait", 1,
                               gaitlab::cli::kMaxSeeds)
@@ -42,13 +44,15 @@ gaitlab::cli::Register reg{
       app.add_flag("--no-honest", *no_honest,
                    "Skip the honest rows (eq. 19 under slip, leg-contact, sector, support, "
                    "rotation and gyro constraints)");
+      gaitlab::cli::add_physics_options(app, *physics);
       gaitlab::cli::add_threads(app, o->threads);
       app.add_option("--work", o->work, "Keep the run folders here (default: a temporary folder)");
       app.add_flag("--no-plot", *no_plot, "Skip front.png (no matplotlib needed)");
       gaitlab::cli::add_json(app, *json, "Machine-readable rows on stdout");
       gaitlab::cli::add_quiet(app, o->quiet);
-      app.callback([o, json, no_plot, no_honest] {
+      app.callback([o, json, no_plot, no_honest, physics] {
         using namespace gaitlab;
+        o->physics = cli::physics_options(*physics);
         o->plot = !*no_plot;
         o->honest = !*no_honest;
         const auto r = run_table(*o);
@@ -72,9 +76,15 @@ gaitlab::cli::Register reg{
                             {"feasible_seeds", row.feasible_seeds},
                             {"torque_reversals", row.torque_reversals},
                             {"chatters", row.chatters},
-                            {"speed_mps_4", row.speed_4},
-                            {"rotation_deg_4", row.rotation_4},
-                            {"gyro_deg_4", row.gyro_4}});
+                            {"converged", row.converged},
+                            {"worst", row.worst},
+                            {"substeps_fine", row.substeps_fine},
+                            {"speed_mps_fine", row.speed_fine},
+                            {"lateral_m_fine", row.lateral_fine},
+                            {"rotation_deg_fine", row.rotation_fine},
+                            {"gyro_deg_fine", row.gyro_fine},
+                            {"slip_ratio_fine", row.slip_fine},
+                            {"max_sector_deg_fine", row.sector_fine}});
           nlohmann::ordered_json pareto = nlohmann::json::array();
           for (auto& p : r.pareto)
             pareto.push_back({{"gait", p.gait},

@@ -32,7 +32,7 @@
 #include "results/run_folder.hpp"
 #include "robots/steve/robot.hpp"
 #include "robots/steve/rollout.hpp"
-#include "robots/steve/servo_response.hpp"
+#include "robots/steve/convergence.hpp"
 
 namespace gaitlab {
 
@@ -174,12 +174,15 @@ Reference thesis_trained(const std::string& gait) {
 // what it reached, and which of its constraints (all on rollout metrics) it broke.
 std::vector<HonestSummary::Step> speed_ladder(const steve::Robot& robot,
                                               const steve::WalkParams& walk,
-                                              const std::vector<Constraint>& constraints) {
+                                              const std::vector<Constraint>& constraints,
+                                              const PhysicsOptions& physics) {
+  steve::RolloutOptions options;
+  options.physics = physics;
   std::vector<HonestSummary::Step> ladder;
   for (double factor : {1.0, 1.25, 1.5, 2.0}) {
     steve::WalkParams p = walk;
     p.speed = walk.speed * factor;
-    const auto r = steve::run_walk(robot, p);
+    const auto r = steve::run_walk(robot, p, options);
     Evaluation e;
     e.metrics = steve::GaitProblem::metrics(r);
     HonestSummary::Step step;
@@ -193,6 +196,17 @@ std::vector<HonestSummary::Step> speed_ladder(const steve::Robot& robot,
     ladder.push_back(std::move(step));
   }
   return ladder;
+}
+
+// The CLI flags that give `physics`, where it is not the default: the table's "Produced by".
+std::string physics_flags(const PhysicsOptions& physics) {
+  const PhysicsOptions d;
+  std::string out;
+  if (physics.substeps != d.substeps) out += " --substeps " + std::to_string(physics.substeps);
+  if (physics.servo != d.servo) out += std::string(" --servo ") + servo_name(physics.servo);
+  if (physics.kp != d.kp) out += " --kp " + format_double(physics.kp);
+  if (physics.kd != d.kd) out += " --kd " + format_double(physics.kd);
+  return out;
 }
 
 }  // namespace
@@ -268,6 +282,7 @@ TableResult run_table(const TableOptions& o) {
     OptimiseJob job;
     job.optimiser = optimiser;
     job.problem = "gait-" + gait;
+    job.problem_config.rollout.physics = o.physics;
     job.seed = s;
     job.out = job_dir(name, gait, s);
     job.quiet = true;
@@ -392,6 +407,7 @@ TableResult run_table(const TableOptions& o) {
     // The thesis protocol's untrained row: the preset, one rollout.
     ProblemConfig fitness_only;
     fitness_only.gait_objectives = {"fitness"};
+    fitness_only.rollout.physics = o.physics;
     auto problem = make_problem("gait-" + gait, fitness_only);
     check_metric_order(*problem);
     const auto base = problem->evaluate(problem->default_point());
@@ -546,7 +562,8 @@ TableResult run_table(const TableOptions& o) {
         std::vector<Constraint> parsed;
         for (auto& c : constraints) parsed.push_back(parse_constraint(*problem, c));
         hs.ladder = speed_ladder(
-            *robot, steve::load_walk_params(o.out + "/params/honest_" + gait + ".toml"), parsed);
+            *robot, steve::load_walk_params(o.out + "/params/honest_" + gait + ".toml"), parsed,
+            o.physics);
         result.evaluations += hs.ladder.size();
       }
       honest.evaluations = runs.front().run.evaluations;
@@ -574,6 +591,7 @@ TableResult run_table(const TableOptions& o) {
       OptimiseJob job;
       job.optimiser = "nlopt:LN_BOBYQA";
       job.problem = "gait-basic";
+      job.problem_config.rollout.physics = o.physics;
       job.problem_config.gait_objectives = {"fitness"};
       job.evaluations = o.refine_evaluations;  // one NLopt run of this many rollouts
       job.start = median_ga_best;
@@ -587,16 +605,23 @@ TableResult run_table(const TableOptions& o) {
     }
     auto& r = result.rows[checked[k - 1]];
     const auto p = steve::load_walk_params(o.out + "/params/" + r.outcome + ".toml");
-    r.torque_reversals = steve::count_torque_reversals(*robot, p).reversals;
+    steve::RolloutOptions options;
+    options.physics = o.physics;
+    const auto c = steve::check_convergence(*robot, p, options);
+    r.torque_reversals = c.runs.front().torque_reversals;
     r.chatters = r.torque_reversals > kChatterReversals;
-    steve::RolloutOptions fine;
-    fine.physics.substeps = 4;
-    const auto w = steve::run_walk(*robot, p, fine);
-    r.speed_4 = w.speed_mps;
-    r.rotation_4 = w.rotation_deg;
-    r.gyro_4 = w.gyro_deg;
+    r.converged = c.converged;
+    r.worst = c.worst;
+    const auto& fine = c.runs.back().result;
+    r.substeps_fine = c.runs.back().substeps;
+    r.speed_fine = fine.speed_mps;
+    r.lateral_fine = fine.lateral_m;
+    r.rotation_fine = fine.rotation_deg;
+    r.gyro_fine = fine.gyro_deg;
+    r.slip_fine = fine.slip_ratio;
+    r.sector_fine = fine.max_sector_deg;
   });
-  result.evaluations += result.refine_evaluations + 2 * checked.size();
+  result.evaluations += result.refine_evaluations + 3 * checked.size();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // Outcomes marked on the Pareto plot.
@@ -620,7 +645,9 @@ TableResult run_table(const TableOptions& o) {
       "fastest walk over the seeds whose NSGA-II run met every honesty constraint "
       "(feasible_seeds); *_q1/_q3 are quartiles over those seeds",
       "units: leg_contact_steps control steps; max_sector_deg deg (largest |hip yaw - psi|); "
-      "torque_reversals count over 5 s; *_4: the same walk at 4 physics sub-steps (m/s, deg)"};
+      "torque_reversals count over 5 s; *_fine: the same walk at substeps_fine physics "
+      "sub-steps (4x the table's; m/s, m, deg, 1); converged 1 when no figure moved past its "
+      "tolerance (robots/steve/convergence.hpp), worst the figure that moved most"};
   csv.columns = {"outcome",
                  "fitness",
                  "forward_m",
@@ -645,9 +672,15 @@ TableResult run_table(const TableOptions& o) {
                  "feasible_seeds",
                  "torque_reversals",
                  "chatters",
-                 "speed_mps_4",
-                 "rotation_deg_4",
-                 "gyro_deg_4"};
+                 "converged",
+                 "worst",
+                 "substeps_fine",
+                 "speed_mps_fine",
+                 "lateral_m_fine",
+                 "rotation_deg_fine",
+                 "gyro_deg_fine",
+                 "slip_ratio_fine",
+                 "max_sector_deg_fine"};
   for (auto& r : result.rows)
     csv.rows.push_back({r.outcome,
                         format_double(r.fitness),
@@ -673,9 +706,15 @@ TableResult run_table(const TableOptions& o) {
                         std::to_string(r.feasible_seeds),
                         std::to_string(r.torque_reversals),
                         r.chatters ? "1" : "0",
-                        format_double(r.speed_4),
-                        format_double(r.rotation_4),
-                        format_double(r.gyro_4)});
+                        r.converged ? "1" : "0",
+                        r.worst,
+                        std::to_string(r.substeps_fine),
+                        format_double(r.speed_fine),
+                        format_double(r.lateral_fine),
+                        format_double(r.rotation_fine),
+                        format_double(r.gyro_fine),
+                        format_double(r.slip_fine),
+                        format_double(r.sector_fine)});
   write_csv(o.out + "/table.csv", csv);
 
   // table.md
@@ -684,7 +723,7 @@ TableResult run_table(const TableOptions& o) {
   md << "# STEVE: the thesis's results table, reproduced and extended\n\n";
   md << "Produced by `gaitlab table --seeds " << o.seeds
      << (o.first_seed != 1 ? " --first-seed " + std::to_string(o.first_seed) : "")
-     << " --generations " << o.generations
+     << " --generations " << o.generations << physics_flags(o.physics)
      << (o.honest ? " --honest-population " + std::to_string(o.honest_population) +
                         " --honest-generations " + std::to_string(o.honest_generations)
                   : std::string(" --no-honest"))
@@ -710,12 +749,13 @@ TableResult run_table(const TableOptions& o) {
   const double basic_speed = result.rows[0].speed_mps;
   md << "## Ours\n\n| Outcome | Fitness | Forward Distance (m) | Lateral Distance (m) | Rotation "
         "(degrees) | Orientation (degrees) | Speed (m/s) | × Basic | Fitness IQR | Speed IQR (m/s) "
-        "| Slip | Support | Leg contacts | Sector (degrees) | Servo reversals | At 4 sub-steps: "
-        "speed, rotation, orientation | Rollouts "
+        "| Slip | Support | Leg contacts | Sector (degrees) | Servo reversals | Converged: at 4× "
+        "finer steps, speed, slip, rotation, orientation | Rollouts "
         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (auto& r : result.rows) {
     md << "| " << r.outcome << (r.slides ? " ⚠ slides" : "")
-       << (r.left_sector ? " ⚠ leaves sector" : "") << (r.chatters ? " ⚠ chatters" : "") << " | "
+       << (r.left_sector ? " ⚠ leaves sector" : "") << (r.chatters ? " ⚠ chatters" : "")
+       << (r.converged ? "" : " ⚠ not converged") << " | "
        << fmt(r.fitness, 2) << " | " << fmt(r.forward_m, 4) << " | " << fmt(r.lateral_m, 5) << " | "
        << fmt(r.rotation_deg, 4) << " | " << fmt(r.gyro_deg, 4) << " | " << fmt(r.speed_mps, 5)
        << " | " << fmt(r.speed_mps / basic_speed, 2) << "× | ";
@@ -726,8 +766,9 @@ TableResult run_table(const TableOptions& o) {
       md << "– | –";
     md << " | " << fmt(r.slip_ratio, 3) << " | " << fmt(r.support_ratio, 3) << " | "
        << fmt(r.leg_contact_steps, 0) << " | " << fmt(r.max_sector_deg, 2) << " | "
-       << r.torque_reversals << " | " << fmt(r.speed_4, 4) << ", " << fmt(r.rotation_4, 1) << ", "
-       << fmt(r.gyro_4, 1) << " | " << r.evaluations << " |\n";
+       << r.torque_reversals << " | " << (r.converged ? "yes" : "no (" + r.worst + ")") << ": "
+       << fmt(r.speed_fine, 4) << ", " << fmt(r.slip_fine, 3) << ", " << fmt(r.rotation_fine, 1)
+       << ", " << fmt(r.gyro_fine, 1) << " | " << r.evaluations << " |\n";
   }
   if (!ref.empty()) {
     md << "\n## The thesis (Webots), for comparison\n\n| Outcome | Fitness | Forward Distance (m) "
@@ -749,11 +790,15 @@ TableResult run_table(const TableOptions& o) {
         "two legs touch. Sector: the largest measured |hip yaw − ψ|; over 22.5° a leg left its "
         "own 45° sector (the thesis's self-collision avoidance) and the row is flagged. Servo "
         "reversals: physics steps in which a servo's torque jumped from beyond +0.5 to beyond "
-        "−0.5 N·m or back (the explicit PD chattering, a numerical artefact of 2 physics "
-        "sub-steps per control step); over "
+        "−0.5 N·m or back (an integrator chattering); over "
      << kChatterReversals
-     << " the row is flagged ⚠ chatters, and the same walk at 4 sub-steps, where the chatter is "
-        "gone, shows how much of its rotation and orientation (gyro) figures is numerical.\n";
+     << " the row is flagged ⚠ chatters. Converged: the same walk re-run at 2× and 4× finer "
+        "physics steps (`gaitlab converge`); a row whose speed, slip or lateral distance moves "
+        "more than 5% (lateral at least 5 mm, slip at least 0.01), or rotation, orientation or "
+        "sector more than 5% or 1°, whichever is larger, is flagged ⚠ not converged: part of "
+        "its figure was made by the integrator. Physics: "
+     << o.physics.substeps << " sub-steps per control step, servo " << o.physics.servo_description()
+     << ", solver " << o.physics.solver_description() << ".\n";
   if (!result.honest.empty()) {
     md << "\n## Honest rows: as fast as a walk can go without sliding, rolling or leaving its "
           "sectors\n\nSpeed, maximised by NSGA-II (constraint-domination: feasible first, then "

@@ -6,6 +6,8 @@
 // trained rows: speed under constraints that forbid winning by sliding, rolling or legs
 // leaving their sectors (issue 12), with the speed ladder that shows which constraint binds.
 #include <cstdint>
+
+#include "core/physics.hpp"
 #include <string>
 #include <vector>
 
@@ -24,6 +26,9 @@ struct TableOptions {
   bool honest = true;
   std::size_t honest_population = 40;
   std::size_t honest_generations = 30;
+  // The physics every rollout of the table runs on (sub-steps, servo, stiffness, solver); the
+  // servo-stiffness sensitivity runs the table with kp x0.5 and x2 (robots/steve/README.md).
+  PhysicsOptions physics;
   bool plot = true;  // run tools/plot_front.py for front.png
   bool quiet = false;
   bool valid(std::string* why) const;
@@ -41,14 +46,18 @@ struct TableRow {
   bool slides = false;             // slip_ratio > 0.1: the walk wins by sliding, flagged
   bool left_sector = false;        // max_sector_deg > 22.5: a hip yaw left its sector, flagged
   std::size_t feasible_seeds = 0;  // honest rows: seeds that found a walk meeting every constraint
-  // The physics cross-check of the row's walk (robots/steve/README.md, "Servo response"): servo
-  // torque reversals (the explicit PD banging between its limits, counted at every physics step
-  // by count_torque_reversals), and the walk's speed, rotation and gyro re-run at 4 physics
-  // sub-steps instead of 2, where that chatter is gone. A row with more than 100 reversals is
-  // flagged: part of its gyro (and rotation) is numerical, not body motion.
+  // The physics cross-check of the row's walk (robots/steve/convergence.hpp): the walk at the
+  // table's physics step and at 2x and 4x finer ones; each figure's change from the finest,
+  // and servo torque reversals at the table's step (chatter: over 100 is flagged). A row whose
+  // speed, lateral, slip, rotation, gyro or sector moves by more than its tolerance is flagged
+  // ⚠ not converged: part of it was made by the integrator.
   long torque_reversals = 0;
-  double speed_4 = 0, rotation_4 = 0, gyro_4 = 0;
   bool chatters = false;
+  bool converged = false;
+  std::string worst;  // the figure furthest outside its tolerance, "" when converged
+  double speed_fine = 0, lateral_fine = 0, rotation_fine = 0, gyro_fine = 0, slip_fine = 0,
+         sector_fine = 0;  // at 4x the table's sub-steps
+  int substeps_fine = 0;
 };
 
 // What one honest row aims at and what stops it.

@@ -463,6 +463,34 @@ TEST(OptimiseJob, ResumeRefusesAChangeToAnyResultChangingOption) {
   EXPECT_THROW(run_job(w), InputError);
 }
 
+// A gait run's stored configuration names its physics: a resume on another sub-step count, servo
+// model or stiffness is refused (exit 2 in the CLI) and the folder is left as it was.
+TEST(OptimiseJob, GaitResumeRefusesOtherPhysics) {
+  OptimiseJob base = small_gait_job(fresh_dir("physics"), 2);
+  base.generations = 1;
+  run_job(base);
+  const std::string before = bytes(base.out + "/checkpoint/state.toml");
+  const std::vector<std::pair<std::string, std::function<void(PhysicsOptions&)>>> changes = {
+      {"substeps", [](PhysicsOptions& p) { p.substeps = 3; }},
+      {"servo", [](PhysicsOptions& p) { p.servo = PhysicsOptions::Servo::implicit_pd; }},
+      {"kp", [](PhysicsOptions& p) { p.kp *= 2; }},
+      {"kd", [](PhysicsOptions& p) { p.kd *= 2; }},
+      {"solver", [](PhysicsOptions& p) { p.solver_iterations = 10; }},
+  };
+  for (auto& [name, change] : changes) {
+    OptimiseJob again = base;
+    again.resume = true;
+    again.generations = 2;
+    change(again.problem_config.rollout.physics);
+    EXPECT_THROW(run_job(again), InputError) << name;
+    EXPECT_EQ(before, bytes(base.out + "/checkpoint/state.toml")) << name;
+  }
+  OptimiseJob same = base;
+  same.resume = true;
+  same.generations = 2;
+  EXPECT_NO_THROW(run_job(same));
+}
+
 // ---- the optimise and walk commands as a user runs them -------------------------------------
 
 namespace {

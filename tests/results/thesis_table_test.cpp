@@ -44,15 +44,20 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   for (auto c : {"slip_ratio", "support_ratio", "evaluations", "fitness_q1", "speed_q3"})
     EXPECT_TRUE(t.has_column(c)) << c;
   for (auto c : {"leg_contact_steps", "max_sector_deg", "left_sector", "feasible_seeds",
-                 "torque_reversals", "chatters", "speed_mps_4", "rotation_deg_4", "gyro_deg_4"})
+                 "torque_reversals", "chatters", "converged", "worst", "substeps_fine",
+                 "speed_mps_fine", "lateral_m_fine", "rotation_deg_fine", "gyro_deg_fine",
+                 "slip_ratio_fine", "max_sector_deg_fine"})
     EXPECT_TRUE(t.has_column(c)) << c;
-  // The physics cross-check: the presets hold their servos still (no chatter), and at 4
-  // sub-steps walk within 10% of their speed at 2.
+  // The physics cross-check: the presets hold their servos still (no chatter) and converge in
+  // the physics step: at 4x finer steps within the tolerances of robots/steve/convergence.hpp.
   for (std::size_t i : {0u, 2u}) {
     EXPECT_EQ(t.number(i, t.column("torque_reversals")), 0.0) << i;
     EXPECT_EQ(t.number(i, t.column("chatters")), 0.0) << i;
-    EXPECT_NEAR(t.number(i, t.column("speed_mps_4")), t.number(i, t.column("speed_mps")),
-                0.1 * t.number(i, t.column("speed_mps")))
+    EXPECT_EQ(t.number(i, t.column("converged")), 1.0) << i;
+    EXPECT_EQ(t.rows[i][t.column("worst")], "") << i;
+    EXPECT_EQ(t.number(i, t.column("substeps_fine")), 4.0 * PhysicsOptions{}.substeps) << i;
+    EXPECT_NEAR(t.number(i, t.column("speed_mps_fine")), t.number(i, t.column("speed_mps")),
+                0.05 * t.number(i, t.column("speed_mps_fine")))
         << i;
   }
   // The thesis's rows in its order, then the honest rows.

@@ -28,8 +28,9 @@ const ServoResponse& response() {
 
 // The set point slews at the velocity limit and the joint lags it, so no 60 deg step reaches
 // within 2 deg sooner than (60 - 2) deg / 6 rad/s. The PD's tracking lag, (kd / kp) x 6 rad/s =
-// 3.4 deg, closes at its time constant kd / kp = 10 ms, so 50 ms past the slew (5 time
-// constants) is a generous bound on settling. The peak torque stays under the clamp: in the air
+// 2.0 deg, closes at its time constant kd / kp = 5.8 ms, so settling within 2 deg by the
+// datasheet's 0.17 s/60 deg plus 50 ms (the slew's 174.5 ms and over 8 time constants) is a
+// generous bound. The peak torque stays under the clamp: in the air
 // the slew limit, not the torque limit, sets the speed.
 TEST(ServoResponse, SixtyDegreeStepIsSlewLimitedAndSettles) {
   const auto& r = response();
@@ -46,7 +47,7 @@ TEST(ServoResponse, SixtyDegreeStepIsSlewLimitedAndSettles) {
     ASSERT_TRUE(std::isfinite(s->settle_s));
     EXPECT_GE(s->reach_s, (o.step - o.band) / r.velocity_radps);
     EXPECT_GE(s->settle_s, s->reach_s);
-    EXPECT_LE(s->settle_s, s->slew_s + 0.05);
+    EXPECT_LE(s->settle_s, 0.17 + 0.05);
     EXPECT_LT(s->overshoot_deg, o.band / kDeg);
     EXPECT_LT(std::abs(s->final_error_deg), 1.0);  // gravity on the folded leg over kp
     EXPECT_GT(s->peak_torque_nm, 0.0);
@@ -55,14 +56,23 @@ TEST(ServoResponse, SixtyDegreeStepIsSlewLimitedAndSettles) {
   }
 }
 
-// The README's warning: a leg held straight in the air makes the explicit PD chatter at the
-// default two sub-steps (knee and hip pitch bang between the torque limits).
-TEST(ServoResponse, StraightLegInTheAirChatters) {
+// A leg held straight in the air (the tibia's small inertia about the knee) holds still at the
+// default step with the default servo, and its 60 deg step settles as the folded leg's does. The
+// explicit PD at the same stiffness chatters there (knee and hip pitch bang between the torque
+// limits): the reason the damping is solved with the contacts.
+TEST(ServoResponse, StraightLegInTheAirHoldsStill) {
   ServoResponseOptions o;
   o.knee = 0;
   const auto r = measure_servo_response(robot(), o);
   EXPECT_TRUE(r.up.foot_in_air);
-  EXPECT_GT(r.up.hold_torque_span_nm, 1.0);
+  EXPECT_LT(r.up.hold_torque_span_nm, 0.01);
+  for (const ServoStep* s : {&r.up, &r.down}) {
+    ASSERT_TRUE(std::isfinite(s->settle_s));
+    EXPECT_LE(s->settle_s, 0.17 + 0.05);
+    EXPECT_LT(s->overshoot_deg, o.band / kDeg);
+  }
+  o.physics.servo = PhysicsOptions::Servo::explicit_pd;
+  EXPECT_GT(measure_servo_response(robot(), o).up.hold_torque_span_nm, 1.0);
 }
 
 // A foot pressed into the ground blocks the hip pitch: the servo applies exactly its clamp, the
@@ -77,10 +87,13 @@ TEST(ServoResponse, StallTorqueIsTheClamp) {
 }
 
 // Standing on eight feet, at rest: each servo's torque is kp times its error (the damping term
-// vanishes with the joint speed), no servo is at its clamp (|error| < effort / kp = 7.2 deg), and
-// every error stays inside the 2 deg band the step response uses (measured: 1.3 deg at the hip
-// pitch, the largest). The body sags, so each femur pitches up relative to the body and each
-// hip pitch error is positive; mirrored legs (L_i, R_i) hold the same errors, hip yaw mirrored.
+// vanishes with the joint speed), no servo is at its clamp (|error| < effort / kp = 2 deg), and
+// every error stays within 0.6 deg: the stance's load over kp (measured: 0.45 deg at a hip pitch,
+// 0.22 N m / 28.6 N m/rad). The body sags, so each femur pitches up relative to the body and
+// each hip pitch error is positive; mirrored legs (L_i, R_i) hold hip pitch and knee errors
+// within 0.05 deg of each other. The eight feet close loops through the ground, so the hip yaws
+// hold internal torques (up to 0.2 N m) whose split between mirrored legs follows the solver's
+// sweep order; they are bounded, not mirrored.
 TEST(ServoResponse, StandingErrorsAreTheLoadOverKp) {
   const auto& r = response();
   ASSERT_EQ(r.standing.size(), 24u);
@@ -88,15 +101,14 @@ TEST(ServoResponse, StandingErrorsAreTheLoadOverKp) {
     SCOPED_TRACE(h.joint);
     EXPECT_NEAR(h.torque_nm, -r.kp * h.error_deg * kDeg, 2e-3);
     EXPECT_LT(std::abs(h.error_deg), r.effort_nm / r.kp / kDeg);
-    EXPECT_LT(std::abs(h.error_deg), 2.0);
+    EXPECT_LT(std::abs(h.error_deg), 0.6);
   }
   for (int leg = 0; leg < 4; ++leg) {
     const auto joint = [&](int l, int j) { return r.standing[robot().joint(l, j)]; };
     SCOPED_TRACE(kLegNames[leg]);
-    EXPECT_GT(joint(leg, kHipPitch).error_deg, 0.5);
-    EXPECT_NEAR(joint(leg, kHipPitch).error_deg, joint(leg + 4, kHipPitch).error_deg, 0.02);
-    EXPECT_NEAR(joint(leg, kKnee).error_deg, joint(leg + 4, kKnee).error_deg, 0.02);
-    EXPECT_NEAR(joint(leg, kHipYaw).error_deg, -joint(leg + 4, kHipYaw).error_deg, 0.02);
+    EXPECT_GT(joint(leg, kHipPitch).error_deg, 0.2);
+    EXPECT_NEAR(joint(leg, kHipPitch).error_deg, joint(leg + 4, kHipPitch).error_deg, 0.05);
+    EXPECT_NEAR(joint(leg, kKnee).error_deg, joint(leg + 4, kKnee).error_deg, 0.05);
   }
 }
 
@@ -141,22 +153,21 @@ TEST(WalkChatter, StepsTheWalkAsRunWalkDoes) {
   }
 }
 
-// The README's table: the presets' servos never bang between their limits; the tripod pushed to
-// 0.15 m/s swings with its knees opened and chatters at the default 2 sub-steps, far less at 4.
-TEST(WalkChatter, PresetsHoldStillAndAFastTripodChatters) {
+// The presets' servos never bang between their limits, nor does the tripod pushed to 0.15 m/s,
+// which swings with its knees opened; the explicit PD at the same stiffness chatters there.
+TEST(WalkChatter, NoWalkChattersOnTheDefaultServo) {
   for (const char* gait : {"basic", "tripod"})
     EXPECT_EQ(count_torque_reversals(robot(), gait_preset(gait, robot().kinematics())).reversals, 0)
         << gait;
   auto fast = gait_preset("tripod", robot().kinematics());
   fast.speed = 0.15;
-  const auto two = count_torque_reversals(robot(), fast);
+  EXPECT_EQ(count_torque_reversals(robot(), fast).reversals, 0);
+  PhysicsOptions explicit_pd;
+  explicit_pd.servo = PhysicsOptions::Servo::explicit_pd;
+  const auto two = count_torque_reversals(robot(), fast, explicit_pd);
   EXPECT_GT(two.reversals, 100);
   EXPECT_EQ(two.reversals, two.by_joint[0] + two.by_joint[1] + two.by_joint[2]);
   EXPECT_LE(two.swing_reversals, two.reversals);
-  EXPECT_GT(two.swing_reversals, two.reversals / 2);  // legs in the air
-  PhysicsOptions four;
-  four.substeps = 4;
-  EXPECT_LT(count_torque_reversals(robot(), fast, four).reversals, two.reversals / 10);
 }
 
 TEST(WalkChatter, RefusesBadOptions) {
@@ -188,7 +199,7 @@ TEST_F(ServoCli, BadInputIsOneLineExitTwo) {
   expect_input_error("servo --urdf /dev/zero", "--urdf");
   expect_input_error("servo --bogus", "--bogus");
   expect_input_error("servo --substeps 0", "--substeps");
-  expect_input_error("servo --substeps 17", "--substeps");
+  expect_input_error("servo --substeps 65", "--substeps");
   expect_input_error("servo --walk hexapod", "--walk");
   expect_input_error("servo --params /dev/zero", "--params");
   write("basic.toml", "name = \"basic\"\nspeed = 0.06\n");
@@ -201,6 +212,6 @@ TEST_F(ServoCli, WalkCountsReversalsOverTheFilesGait) {
   ASSERT_TRUE(j.contains("walk"));
   EXPECT_EQ(j["walk"]["gait"], "tripod");
   EXPECT_DOUBLE_EQ(j["walk"]["speed_mps"].get<double>(), 0.15);
-  EXPECT_GT(j["walk"]["torque_reversals"].get<long>(), 100);
+  EXPECT_EQ(j["walk"]["torque_reversals"].get<long>(), 0);
   EXPECT_EQ(j["walk"]["joint_steps"].get<long>(), 24L * 720 * 2);
 }
