@@ -67,9 +67,7 @@ void BM_WorldBuild(benchmark::State& state) {
 // One control period (PhysicsOptions::substeps physics steps). The world is rebuilt every 720
 // steps (one 5 s rollout), untimed, so the timing covers the settling phase as a rollout does.
 template <bool kPhysicsOnly>
-void world_step(benchmark::State& state, bool merge_fixed_links = true) {
-  gaitlab::PhysicsOptions physics;
-  physics.merge_fixed_links = merge_fixed_links;
+void world_step(benchmark::State& state, gaitlab::PhysicsOptions physics = {}) {
   const long per_world =
       std::lround(5.0 / physics.control_period) * (kPhysicsOnly ? physics.substeps : 1);
   auto w = standing_world(physics);
@@ -97,7 +95,27 @@ void BM_WorldStepPhysics(benchmark::State& state) {
 // The same with one Bullet link per URDF link (34 instead of the default's 24, see
 // PhysicsOptions::merge_fixed_links): the difference is what merging saves.
 void BM_WorldStepPhysicsUnmerged(benchmark::State& state) {
-  world_step<true>(state, false);
+  gaitlab::PhysicsOptions physics;
+  physics.merge_fixed_links = false;
+  world_step<true>(state, physics);
+}
+// What the solved servo and the converged solve cost (core/physics.hpp): the step with the
+// explicit PD of before 2026-12-21 (kp 8, kd 0.08, 10 fixed solver iterations), and with the
+// solved servo on 10 fixed iterations.
+void BM_WorldStepPhysicsExplicitPd(benchmark::State& state) {
+  gaitlab::PhysicsOptions physics;
+  physics.servo = gaitlab::PhysicsOptions::Servo::explicit_pd;
+  physics.kp = 8;
+  physics.kd = 0.08;
+  physics.solver_iterations = 10;
+  physics.solver_residual = 0;
+  world_step<true>(state, physics);
+}
+void BM_WorldStepPhysicsTenIterations(benchmark::State& state) {
+  gaitlab::PhysicsOptions physics;
+  physics.solver_iterations = 10;
+  physics.solver_residual = 0;
+  world_step<true>(state, physics);
 }
 
 // One leg-leg contact query as run_walk makes it every control step: the 32 leg links of the
@@ -137,3 +155,5 @@ BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WorldStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepPhysics)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepPhysicsUnmerged)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStepPhysicsExplicitPd)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStepPhysicsTenIterations)->Unit(benchmark::kMicrosecond);

@@ -88,12 +88,12 @@ TEST(ServoResponse, StallTorqueIsTheClamp) {
 
 // Standing on eight feet, at rest: each servo's torque is kp times its error (the damping term
 // vanishes with the joint speed), no servo is at its clamp (|error| < effort / kp = 2 deg), and
-// every error stays within 0.6 deg: the stance's load over kp (measured: 0.45 deg at a hip pitch,
-// 0.22 N m / 28.6 N m/rad). The body sags, so each femur pitches up relative to the body and
-// each hip pitch error is positive; mirrored legs (L_i, R_i) hold hip pitch and knee errors
-// within 0.05 deg of each other. The eight feet close loops through the ground, so the hip yaws
-// hold internal torques (up to 0.2 N m) whose split between mirrored legs follows the solver's
-// sweep order; they are bounded, not mirrored.
+// every error stays within 0.5 deg: the stance's load over kp (measured: 0.36 deg at a hip pitch,
+// 0.18 N m / 28.6 N m/rad; 1.30 deg on the explicit PD's kp 8). The body sags, so each femur
+// pitches up relative to the body and each hip pitch error is positive; mirrored legs (L_i, R_i)
+// hold the same errors, hip yaw mirrored. (With Bullet's 10 fixed solver iterations the hip yaws
+// held up to 0.4 deg, unmirrored: the eight feet close loops through the ground and the
+// unconverged solve left internal torques; PhysicsOptions::solver_iterations.)
 TEST(ServoResponse, StandingErrorsAreTheLoadOverKp) {
   const auto& r = response();
   ASSERT_EQ(r.standing.size(), 24u);
@@ -101,14 +101,15 @@ TEST(ServoResponse, StandingErrorsAreTheLoadOverKp) {
     SCOPED_TRACE(h.joint);
     EXPECT_NEAR(h.torque_nm, -r.kp * h.error_deg * kDeg, 2e-3);
     EXPECT_LT(std::abs(h.error_deg), r.effort_nm / r.kp / kDeg);
-    EXPECT_LT(std::abs(h.error_deg), 0.6);
+    EXPECT_LT(std::abs(h.error_deg), 0.5);
   }
   for (int leg = 0; leg < 4; ++leg) {
     const auto joint = [&](int l, int j) { return r.standing[robot().joint(l, j)]; };
     SCOPED_TRACE(kLegNames[leg]);
     EXPECT_GT(joint(leg, kHipPitch).error_deg, 0.2);
-    EXPECT_NEAR(joint(leg, kHipPitch).error_deg, joint(leg + 4, kHipPitch).error_deg, 0.05);
-    EXPECT_NEAR(joint(leg, kKnee).error_deg, joint(leg + 4, kKnee).error_deg, 0.05);
+    EXPECT_NEAR(joint(leg, kHipPitch).error_deg, joint(leg + 4, kHipPitch).error_deg, 0.02);
+    EXPECT_NEAR(joint(leg, kKnee).error_deg, joint(leg + 4, kKnee).error_deg, 0.02);
+    EXPECT_NEAR(joint(leg, kHipYaw).error_deg, -joint(leg + 4, kHipYaw).error_deg, 0.02);
   }
 }
 

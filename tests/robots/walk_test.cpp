@@ -382,8 +382,9 @@ TEST(Walk, RolloutMeasuresLegContactAndSectorExcursion) {
 
 TEST(Walk, SlipRatioOfAnOnTheSpotTurnIsSane) {
   // The feet of a turn on the spot stay put while the body turns over them: slip well under 1
-  // (it read 1.3 when divided by the body centre's ~0 speed). Icy ground (friction 0.05) makes
-  // the same turn's feet slide: slip at least 5 times larger.
+  // (it read 1.3 when divided by the body centre's ~0 speed). Icy ground (friction 0.02) makes
+  // the same turn's feet slide: slip at least 5 times larger. (At friction 0.05 the converged
+  // friction solve lets the tripod's feet hold: slip 0.21, the turn 46 of its 50 deg.)
   for (auto gait : {"basic", "tripod"}) {
     auto p = gait_preset(gait, robot().kinematics());
     p.speed = 0;
@@ -393,7 +394,7 @@ TEST(Walk, SlipRatioOfAnOnTheSpotTurnIsSane) {
     EXPECT_LT(turn.slip_ratio, 0.2) << gait;
     EXPECT_GT(turn.slip_ratio, 0.0) << gait;
     RolloutOptions ice;
-    ice.physics.ground_friction = 0.05;
+    ice.physics.ground_friction = 0.02;
     const auto slide = run_walk(robot(), p, ice);
     EXPECT_GT(slide.slip_ratio, 0.3) << gait;
     EXPECT_GT(slide.slip_ratio, 5 * turn.slip_ratio) << gait;
