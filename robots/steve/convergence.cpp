@@ -50,9 +50,18 @@ ConvergenceReport check_convergence(const Robot& robot, const WalkParams& params
                                     const RolloutOptions& options,
                                     const std::vector<int>& factors) {
   if (factors.size() < 2) throw InputError("convergence: at least two physics steps to compare");
+  // Every step is checked before any walk runs.
+  for (int f : factors) {
+    if (f < 1 || f > PhysicsOptions::kMaxSubsteps)
+      throw InputError("convergence: factors must be in 1.." +
+                       std::to_string(PhysicsOptions::kMaxSubsteps) + ", got " + std::to_string(f));
+    RolloutOptions o = options;
+    o.physics.substeps = options.physics.substeps * f;
+    std::string why;
+    if (!o.valid(&why)) throw InputError("convergence at " + std::to_string(f) + "x: " + why);
+  }
   ConvergenceReport out;
   for (int f : factors) {
-    if (f < 1) throw InputError("convergence: factors must be >= 1, got " + std::to_string(f));
     RolloutOptions o = options;
     o.physics.substeps = options.physics.substeps * f;
     ConvergenceRun run;
