@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "apps/command.hpp"
+#include "apps/walk_options.hpp"
 #include "benchmarks/problems.hpp"
 #include "core/error.hpp"
 #include "core/mpi.hpp"
@@ -17,6 +18,7 @@
 namespace {
 struct Args {
   gaitlab::OptimiseJob job;
+  gaitlab::cli::PhysicsChoice physics;
   std::string gait;
   std::string problem;
   std::string objectives;
@@ -60,6 +62,7 @@ gaitlab::cli::Register reg{
                                        a->job.problem_config.distance);
       gaitlab::cli::add_input_file(app, "--space", a->job.problem_config.space,
                                    "Parameter space file (TOML; gait problems only)");
+      gaitlab::cli::add_physics_options(app, a->physics);
       app.add_option(
           "--objectives", a->objectives,
           "Gait objectives by name, each once: speed, lateral, rotation, gyro, fitness "
@@ -138,6 +141,14 @@ gaitlab::cli::Register reg{
           ignored("--space", "gait problems (not '" + job.problem + "')");
         if (!gait && !a->objectives.empty())
           ignored("--objectives", "gait problems (not '" + job.problem + "')");
+        job.problem_config.rollout.physics = cli::physics_options(a->physics);
+        {
+          const PhysicsOptions d, &p = job.problem_config.rollout.physics;
+          if (!gait &&
+              (p.substeps != d.substeps || p.servo != d.servo || p.kp != d.kp || p.kd != d.kd))
+            ignored("--substeps, --servo, --kp and --kd",
+                    "gait problems (not '" + job.problem + "')");
+        }
         // NAME:M (dtlz2:5): stored as the name and M, as the experiment stores its runs.
         if (split_problem_spec(job.problem).second) (void)make_problem(job.problem);  // takes M?
         std::tie(job.problem, job.problem_config.objectives) = split_problem_spec(job.problem);

@@ -169,10 +169,9 @@ gaitlab::cli::Register reg{
           return;
         }
         auto ms = [](double s) { return std::isfinite(s) ? s * 1e3 : NAN; };
-        std::printf(
-            "servo model: %s, effort %.3g N m, velocity %.3g rad/s (sample %.2f ms)\n",
-            o.physics.servo_description().c_str(), r.effort_nm, r.velocity_radps,
-            r.sample_s * 1e3);
+        std::printf("servo model: %s, effort %.3g N m, velocity %.3g rad/s (sample %.2f ms)\n",
+                    o.physics.servo_description().c_str(), r.effort_nm, r.velocity_radps,
+                    r.sample_s * 1e3);
         std::printf("  %s in the air, knee %.1f deg: torque span before the step %.3f N m%s\n",
                     a->leg.c_str(), r.knee_rad * 180 / M_PI, r.up.hold_torque_span_nm,
                     r.up.hold_torque_span_nm > 0.1 ? "  (CHATTERS)" : "");

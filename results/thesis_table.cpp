@@ -30,9 +30,9 @@
 #include "results/optimise_job.hpp"
 #include "results/run_files.hpp"
 #include "results/run_folder.hpp"
+#include "robots/steve/convergence.hpp"
 #include "robots/steve/robot.hpp"
 #include "robots/steve/rollout.hpp"
-#include "robots/steve/convergence.hpp"
 
 namespace gaitlab {
 
@@ -755,10 +755,10 @@ TableResult run_table(const TableOptions& o) {
   for (auto& r : result.rows) {
     md << "| " << r.outcome << (r.slides ? " ⚠ slides" : "")
        << (r.left_sector ? " ⚠ leaves sector" : "") << (r.chatters ? " ⚠ chatters" : "")
-       << (r.converged ? "" : " ⚠ not converged") << " | "
-       << fmt(r.fitness, 2) << " | " << fmt(r.forward_m, 4) << " | " << fmt(r.lateral_m, 5) << " | "
-       << fmt(r.rotation_deg, 4) << " | " << fmt(r.gyro_deg, 4) << " | " << fmt(r.speed_mps, 5)
-       << " | " << fmt(r.speed_mps / basic_speed, 2) << "× | ";
+       << (r.converged ? "" : " ⚠ not converged") << " | " << fmt(r.fitness, 2) << " | "
+       << fmt(r.forward_m, 4) << " | " << fmt(r.lateral_m, 5) << " | " << fmt(r.rotation_deg, 4)
+       << " | " << fmt(r.gyro_deg, 4) << " | " << fmt(r.speed_mps, 5) << " | "
+       << fmt(r.speed_mps / basic_speed, 2) << "× | ";
     if (r.seed)
       md << fmt(r.fitness_q1, 1) << "–" << fmt(r.fitness_q3, 1) << " | " << fmt(r.speed_q1, 4)
          << "–" << fmt(r.speed_q3, 4);

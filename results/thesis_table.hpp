@@ -6,10 +6,10 @@
 // trained rows: speed under constraints that forbid winning by sliding, rolling or legs
 // leaving their sectors (issue 12), with the speed ladder that shows which constraint binds.
 #include <cstdint>
-
-#include "core/physics.hpp"
 #include <string>
 #include <vector>
+
+#include "core/physics.hpp"
 
 namespace gaitlab {
 

@@ -625,3 +625,18 @@ TEST(OptimiseJob, TheEvaluationCacheLeavesEveryFileOfAGaGaitRunByteIdentical) {
   EXPECT_EQ(sb.history.erase("elapsed_s"), 1u);
   EXPECT_EQ(sa.history, sb.history);  // every history.csv column but the wall time
 }
+
+// The physics flags reach a gait run's stored configuration: a resume with another stiffness,
+// servo or sub-step count is refused in one line naming the stored line, and the flags are
+// refused on a problem that does not simulate.
+TEST_F(OptimiseCli, GaitResumeWithOtherPhysicsIsRefused) {
+  const std::string run_args =
+      "optimise --gait basic --optimiser random --population 4 --out " + path("g");
+  ASSERT_EQ(run(run_args + " --generations 1 --kp 20").code, 0);
+  const std::string resume = run_args + " --generations 2 --resume";
+  expect_input_error(resume + " --kp 21", "physics_servo");
+  expect_input_error(resume + " --kp 20 --servo implicit_pd", "physics_servo");
+  expect_input_error(resume + " --kp 20 --substeps 3", "physics_substeps");
+  EXPECT_EQ(run(resume + " --kp 20").code, 0);
+  expect_input_error("optimise --problem zdt1 --kp 20 --out " + path("z"), "--kp");
+}

@@ -43,10 +43,10 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   for (auto& c : ref.columns) EXPECT_TRUE(t.has_column(c)) << c;
   for (auto c : {"slip_ratio", "support_ratio", "evaluations", "fitness_q1", "speed_q3"})
     EXPECT_TRUE(t.has_column(c)) << c;
-  for (auto c : {"leg_contact_steps", "max_sector_deg", "left_sector", "feasible_seeds",
-                 "torque_reversals", "chatters", "converged", "worst", "substeps_fine",
-                 "speed_mps_fine", "lateral_m_fine", "rotation_deg_fine", "gyro_deg_fine",
-                 "slip_ratio_fine", "max_sector_deg_fine"})
+  for (auto c :
+       {"leg_contact_steps", "max_sector_deg", "left_sector", "feasible_seeds", "torque_reversals",
+        "chatters", "converged", "worst", "substeps_fine", "speed_mps_fine", "lateral_m_fine",
+        "rotation_deg_fine", "gyro_deg_fine", "slip_ratio_fine", "max_sector_deg_fine"})
     EXPECT_TRUE(t.has_column(c)) << c;
   // The physics cross-check: the presets hold their servos still (no chatter) and converge in
   // the physics step: at 4x finer steps within the tolerances of robots/steve/convergence.hpp.

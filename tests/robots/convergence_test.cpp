@@ -55,8 +55,8 @@ TEST(Convergence, ExplicitServoAtTheDefaultStiffnessDoesNotConverge) {
 }
 
 TEST(Convergence, TolerancesAreTheIssuesWithFloors) {
-  EXPECT_DOUBLE_EQ(convergence_tolerance(0, 0.1), 0.005);   // speed 5%
-  EXPECT_DOUBLE_EQ(convergence_tolerance(1, 0.001), 0.005); // lateral: 5 mm floor
+  EXPECT_DOUBLE_EQ(convergence_tolerance(0, 0.1), 0.005);    // speed 5%
+  EXPECT_DOUBLE_EQ(convergence_tolerance(1, 0.001), 0.005);  // lateral: 5 mm floor
   EXPECT_DOUBLE_EQ(convergence_tolerance(1, 0.2), 0.01);
   EXPECT_DOUBLE_EQ(convergence_tolerance(2, 10.0), 1.0);    // rotation: 1 deg
   EXPECT_DOUBLE_EQ(convergence_tolerance(3, 100.0), 5.0);   // gyro: 5%
