@@ -262,9 +262,10 @@ class ImplicitServo : public btMultiBodyConstraint {
     allocateJacobiansMultiDof();
     m_numDofsFinalized = m_jacSizeBoth;
   }
-  int getIslandIdA() const override {
+  int getIslandIdA() const override {  // as btMultiBodyJointMotor's: -1 without a collider
     const auto* c = m_bodyA->getLink(m_linkA).m_collider;
-    return c ? c->getIslandTag() : m_bodyA->getBaseCollider()->getIslandTag();
+    if (!c) c = m_bodyA->getBaseCollider();
+    return c ? c->getIslandTag() : -1;
   }
   int getIslandIdB() const override { return getIslandIdA(); }
   void debugDraw(btIDebugDraw*) override {}
