@@ -32,7 +32,7 @@ nlohmann::json report_json(const gaitlab::steve::ConvergenceReport& r) {
                      {"dt_s", run.dt_s},
                      {"feasible", run.result.feasible},
                      {"reason", run.result.reason},
-                     {"torque_reversals", run.torque_reversals}};
+                     {"torque_reversals", run.result.torque_reversals}};
     for (std::size_t i = 0; i < convergence_figures().size(); ++i)
       x[convergence_figures()[i].name] = convergence_figure(run.result, i);
     j["runs"].push_back(x);
@@ -59,7 +59,7 @@ void print_report(const gaitlab::steve::ConvergenceReport& r) {
                 r.within[i] ? "" : "  NOT CONVERGED");
   }
   std::printf("  %-15s", "servo reversals");
-  for (auto& run : r.runs) std::printf(" %9ld", run.torque_reversals);
+  for (auto& run : r.runs) std::printf(" %9ld", run.result.torque_reversals);
   std::printf("\n  %-15s", "feasible");
   for (auto& run : r.runs) std::printf(" %9s", run.result.feasible ? "yes" : "no");
   std::printf("\n  %s\n", r.converged ? "converged" : ("NOT CONVERGED: " + r.worst).c_str());

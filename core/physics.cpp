@@ -350,10 +350,11 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCollisionObject>> query;  // per URDF link; null when alone
   std::vector<int> joint_link;                            // per revolute joint: Bullet link
   std::vector<double> targets;
-  std::vector<double> setpoint;    // pd servo: slew-limited set point, rad
-  std::vector<double> torque;      // N m applied by each servo in the last physics step
-  long reversals = 0;              // torque_reversals()
-  std::vector<int> contact_links;  // link indices
+  std::vector<double> setpoint;       // pd servo: slew-limited set point, rad
+  std::vector<double> torque;         // N m applied by each servo in the last physics step
+  std::vector<double> torque_before;  // torque of the step before, for torque_reversals()
+  long reversals = 0;                 // torque_reversals()
+  std::vector<int> contact_links;     // link indices
   std::vector<bool> is_contact_link;
   std::vector<bool> contact;
   std::vector<bool> ground_contact;  // per link
@@ -642,12 +643,11 @@ void World::set_targets(const std::vector<double>& q_target) {
 
 void World::step_physics() {
   auto& s = *impl_;
-  const std::vector<double> before = s.torque;
+  s.torque_before = s.torque;  // no allocation after the first step
   step_servos_and_physics();
   for (std::size_t k = 0; k < s.torque.size(); ++k) {
-    const double half = 0.5 * model_.links[model_.joints[k]].effort;
-    if ((s.torque[k] > half && before[k] < -half) || (s.torque[k] < -half && before[k] > half))
-      ++s.reversals;
+    const double half = 0.5 * model_.links[model_.joints[k]].effort, was = s.torque_before[k];
+    if ((s.torque[k] > half && was < -half) || (s.torque[k] < -half && was > half)) ++s.reversals;
   }
 }
 

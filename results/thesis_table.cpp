@@ -608,7 +608,7 @@ TableResult run_table(const TableOptions& o) {
     steve::RolloutOptions options;
     options.physics = o.physics;
     const auto c = steve::check_convergence(*robot, p, options);
-    r.torque_reversals = c.runs.front().torque_reversals;
+    r.torque_reversals = c.runs.front().result.torque_reversals;
     r.chatters = r.torque_reversals > kChatterReversals;
     r.converged = c.converged;
     r.worst = c.worst;

@@ -9,27 +9,17 @@ namespace gaitlab::steve {
 
 const std::vector<ConvergedFigure>& convergence_figures() {
   static const std::vector<ConvergedFigure> figures = {
-      {"speed_mps", "m/s"}, {"lateral_m", "m"},  {"rotation_deg", "deg"},
-      {"gyro_deg", "deg"},  {"slip_ratio", "1"}, {"max_sector_deg", "deg"}};
+      {"speed_mps", "m/s", &RolloutResult::speed_mps},
+      {"lateral_m", "m", &RolloutResult::lateral_m},
+      {"rotation_deg", "deg", &RolloutResult::rotation_deg},
+      {"gyro_deg", "deg", &RolloutResult::gyro_deg},
+      {"slip_ratio", "1", &RolloutResult::slip_ratio},
+      {"max_sector_deg", "deg", &RolloutResult::max_sector_deg}};
   return figures;
 }
 
 double convergence_figure(const RolloutResult& r, std::size_t index) {
-  switch (index) {
-    case 0:
-      return r.speed_mps;
-    case 1:
-      return r.lateral_m;
-    case 2:
-      return r.rotation_deg;
-    case 3:
-      return r.gyro_deg;
-    case 4:
-      return r.slip_ratio;
-    case 5:
-      return r.max_sector_deg;
-  }
-  throw std::out_of_range("convergence_figure: index " + std::to_string(index));
+  return r.*convergence_figures().at(index).value;
 }
 
 double convergence_tolerance(std::size_t index, double finest) {
@@ -51,6 +41,7 @@ ConvergenceReport check_convergence(const Robot& robot, const WalkParams& params
                                     const std::vector<int>& factors) {
   if (factors.size() < 2) throw InputError("convergence: at least two physics steps to compare");
   // Every step is checked before any walk runs.
+  std::vector<RolloutOptions> steps;
   for (int f : factors) {
     if (f < 1 || f > PhysicsOptions::kMaxSubsteps)
       throw InputError("convergence: factors must be in 1.." +
@@ -59,16 +50,14 @@ ConvergenceReport check_convergence(const Robot& robot, const WalkParams& params
     o.physics.substeps = options.physics.substeps * f;
     std::string why;
     if (!o.valid(&why)) throw InputError("convergence at " + std::to_string(f) + "x: " + why);
+    steps.push_back(std::move(o));
   }
   ConvergenceReport out;
-  for (int f : factors) {
-    RolloutOptions o = options;
-    o.physics.substeps = options.physics.substeps * f;
+  for (const auto& o : steps) {
     ConvergenceRun run;
     run.substeps = o.physics.substeps;
     run.dt_s = o.physics.control_period / o.physics.substeps;
     run.result = run_walk(robot, params, o);
-    run.torque_reversals = run.result.torque_reversals;
     out.runs.push_back(std::move(run));
   }
   const RolloutResult& base = out.runs.front().result;

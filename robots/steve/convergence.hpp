@@ -15,6 +15,7 @@ namespace gaitlab::steve {
 struct ConvergedFigure {
   const char* name;  // as RolloutResult and walk --json spell them
   const char* unit;  // m/s, m, deg, 1
+  double RolloutResult::*value;
 };
 const std::vector<ConvergedFigure>& convergence_figures();  // speed_mps .. max_sector_deg
 // A figure of a rollout by its convergence_figures() index.
@@ -30,8 +31,7 @@ double convergence_tolerance(std::size_t index, double finest);
 struct ConvergenceRun {
   int substeps = 0;
   double dt_s = 0;
-  RolloutResult result;
-  long torque_reversals = 0;  // servo torque reversals (count_torque_reversals' rule)
+  RolloutResult result;  // result.torque_reversals: the servo chatter at this step
 };
 
 struct ConvergenceReport {

@@ -37,7 +37,7 @@ TEST(Convergence, PresetsConvergeAtTheDefaultStep) {
       EXPECT_LE(std::abs(r.change[i]), convergence_tolerance(i, fine))
           << convergence_figures()[i].name;
     }
-    for (auto& run : r.runs) EXPECT_EQ(run.torque_reversals, 0);
+    for (auto& run : r.runs) EXPECT_EQ(run.result.torque_reversals, 0);
   }
 }
 
@@ -49,7 +49,7 @@ TEST(Convergence, ExplicitServoAtTheDefaultStiffnessDoesNotConverge) {
   auto fast = gait_preset("tripod", robot().kinematics());
   fast.speed = 0.15;
   const auto r = check_convergence(robot(), fast, o);
-  EXPECT_GT(r.runs.front().torque_reversals, 100);
+  EXPECT_GT(r.runs.front().result.torque_reversals, 100);
   EXPECT_FALSE(r.converged);
   EXPECT_NE(r.worst, "");
 }
