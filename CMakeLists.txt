@@ -54,13 +54,10 @@ if(GAITLAB_FUZZ)
 endif()
 
 # One library holds the research code; each folder is one concept.
-set(GAITLAB_DIRS core robots/steve objectives optimisers benchmarks results)
+set(GAITLAB_DIRS core analysis robots/steve objectives optimisers benchmarks driver studies)
 set(GAITLAB_SOURCES)
 foreach(dir ${GAITLAB_DIRS})
   file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
-  list(FILTER dir_sources EXCLUDE REGEX ".*_bench\\.cpp$")
-  # A program with its own main and an optional dependency (below).
-  list(FILTER dir_sources EXCLUDE REGEX ".*/benchmarks/pagmo_compare\\.cpp$")
   list(APPEND GAITLAB_SOURCES ${dir_sources})
 endforeach()
 add_library(gaitlab_lib STATIC ${GAITLAB_SOURCES})
@@ -99,7 +96,7 @@ include(${CMAKE_SOURCE_DIR}/cmake/install.cmake)
 
 # Microbenchmarks print figures; they are never timed tests.
 find_package(benchmark QUIET)
-file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/benchmarks/*_bench.cpp)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/perf/*_bench.cpp)
 if(benchmark_FOUND AND BENCH_SOURCES)
   add_executable(gaitlab_bench ${BENCH_SOURCES})
   target_link_libraries(gaitlab_bench PRIVATE gaitlab_lib benchmark::benchmark_main)
@@ -109,7 +106,7 @@ endif()
 # (Debian: libpagmo-dev). Nothing else needs pagmo.
 find_package(Pagmo QUIET)
 if(Pagmo_FOUND)
-  add_executable(gaitlab_pagmo_compare ${CMAKE_SOURCE_DIR}/benchmarks/pagmo_compare.cpp)
+  add_executable(gaitlab_pagmo_compare ${CMAKE_SOURCE_DIR}/perf/pagmo_compare.cpp)
   target_link_libraries(gaitlab_pagmo_compare PRIVATE gaitlab_lib Pagmo::pagmo CLI11::CLI11)
   message(STATUS "pagmo ${Pagmo_VERSION} found: building gaitlab_pagmo_compare")
 endif()

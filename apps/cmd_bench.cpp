@@ -24,10 +24,10 @@
 #include "core/mpi.hpp"
 #include "core/physics.hpp"
 #include "core/progress.hpp"
+#include "driver/optimise_job.hpp"
 #include "objectives/gait_problem.hpp"
 #include "optimisers/nsga2.hpp"
 #include "optimisers/registry.hpp"
-#include "results/optimise_job.hpp"
 #include "robots/steve/robot.hpp"
 #include "robots/steve/rollout.hpp"
 

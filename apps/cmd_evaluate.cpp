@@ -8,8 +8,8 @@
 #include "benchmarks/problems.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/run_files.hpp"
-#include "results/run_folder.hpp"
+#include "driver/run_files.hpp"
+#include "driver/run_folder.hpp"
 
 namespace {
 

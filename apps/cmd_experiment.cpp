@@ -1,12 +1,12 @@
 // gaitlab experiment: the grid problem x optimiser x seed, resumable, with indicators and a
-// statistical summary (results/experiment.hpp).
+// statistical summary (studies/experiment.hpp).
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
 #include "core/error.hpp"
-#include "results/experiment.hpp"
+#include "studies/experiment.hpp"
 
 namespace {
 struct Args {
@@ -18,22 +18,6 @@ struct Args {
   bool json = false;
   std::string shard;
 };
-
-// "K/N" with 1 <= K <= N.
-void parse_shard(const std::string& text, gaitlab::ExperimentOptions& o) {
-  const auto slash = text.find('/');
-  const auto whole = [](const std::string& s, std::size_t& v) {
-    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
-      return false;
-    v = std::stoul(s);
-    return true;
-  };
-  if (slash == std::string::npos || !whole(text.substr(0, slash), o.shard_index) ||
-      !whole(text.substr(slash + 1), o.shard_count) || o.shard_index < 1 ||
-      o.shard_index > o.shard_count)
-    throw gaitlab::InputError("--shard: expected K/N with 1 <= K <= N (e.g. 2/8), got '" + text +
-                              "'");
-}
 
 gaitlab::cli::Register reg{
     "experiment",
@@ -120,7 +104,7 @@ gaitlab::cli::Register reg{
         o.baseline = a->options.baseline;
         o.quiet = a->options.quiet;
         o.merge = a->options.merge;
-        if (!a->shard.empty()) parse_shard(a->shard, o);
+        if (!a->shard.empty()) cli::parse_shard(a->shard, o.shard_index, o.shard_count);
         const auto r = run_experiment(o);
         const std::string shard =
             o.shard_count ? std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count)

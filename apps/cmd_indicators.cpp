@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "analysis/indicators.hpp"
 #include "apps/command.hpp"
-#include "benchmarks/indicators.hpp"
 #include "benchmarks/problems.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"

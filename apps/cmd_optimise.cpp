@@ -11,9 +11,9 @@
 #include "benchmarks/problems.hpp"
 #include "core/error.hpp"
 #include "core/mpi.hpp"
+#include "driver/optimise_job.hpp"
 #include "objectives/objectives.hpp"
 #include "optimisers/ga.hpp"
-#include "results/optimise_job.hpp"
 
 namespace {
 struct Args {
@@ -48,9 +48,7 @@ gaitlab::cli::Register reg{
                        "results are bit-identical for any rank and thread count."
                      : "MPI: this build has no MPI (CMake did not find it): one process, "
                        "--threads only.");
-      app.add_option("--optimiser", a->job.optimiser,
-                     "ga | nsga2 | nsga3 | moead | smsemoa | random | "
-                     "nlopt:LN_BOBYQA|LN_COBYLA|LN_NELDERMEAD|LN_SBPLX")
+      app.add_option("--optimiser", a->job.optimiser, gaitlab::optimiser_list_text())
           ->capture_default_str();
       app.add_option("--gait", a->gait, "basic | tripod (the problem gait-<gait>)");
       app.add_option(
@@ -130,21 +128,20 @@ gaitlab::cli::Register reg{
         } else if (!a->problem.empty()) {
           job.problem = a->problem;
         }
-        const bool scalar = job.optimiser == "ga" || job.optimiser.rfind("nlopt:", 0) == 0;
-        const bool nlopt = job.optimiser.rfind("nlopt:", 0) == 0;
-        const bool gait = job.problem.rfind("gait-", 0) == 0;
+        const auto kind = optimiser_kind(job.optimiser);  // unknown: exit 2 with the list
+        const ProblemTraits traits = problem_traits(job.problem);
         // Options the chosen optimiser or problem would silently ignore are mistakes.
         auto ignored = [](const std::string& flag, const std::string& applies) {
           throw InputError(flag + " applies to " + applies + " only");
         };
-        if (!gait && !job.problem_config.space.empty())
+        if (!traits.space_file && !job.problem_config.space.empty())
           ignored("--space", "gait problems (not '" + job.problem + "')");
-        if (!gait && !a->objectives.empty())
+        if (!traits.objective_choice && !a->objectives.empty())
           ignored("--objectives", "gait problems (not '" + job.problem + "')");
         job.problem_config.rollout.physics = cli::physics_options(a->physics);
         {
           const PhysicsOptions d, &p = job.problem_config.rollout.physics;
-          if (!gait &&
+          if (!traits.physics &&
               (p.substeps != d.substeps || p.servo != d.servo || p.kp != d.kp || p.kd != d.kd))
             ignored("--substeps, --servo, --kp and --kd",
                     "gait problems (not '" + job.problem + "')");
@@ -154,25 +151,25 @@ gaitlab::cli::Register reg{
         std::tie(job.problem, job.problem_config.objectives) = split_problem_spec(job.problem);
         gaitlab::cli::check_wfg_parameters(job.problem, job.problem_config.position,
                                            job.problem_config.distance);
-        if (nlopt && a->population)
-          ignored("--population", "ga, nsga2, nsga3, moead, smsemoa and random");
-        if (!nlopt && !a->weights.empty())
-          ignored("--weights", "nlopt:* (not '" + job.optimiser + "')");
-        if (job.optimiser != "nsga2" && job.optimiser_config.around_start)
-          ignored("--around-start", "nsga2");
+        if (a->population && !optimiser_takes(job.optimiser, "population"))
+          ignored("--population", optimisers_taking("population"));
+        if (!a->weights.empty() && !optimiser_takes(job.optimiser, "weights"))
+          ignored("--weights", optimisers_taking("weights") + " (not '" + job.optimiser + "')");
+        if (job.optimiser_config.around_start && !optimiser_takes(job.optimiser, "around_start"))
+          ignored("--around-start", optimisers_taking("around_start"));
         if (job.optimiser == "ga" && a->population && a->population <= GaOptions{}.elites)
           throw InputError("--population " + std::to_string(a->population) +
                            " is too small for ga: it carries its best " +
                            std::to_string(GaOptions{}.elites) +
                            " over unchanged, so it needs --population >= " +
                            std::to_string(GaOptions{}.elites + 1));
-        std::string objectives = !a->objectives.empty()
-                                     ? a->objectives
-                                     : (scalar ? "fitness" : "speed,lateral,rotation,gyro");
-        const std::vector<std::string> names =
-            gaitlab::cli::parse_names(objectives, "--objectives");
-        for (auto& n : names) (void)rollout_objective(n);  // unknown names: exit 2 with the list
-        job.problem_config.gait_objectives = names;
+        if (a->objectives.empty()) {
+          give_objectives_for(job.problem_config, job.problem, kind);
+        } else {
+          const auto names = gaitlab::cli::parse_names(a->objectives, "--objectives");
+          for (auto& n : names) (void)rollout_objective(n);  // unknown: exit 2 with the list
+          job.problem_config.gait_objectives = names;
+        }
         job.optimiser_config.population = a->population;
         if (!a->weights.empty()) {
           // With --constraint: the weighted sum subject to the constraints.

@@ -11,8 +11,8 @@
 #include "apps/walk_options.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/run_files.hpp"
-#include "results/run_folder.hpp"
+#include "driver/run_files.hpp"
+#include "driver/run_folder.hpp"
 #include "robots/steve/replay.hpp"
 #include "robots/steve/walk_record.hpp"
 

@@ -8,7 +8,7 @@
 #include "apps/command.hpp"
 #include "apps/walk_options.hpp"
 #include "core/error.hpp"
-#include "results/thesis_table.hpp"
+#include "studies/thesis_table.hpp"
 
 namespace {
 gaitlab::cli::Register reg{
@@ -22,7 +22,11 @@ gaitlab::cli::Register reg{
       auto no_plot = std::make_shared<bool>(false);
       auto no_honest = std::make_shared<bool>(false);
       auto physics = std::make_shared<gaitlab::cli::PhysicsChoice>();
-      gaitlab::cli::add_out(app, o->out, "Output folder", false);
+      auto shard = std::make_shared<std::string>();
+      gaitlab::cli::add_out(app, o->out,
+                            "Output folder, required but with --shard (--out results/thesis "
+                            "regenerates the committed table)",
+                            false);
       gaitlab::cli::add_count(app, "--seeds", o->seeds, "Training seeds per gait", 1,
                               gaitlab::cli::kMaxSeeds)
           ->capture_default_str();
@@ -47,15 +51,36 @@ gaitlab::cli::Register reg{
       gaitlab::cli::add_physics_options(app, *physics);
       gaitlab::cli::add_threads(app, o->threads);
       app.add_option("--work", o->work, "Keep the run folders here (default: a temporary folder)");
+      app.add_option("--shard", *shard,
+                     "K/N: run only the K-th of N slices of the optimisation jobs into --work "
+                     "(required) and write no table, for job arrays; then a run without --shard "
+                     "over the same --work writes the table, finished jobs costing nothing");
       app.add_flag("--no-plot", *no_plot, "Skip front.png (no matplotlib needed)");
       gaitlab::cli::add_json(app, *json, "Machine-readable rows on stdout");
       gaitlab::cli::add_quiet(app, o->quiet);
-      app.callback([o, json, no_plot, no_honest, physics] {
+      app.callback([o, json, no_plot, no_honest, physics, shard] {
         using namespace gaitlab;
+        if (!shard->empty()) cli::parse_shard(*shard, o->shard_index, o->shard_count);
+        if (o->out.empty() && !o->shard_count)
+          throw InputError("--out is required (but with --shard): the folder the table goes to");
         o->physics = cli::physics_options(*physics);
         o->plot = !*no_plot;
         o->honest = !*no_honest;
         const auto r = run_table(*o);
+        if (o->shard_count) {  // no table: the shard's jobs only
+          if (*json)
+            std::cout << nlohmann::ordered_json{{"work", o->work},
+                                                {"shard", *shard},
+                                                {"resumed_jobs", r.resumed_jobs},
+                                                {"seconds", r.seconds}}
+                             .dump()
+                      << "\n";
+          else
+            std::cout << "shard " << *shard << " done: its jobs are in " << o->work
+                      << "/; `gaitlab table --work " << o->work
+                      << " --out DIR` (no --shard) writes the table once every shard is done\n";
+          return;
+        }
         if (*json) {
           nlohmann::ordered_json rows = nlohmann::json::array();
           for (auto& row : r.rows)

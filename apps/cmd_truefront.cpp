@@ -7,7 +7,7 @@
 #include "benchmarks/problems.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/run_folder.hpp"
+#include "driver/run_folder.hpp"
 
 namespace {
 

@@ -9,7 +9,7 @@
 #include "apps/walk_options.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
-#include "results/run_folder.hpp"
+#include "driver/run_folder.hpp"
 #include "robots/steve/rollout.hpp"
 #include "robots/steve/walk_record.hpp"
 

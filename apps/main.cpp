@@ -8,8 +8,8 @@
 #include "apps/command.hpp"
 #include "core/error.hpp"
 #include "core/mpi.hpp"
-#include "results/experiment.hpp"
-#include "results/optimise_job.hpp"
+#include "driver/optimise_job.hpp"
+#include "studies/study_task.hpp"
 
 namespace gaitlab::cli {
 
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   // it returns, by whatever path (the session's destructor stops them), so an exit 2 stays 2.
   gaitlab::mpi::Session mpi(argc, argv);
   if (!mpi.error().empty()) return mpi.silent() ? 2 : fail(2, "error", mpi.error());
-  if (mpi.worker()) return mpi.serve(gaitlab::descriptor_problem, gaitlab::experiment_task);
+  if (mpi.worker()) return mpi.serve(gaitlab::descriptor_problem, gaitlab::study_task);
   CLI::App app{
       "gaitlab: multi-objective optimisation of legged-robot gaits (STEVE, an octopod).\n"
       "Units are SI inside (m, s, rad); degrees only where an option says DEG."};

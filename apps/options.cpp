@@ -156,6 +156,19 @@ CLI::Option* add_urdf(CLI::App& app, std::string& urdf) {
   return add_input_file(app, "--urdf", urdf, "Robot description (URDF)")->capture_default_str();
 }
 
+void parse_shard(const std::string& text, std::size_t& index, std::size_t& count) {
+  const auto slash = text.find('/');
+  const auto whole = [](const std::string& s, std::size_t& v) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+      return false;
+    v = std::stoul(s);
+    return true;
+  };
+  if (slash == std::string::npos || !whole(text.substr(0, slash), index) ||
+      !whole(text.substr(slash + 1), count) || index < 1 || index > count)
+    throw InputError("--shard: expected K/N with 1 <= K <= N (e.g. 2/8), got '" + text + "'");
+}
+
 CLI::Option* add_out(CLI::App& app, std::string& out, const std::string& help, bool required) {
   auto* o = app.add_option("--out", out, help)
                 ->check(CLI::Validator(

@@ -37,6 +37,9 @@ CLI::Validator regular_file();
 CLI::Option* add_count(CLI::App& app, const std::string& flag, std::size_t& value,
                        const std::string& help, std::uint64_t lo, std::uint64_t hi);
 CLI::Option* add_seed(CLI::App& app, std::uint64_t& seed, const std::string& help = "Random seed");
+// "K/N" with 1 <= K <= N (--shard of table and experiment); InputError naming --shard otherwise.
+void parse_shard(const std::string& text, std::size_t& index, std::size_t& count);
+
 CLI::Option* add_threads(CLI::App& app, unsigned& threads,
                          const std::string& help = "Worker threads (0: all cores)");
 CLI::Option* add_json(CLI::App& app, bool& json,

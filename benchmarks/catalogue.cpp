@@ -1,5 +1,7 @@
 #include "benchmarks/catalogue.hpp"
 
+#include <algorithm>
+
 #include "benchmarks/problems.hpp"
 #include "benchmarks/sum_of_values.hpp"
 #include "core/error.hpp"
@@ -11,6 +13,33 @@ std::vector<std::string> problem_names() {
   std::vector<std::string> names = benchmark_names();
   names.insert(names.end(), {"sum-of-values", "gait-basic", "gait-tripod"});
   return names;
+}
+
+namespace {
+bool is_gait(const std::string& name) {
+  return name == "gait-basic" || name == "gait-tripod";
+}
+}  // namespace
+
+ProblemTraits problem_traits(const std::string& spec) {
+  const std::string name = split_problem_spec(spec).first;
+  const auto names = problem_names();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    (void)make_problem(spec);  // the unknown-name InputError, with the list
+  ProblemTraits t;
+  if (is_gait(name)) {
+    t.space_file = t.objective_choice = t.physics = true;
+    t.single_objective = {"fitness"};
+  }
+  return t;
+}
+
+void give_objectives_for(ProblemConfig& config, const std::string& spec, OptimiserKind kind) {
+  const ProblemTraits t = problem_traits(spec);
+  if (!t.objective_choice) return;
+  config.gait_objectives = kind == OptimiserKind::single_objective && !t.single_objective.empty()
+                               ? t.single_objective
+                               : ProblemConfig{}.gait_objectives;
 }
 
 std::unique_ptr<Problem> make_problem(const std::string& spec, const ProblemConfig& config) {
@@ -28,13 +57,10 @@ std::unique_ptr<Problem> make_problem(const std::string& spec, const ProblemConf
         "not " +
         name);
   if (name == "sum-of-values") return std::make_unique<SumOfValues>();
-  if (name.rfind("gait-", 0) == 0) {
-    const std::string gait = name.substr(5);
-    if (gait == "basic" || gait == "tripod") {
-      static const auto robot = steve::Robot::load();
-      return std::make_unique<steve::GaitProblem>(robot, gait, config.space, config.gait_objectives,
-                                                  config.rollout);
-    }
+  if (is_gait(name)) {
+    static const auto robot = steve::Robot::load();
+    return std::make_unique<steve::GaitProblem>(robot, name.substr(5), config.space,
+                                                config.gait_objectives, config.rollout);
   }
   std::string list;
   for (auto& n : problem_names()) list += (list.empty() ? "" : ", ") + n;

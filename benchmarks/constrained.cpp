@@ -4,10 +4,10 @@
 #include <cmath>
 #include <utility>
 
+#include "analysis/hypervolume.hpp"
 #include "benchmarks/benchmark_util.hpp"
 #include "core/constrained_problem.hpp"
 #include "core/error.hpp"
-#include "core/hypervolume.hpp"
 #include "core/reference_directions.hpp"
 
 namespace gaitlab {

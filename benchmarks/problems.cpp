@@ -6,9 +6,9 @@
 #include <functional>
 #include <numbers>
 
+#include "analysis/indicators.hpp"
 #include "benchmarks/benchmark_util.hpp"
 #include "benchmarks/constrained.hpp"
-#include "benchmarks/indicators.hpp"
 #include "benchmarks/wfg.hpp"
 #include "core/error.hpp"
 #include "core/reference_directions.hpp"

@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/hypervolume.hpp"
 #include "benchmarks/benchmark_util.hpp"
 #include "core/error.hpp"
-#include "core/hypervolume.hpp"
 #include "core/pareto.hpp"
 #include "core/reference_directions.hpp"
 

@@ -6,7 +6,7 @@
 #   P/include/gaitlab/<folder>/*.hpp        so `#include "core/problem.hpp"` works as in the tree
 #   P/lib/cmake/gaitlab/                    find_package(gaitlab) -> gaitlab::gaitlab
 #   P/share/gaitlab/robots/steve/...        URDF, gait presets, parameter spaces
-#   P/share/gaitlab/results/reference/      the published figures `table`/`experiment` compare to
+#   P/share/gaitlab/data/reference/         the published figures `table`/`experiment` compare to
 #   P/share/gaitlab/tools/plot_front.py     `table` plots with it
 # The bin -> share layout is fixed: core/paths.cpp looks for ../share/gaitlab next to the binary.
 include(GNUInstallDirs)
@@ -29,7 +29,7 @@ endforeach()
 install(FILES ${CMAKE_SOURCE_DIR}/robots/steve/steve.urdf DESTINATION ${GAITLAB_INSTALL_DATADIR}/robots/steve)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/robots/steve/gaits ${CMAKE_SOURCE_DIR}/robots/steve/spaces
         DESTINATION ${GAITLAB_INSTALL_DATADIR}/robots/steve FILES_MATCHING PATTERN "*.toml")
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/results/reference DESTINATION ${GAITLAB_INSTALL_DATADIR}/results)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/reference DESTINATION ${GAITLAB_INSTALL_DATADIR}/data)
 install(PROGRAMS ${CMAKE_SOURCE_DIR}/tools/plot_front.py DESTINATION ${GAITLAB_INSTALL_DATADIR}/tools)
 
 install(EXPORT gaitlabTargets NAMESPACE gaitlab:: DESTINATION ${GAITLAB_INSTALL_CMAKEDIR})

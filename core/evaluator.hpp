@@ -3,7 +3,7 @@
 // of this header). Results are written by index, so the output never depends on the thread or
 // rank count or on scheduling.
 //
-// Per-run evaluation cache (off by default; results/run.cpp turns it on for one run): while on,
+// Per-run evaluation cache (off by default; driver/run.cpp turns it on for one run): while on,
 // a point of a batch that is bitwise equal to one evaluated earlier with the cache on (in an
 // earlier batch or earlier in the same batch) is answered with that Evaluation instead of being
 // evaluated again, for problems whose Problem::deterministic() holds. Such a problem would have

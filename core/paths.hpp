@@ -1,6 +1,6 @@
 #pragma once
 // Where gaitlab finds the data it ships: the robot files, the gait presets and spaces, the
-// reference tables (results/reference/) and the plot tool, laid out as in the repository. One
+// reference tables (data/reference/) and the plot tool, laid out as in the repository. One
 // root holds them all, found once per process, first match wins:
 //   1. the environment variable GAITLAB_DATA (an error when it holds no gaitlab data),
 //   2. ../share/gaitlab next to the running executable (an installed `gaitlab`, `cmake --install`),

@@ -27,7 +27,7 @@ struct PhysicsOptions {
   // Bullet's sequential-impulse iterations per step, at most: the solve stops early once no
   // row's impulse changes by more than sqrt(solver_residual) N s in an iteration. 10 fixed
   // iterations (Bullet's default) leave the friction of sliding feet unconverged: 5 of 20
-  // random basic walks converged in the step against 11 with these (benchmarks/README.md).
+  // random basic walks converged in the step against 11 with these (docs/speed.md).
   int solver_iterations = 50;
   double solver_residual = 1e-6;  // (N s)^2
   double gravity = 9.81;          // m/s^2, along -z

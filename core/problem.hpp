@@ -4,6 +4,7 @@
 // call from several threads at once (const, no shared mutable state); core/evaluator.hpp is the
 // only place that runs them in parallel. A batched() problem (a Python one) is the exception:
 // it gets whole batches, on one thread.
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <utility>
@@ -40,6 +41,22 @@ struct Evaluation {
   Vector metrics;          // extra named figures recorded alongside (Problem::metric_names)
 };
 
+// One axis of the space in which fronts are compared (indicators, the experiment, the table): an
+// objective or a metric of an Evaluation, made a minimised figure.
+struct IndicatorAxis {
+  std::string name;          // the column's name: neg_<figure> for a negated one
+  bool from_metric = false;  // true: Evaluation::metrics[index]; false: objectives[index]
+  std::size_t index = 0;
+  bool negate = false;    // a maximised figure
+  bool absolute = false;  // |x| before negating (a signed drift)
+
+  double value(const Evaluation& e) const {
+    double x = from_metric ? e.metrics.at(index) : e.objectives.at(index);
+    if (absolute) x = std::fabs(x);
+    return negate ? -x : x;
+  }
+};
+
 class Problem {
  public:
   virtual ~Problem() = default;
@@ -63,6 +80,11 @@ class Problem {
   // Names (with units, e.g. "slip_ratio", "forward_m") of Evaluation::metrics; optimisers ignore
   // them, output files record them. A metric named "fitness" is the thesis's scalar fitness.
   virtual std::vector<std::string> metric_names() const { return {}; }
+  // The space runs on this problem are compared in, whatever objectives a run optimised. Default:
+  // every objective, maximised ones negated. A problem whose variants optimise different
+  // objectives (a gait's scalar fitness or its four figures) names fixed axes, so every run on it
+  // is measured alike.
+  virtual std::vector<IndicatorAxis> indicator_space() const;  // core/problem.cpp
   // The conventional hypervolume reference point in the minimised space (see minimised()), for
   // problems that have one (ZDT/DTLZ: 1.1 per objective); empty when there is none.
   virtual Vector reference_point() const { return {}; }

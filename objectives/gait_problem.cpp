@@ -1,5 +1,6 @@
 #include "objectives/gait_problem.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -44,6 +45,17 @@ std::vector<std::string> GaitProblem::metric_names() const {
           // Leg honesty (issue 12): steps with leg-leg contact, the measured hip-yaw excursion
           // from the sector centre (deg), and planned leg pairs whose footprints overlap.
           "leg_contact_steps", "max_sector_deg", "planned_overlaps"};
+}
+
+std::vector<IndicatorAxis> GaitProblem::indicator_space() const {
+  const auto names = metric_names();
+  auto metric = [&](const char* name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  return {{"neg_speed", true, metric("speed_mps"), true, false},
+          {"lateral", true, metric("lateral_m"), false, true},
+          {"rotation", true, metric("rotation_deg"), false, false},
+          {"gyro", true, metric("gyro_deg"), false, false}};
 }
 
 Vector GaitProblem::metrics(const RolloutResult& r) {

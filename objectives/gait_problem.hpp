@@ -29,6 +29,9 @@ class GaitProblem : public Problem {
   std::vector<std::string> variable_names() const override { return space_.names(); }
   std::vector<ObjectiveInfo> objectives() const override;
   std::vector<std::string> metric_names() const override;
+  // neg_speed, lateral (|lateral_m|), rotation, gyro from the metrics: the thesis's four figures,
+  // whatever objectives this problem optimises (its fitness alone, or the four).
+  std::vector<IndicatorAxis> indicator_space() const override;
   Vector default_point() const override { return space_.default_point(); }
   Evaluation evaluate(const Vector& x) const override;
   // space, rollout_seconds, physics_substeps, physics_merge_fixed_links, physics_servo,

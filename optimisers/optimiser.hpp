@@ -1,6 +1,6 @@
 #pragma once
 // The optimiser plug-in point. An optimiser is a small value with options; it turns a problem and
-// a population into the next population, one generation per call. The driver (results/run.hpp) owns
+// a population into the next population, one generation per call. The driver (driver/run.hpp) owns
 // the budget, checkpoints and progress, so every optimiser gets resume and bit-identity for free.
 #include <memory>
 #include <string>

@@ -1,9 +1,11 @@
 #include "optimisers/registry.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
@@ -18,18 +20,11 @@ namespace gaitlab {
 
 namespace {
 
-using Factory = std::function<std::unique_ptr<Optimiser>(const OptimiserConfig&)>;
-
-using Canonical =
-    std::function<std::string(const std::string&, const std::string&, const std::string&)>;
-
-struct Entry {
-  std::string name;
-  Factory make;
-  std::vector<std::string> options;  // the OptimiserConfig fields `make` reads
-  std::vector<OptimiserSetting> settings = {};
-  Canonical canonical = {};  // empty: no settings
-};
+using Factory = OptimiserEntry::Factory;
+using Canonical = OptimiserEntry::Canonical;
+using Entry = OptimiserEntry;
+constexpr auto single = OptimiserKind::single_objective;
+constexpr auto multi = OptimiserKind::multi_objective;
 
 // ---- settings: one table per optimiser, each row a key bound to a field of its Options -------
 
@@ -252,21 +247,24 @@ Factory make_nlopt(const std::string& algorithm) {
   };
 }
 
-const std::vector<Entry>& registry() {
-  static const std::vector<Entry> table = [] {
+// The built-in optimisers, then any register_optimiser added (start-up only, see registry.hpp).
+std::vector<Entry>& registry() {
+  static std::vector<Entry> table = [] {
     std::vector<Entry> t = {
         // clang-format off
-        {"ga", make_ga, {"population", "objective", "target"}, describe<GaOptions>(), canonical<GaOptions>},
-        {"nsga2", make_nsga2, {"population", "around_start"}, describe<Nsga2Options>(), canonical<Nsga2Options>},
-        {"nsga3", make_nsga3, {"population"}, describe<Nsga3Options>(), canonical<Nsga3Options>},
-        {"moead", make_moead, {"population"}, describe<MoeadOptions>(), canonical<MoeadOptions>},
-        {"smsemoa", make_smsemoa, {"population"}, describe<SmsEmoaOptions>(), canonical<SmsEmoaOptions>},
-        {"random", make_random, {"population", "archive"}},
+        {"ga", single, make_ga, {"population", "objective", "target"}, describe<GaOptions>(), canonical<GaOptions>},
+        {"nsga2", multi, make_nsga2, {"population", "around_start"}, describe<Nsga2Options>(), canonical<Nsga2Options>},
+        {"nsga3", multi, make_nsga3, {"population"}, describe<Nsga3Options>(), canonical<Nsga3Options>},
+        {"moead", multi, make_moead, {"population"}, describe<MoeadOptions>(), canonical<MoeadOptions>},
+        {"smsemoa", multi, make_smsemoa, {"population"}, describe<SmsEmoaOptions>(), canonical<SmsEmoaOptions>},
+        {"random", multi, make_random, {"population", "archive"}},
         // clang-format on
     };
     for (const std::string& a : NloptLocal::algorithms())
-      t.push_back(
-          {"nlopt:" + a, make_nlopt(a), {"evaluations_per_generation", "objective", "weights"}});
+      t.push_back({"nlopt:" + a,
+                   single,
+                   make_nlopt(a),
+                   {"evaluations_per_generation", "objective", "weights"}});
     return t;
   }();
   return table;
@@ -300,6 +298,84 @@ std::vector<std::string> optimiser_options(const std::string& name) {
 
 std::vector<OptimiserSetting> optimiser_settings(const std::string& name) {
   return entry(name).settings;
+}
+
+OptimiserKind optimiser_kind(const std::string& name) {
+  return entry(name).kind;
+}
+
+bool optimiser_takes(const std::string& name, const std::string& option) {
+  const auto& o = entry(name).options;
+  return std::find(o.begin(), o.end(), option) != o.end();
+}
+
+namespace {
+// One item per registry name, a family (nlopt:LN_BOBYQA, nlopt:LN_COBYLA, ...) as one item:
+// "nlopt:LN_BOBYQA|LN_COBYLA" with its members, else "nlopt:*". The registry keeps a family
+// together; a family's kind is its first member's.
+struct Item {
+  std::string text;
+  bool single;
+};
+std::vector<Item> items_of(const std::vector<const Entry*>& entries, bool members) {
+  std::vector<Item> items;
+  std::string family;
+  for (const Entry* e : entries) {
+    const auto colon = e->name.find(':');
+    const std::string f = colon == std::string::npos ? "" : e->name.substr(0, colon + 1);
+    if (!f.empty() && f == family) {
+      if (members) items.back().text.append("|").append(e->name, colon + 1);
+      continue;
+    }
+    family = f;
+    items.push_back(
+        {f.empty() || members ? e->name : f + "*", e->kind == OptimiserKind::single_objective});
+  }
+  return items;
+}
+}  // namespace
+
+std::string optimiser_list_text() {
+  std::vector<const Entry*> all;
+  for (const Entry& e : registry()) all.push_back(&e);
+  std::string s;
+  for (const Item& i : items_of(all, true))
+    s.append(s.empty() ? "" : " | ").append(i.text).append(i.single ? "*" : "");
+  return s + " (*: single-objective)";
+}
+
+std::string optimisers_taking(const std::string& option) {
+  std::vector<const Entry*> taking;
+  for (const Entry& e : registry())
+    if (std::find(e.options.begin(), e.options.end(), option) != e.options.end())
+      taking.push_back(&e);
+  const auto items = items_of(taking, false);
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    s.append(i == 0 ? "" : i + 1 == items.size() ? " and " : ", ").append(items[i].text);
+  return s;
+}
+
+void register_optimiser(OptimiserEntry e) {
+  const bool plain = !e.name.empty() && std::all_of(e.name.begin(), e.name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == ':' ||
+           c == '.';
+  });
+  if (!plain)  // it becomes a folder name, a CSV cell and a TOML string
+    throw std::invalid_argument("register_optimiser: name '" + e.name +
+                                "' is not [A-Za-z0-9_.:-]+");
+  if (!e.make) throw std::invalid_argument("register_optimiser: '" + e.name + "' has no factory");
+  for (const Entry& have : registry())
+    if (have.name == e.name)
+      throw std::invalid_argument("register_optimiser: '" + e.name + "' is already registered");
+  static const std::vector<std::string> known = {
+      "population", "objective",   "target", "archive", "evaluations_per_generation",
+      "weights",    "around_start"};
+  for (const std::string& o : e.options)
+    if (std::find(known.begin(), known.end(), o) == known.end())
+      throw std::invalid_argument("register_optimiser: '" + e.name +
+                                  "' reads no OptimiserConfig field '" + o + "'");
+  registry().push_back(std::move(e));
 }
 
 OptimiserSettings canonical_settings(const std::string& name, const std::vector<std::string>& texts,

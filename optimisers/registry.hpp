@@ -1,6 +1,7 @@
 #pragma once
 // Optimisers by name. Adding one: its own file plus one line in registry.cpp's table.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,37 @@ struct OptimiserConfig {
   OptimiserSettings settings;
 };
 
+// One setting of an optimiser's own algorithm (SBX and mutation indices, neighbourhood size,
+// ...): its key, its default as text, and what it is (with its valid range or choices).
+struct OptimiserSetting {
+  std::string key, default_value, help;
+};
+
+// What an optimiser returns: the best point of one objective (or of a weighted sum), or a front.
+// Drivers ask this, never the name: a single-objective optimiser on a problem with a scalar form
+// (benchmarks/catalogue.hpp, ProblemTraits::single_objective) is given that form.
+enum class OptimiserKind { single_objective, multi_objective };
+
+// One registry line: the name, the kind, the factory, the OptimiserConfig fields it reads (see
+// optimiser_options), and its own settings with their canonical text (none: both empty).
+struct OptimiserEntry {
+  using Factory = std::function<std::unique_ptr<Optimiser>(const OptimiserConfig&)>;
+  using Canonical =
+      std::function<std::string(const std::string&, const std::string&, const std::string&)>;
+  std::string name;
+  OptimiserKind kind = OptimiserKind::multi_objective;
+  Factory make;
+  std::vector<std::string> options;
+  std::vector<OptimiserSetting> settings = {};
+  Canonical canonical = {};
+};
+
+// Adds an optimiser after the built-in ones (registry.cpp's table is where a new one normally
+// goes; this is for a plug-in or a test). Call at start-up, before any run: the registry is not
+// locked. std::invalid_argument for an empty or non-[A-Za-z0-9_.:-] name, a taken name, no
+// factory, or an option that is no OptimiserConfig field.
+void register_optimiser(OptimiserEntry entry);
+
 // "ga", "nsga2", "random", "nlopt:LN_BOBYQA", ... InputError for an unknown name (listing the
 // valid ones) or options the optimiser rejects.
 std::unique_ptr<Optimiser> make_optimiser(const std::string& name, const OptimiserConfig& config);
@@ -45,12 +77,17 @@ std::vector<std::string> optimiser_names();
 // weighted_sum scalarisation): a driver refuses the others, which would do nothing.
 // InputError for an unknown name.
 std::vector<std::string> optimiser_options(const std::string& name);
+// Whether optimiser_options(name) holds `option`. InputError for an unknown name.
+bool optimiser_takes(const std::string& name, const std::string& option);
+// InputError for an unknown name.
+OptimiserKind optimiser_kind(const std::string& name);
+// Every optimiser for a help text, in registry order, a family as one item and single-objective
+// ones starred: "ga* | nsga2 | ... | nlopt:LN_BOBYQA|LN_COBYLA* (*: single-objective)".
+std::string optimiser_list_text();
+// The optimisers whose options hold `option`, for a message: "ga, nsga2 and random", a family as
+// "nlopt:*"; "" when none.
+std::string optimisers_taking(const std::string& option);
 
-// One setting of an optimiser's own algorithm (SBX and mutation indices, neighbourhood size,
-// ...): its key, its default as text, and what it is (with its valid range or choices).
-struct OptimiserSetting {
-  std::string key, default_value, help;
-};
 // The settings optimiser `name` takes (empty for one without: random, nlopt:*), in a fixed
 // order. InputError for an unknown name.
 std::vector<OptimiserSetting> optimiser_settings(const std::string& name);

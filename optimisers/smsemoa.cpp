@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "analysis/hypervolume.hpp"
 #include "core/error.hpp"
-#include "core/hypervolume.hpp"
 #include "optimisers/operators.hpp"
 
 namespace gaitlab {

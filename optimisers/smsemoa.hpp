@@ -12,7 +12,7 @@
 // range counts as 1) against the reference point 2 in every objective (the nadir plus one
 // range, a scale-free form of the paper's nadir + 1):
 // - 2 objectives: exact by the sorted-front formula, O(n log n);
-// - 3 and 4 objectives: exact, every member's exclusive volume (core/hypervolume.hpp's
+// - 3 and 4 objectives: exact, every member's exclusive volume (analysis/hypervolume.hpp's
 //   exclusive_contributions: at 3, one sweep in f3 per member, stopping once its corner is
 //   covered; at 4, each member's box less the hypervolume of its limit set);
 // - 5 and more: a Monte Carlo estimate from `samples` uniform points of the box between the
@@ -21,7 +21,7 @@
 //   share); `samples` (default 10,000) bounds the step's cost at samples x front size x M.
 //   Exact contributions cost 4.0-4.6 ms per step at M = 5 against 0.6 ms for the estimate.
 // Cost per step, DTLZ2, population 100, one thread, the population warmed up for 30 generations
-// (BM_SmsEmoaStep in benchmarks/smsemoa_bench.cpp, CPU time): see benchmarks/README.md.
+// (BM_SmsEmoaStep in perf/smsemoa_bench.cpp, CPU time): see docs/speed.md.
 // Ties (duplicates, zero contributions) remove the member of highest index (the newest). A worst
 // front of infeasible members (equal violation) loses its highest index too. Stateless between
 // steps, so a resumed run continues exactly.

@@ -1,7 +1,7 @@
 // The `gaitlab` Python module's C++ half (the package is python/gaitlab/): bindings over the
 // C++ API, not a second implementation. Problems from the catalogue (benchmarks/catalogue), a
 // problem written in Python (python/py_problem.hpp), every optimiser of the registry with its
-// OptimiserConfig fields as keyword arguments, the run driver through results/optimise_job (the
+// OptimiserConfig fields as keyword arguments, the run driver through driver/optimise_job (the
 // code `gaitlab optimise` runs, so the files are the CLI's), the indicators, non-dominated
 // sorting and `gaitlab walk --json`'s record. Matrices are float64 NumPy arrays, one row per
 // point. The GIL is released while gaitlab works; only a Python problem's evaluate takes it.
@@ -19,18 +19,18 @@
 #include <string>
 #include <vector>
 
+#include "analysis/indicators.hpp"
 #include "benchmarks/catalogue.hpp"
-#include "benchmarks/indicators.hpp"
 #include "benchmarks/problems.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
 #include "core/pareto.hpp"
+#include "driver/optimise_job.hpp"
+#include "driver/run_files.hpp"
 #include "optimisers/registry.hpp"
 #include "python/py_problem.hpp"
-#include "results/experiment.hpp"
-#include "results/optimise_job.hpp"
-#include "results/run_files.hpp"
 #include "robots/steve/walk_record.hpp"
+#include "studies/experiment.hpp"
 
 namespace py = pybind11;
 using namespace gaitlab;
@@ -111,10 +111,6 @@ struct CatalogueProblem {
                                            // unless given)
 };
 
-bool is_gait(const std::string& name) {
-  return name.rfind("gait-", 0) == 0;
-}
-
 CatalogueProblem make_catalogue(const std::string& name, std::size_t objectives,
                                 const std::optional<std::vector<std::string>>& gait_objectives,
                                 const std::string& space, std::optional<double> seconds,
@@ -130,8 +126,9 @@ CatalogueProblem make_catalogue(const std::string& name, std::size_t objectives,
   }
   c.config.space = space;
   if (seconds) c.config.rollout.seconds = *seconds;
-  const bool gait = is_gait(name);
-  if (!gait && (gait_objectives || !space.empty() || seconds))
+  const ProblemTraits traits = problem_traits(name);
+  if ((gait_objectives && !traits.objective_choice) || (!space.empty() && !traits.space_file) ||
+      (seconds && !traits.physics))
     throw InputError("gait_objectives, space and seconds apply to gait problems only, not '" +
                      name + "'");
   // The benchmarks check their own counts (make_benchmark: ZDT, bnh and osy have 2, DTLZ, WFG
@@ -244,7 +241,6 @@ py::dict optimise(const py::object& problem_arg, const std::string& optimiser,
   OptimiseJob job;
   job.optimiser = optimiser;
   OptimiserConfig& oc = job.optimiser_config;
-  const bool scalar = optimiser == "ga" || optimiser.rfind("nlopt:", 0) == 0;
   if (!population.is_none()) {
     check_option(optimiser, "population");
     oc.population = count_of(population, "population");
@@ -291,11 +287,10 @@ py::dict optimise(const py::object& problem_arg, const std::string& optimiser,
   if (rp.catalogue) {
     job.problem = rp.catalogue->name;
     job.problem_config = rp.catalogue->config;
-    // The CLI's default objectives of a gait run.
-    if (is_gait(job.problem) && !rp.catalogue->gait_objectives_given)
-      job.problem_config.gait_objectives =
-          scalar ? std::vector<std::string>{"fitness"}
-                 : std::vector<std::string>{"speed", "lateral", "rotation", "gyro"};
+    // The CLI's default objectives for this optimiser (a gait's fitness for a single-objective
+    // one).
+    if (!rp.catalogue->gait_objectives_given)
+      give_objectives_for(job.problem_config, job.problem, optimiser_kind(optimiser));
   } else {
     job.problem = rp.user->name();
     job.problem_object = rp.user;

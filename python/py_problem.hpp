@@ -1,5 +1,5 @@
 #pragma once
-// A problem written in Python, seen by gaitlab as a Problem (README, "Use gaitlab from Python"):
+// A problem written in Python, seen by gaitlab as a Problem (docs/python.md):
 // an object with `lower`, `upper`, `objectives` and `evaluate(X) -> F` on a whole batch, and
 // optionally `name`, `integer`, `variable_names`, `metrics` (then evaluate returns (F, M)),
 // `constraints` ("NAME<=V" on an objective or metric), `reference_point`, `deterministic`.

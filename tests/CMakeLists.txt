@@ -13,7 +13,7 @@ endif()
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/generated/mpiexec_path.hpp
      CONTENT "#pragma once\n#define GAITLAB_MPIEXEC \"${mpiexec}\"\n")
 # One test binary per folder; tests/<folder>/<name>_test.cpp mirrors <folder>/<name>.cpp.
-foreach(dir core robots objectives optimisers benchmarks results apps)
+foreach(dir core analysis robots objectives optimisers benchmarks driver studies apps)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
   list(FILTER test_sources EXCLUDE REGEX ".*/core/mpi_test\\.cpp$")  # tests_mpi, below
   if(test_sources)
@@ -40,6 +40,7 @@ foreach(t MpiWire.EvaluationRoundTripsBitExact MpiWire.TruncatedMessageThrows
           MpiCli.InputErrorExitsTwoUnderMpirunWithoutHanging
           MpiCli.ExperimentRunsWholeRunsOnTheWorkersWithTheThreadsOnlyFiles
           MpiCli.ExperimentRunRefusedOnAWorkerIsAnExitTwo
+          MpiCli.TableJobsRunOnTheWorkersAndGiveTheThreadsOnlyTable
           MpiNone.StartedAsSeveralRanksWithoutMpiExitsTwoAndWritesNothing)
   add_test(NAME ${t} COMMAND tests_mpi --gtest_filter=${t} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(${t} PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"

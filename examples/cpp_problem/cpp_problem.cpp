@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks/indicators.hpp"  // nondominated, hypervolume
-#include "core/evaluator.hpp"         // Evaluator: batches, threads
-#include "core/problem.hpp"           // Problem: the interface a user problem implements
+#include "analysis/indicators.hpp"  // nondominated, hypervolume
+#include "core/evaluator.hpp"       // Evaluator: batches, threads
+#include "core/problem.hpp"         // Problem: the interface a user problem implements
 #include "core/rng.hpp"
 #include "optimisers/nsga2.hpp"
 
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   gaitlab::Evaluator evaluator(threads);
   gaitlab::Rng rng(seed);
 
-  // What gaitlab's run driver (results/run.hpp) does, minus its run folder and checkpoints.
+  // What gaitlab's run driver (driver/run.hpp) does, minus its run folder and checkpoints.
   gaitlab::Population current = nsga2.initialise(problem, {}, evaluator, rng);
   for (std::size_t g = 0; g < generations; ++g)
     current = nsga2.evolve(problem, current, evaluator, rng);

@@ -3,7 +3,7 @@
 Import from the build tree with ``PYTHONPATH=build/python /usr/bin/python3``; ``cmake --install``
 puts the package in PREFIX/lib/python3/dist-packages. Matrices are float64 NumPy arrays with one
 row per point. Indicators and sorting take *minimised* objective vectors (maximised objectives
-negated). The README section "Use gaitlab from Python" describes a problem written in Python.
+negated). docs/python.md describes a problem written in Python.
 """
 
 import json

@@ -245,8 +245,13 @@ std::string replay_html(const Robot& robot, const std::vector<ReplayWalk>& walks
   const std::size_t mark = std::string("<!-- THREE -->").size();
   const std::size_t data_mark = std::string("<!-- DATA -->").size();
   if (data_at < three) throw std::runtime_error(std::string(kPageTemplate) + ": DATA before THREE");
-  return page.substr(0, three) + "<script>\n" + script_safe(assets.three_js) +
-         "\n</script>\n<script>\n" + script_safe(assets.orbit_controls) + "\n</script>" +
+  // three.js and OrbitControls.js are MIT-licensed (Debian libjs-three): the notice goes with
+  // every copy, and Debian's minified file carries none.
+  return page.substr(0, three) +
+         "<script>\n/*! three.js r111 and OrbitControls.js, MIT License, Copyright (c) 2010-2017 "
+         "three.js authors (https://threejs.org/license) */\n" +
+         script_safe(assets.three_js) + "\n</script>\n<script>\n" +
+         script_safe(assets.orbit_controls) + "\n</script>" +
          page.substr(three + mark, data_at - three - mark) +
          "<script type=\"application/json\" id=\"" + kDataId + "\">" + script_safe(data.dump()) +
          "</script>" + page.substr(data_at + data_mark);

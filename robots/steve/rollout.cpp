@@ -219,7 +219,7 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   // Slip relative to the body points' travel (rollout.hpp); their mean speed is floored at
   // 1 mm/s so a standing robot reports its foot creep, not a division by ~0.
   r.slip_ratio = slip_count ? slip_sum / std::max(body_travel, 1e-3 * dt * slip_count) : 0;
-  r.left_sector = r.max_sector_deg > kSectorHalfWidth * kRadToDeg;
+  r.left_sector = r.max_sector_deg > kSectorHalfWidthDeg;
   for (int a = 0; a < kLegCount; ++a)
     for (int b = a + 1; b < kLegCount; ++b)
       if (touched[a][b] || touched[b][a])

@@ -129,6 +129,9 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int leg_index, dou
                  RotationPath path = RotationPath::circle);
 // Hip-yaw sector half-width: 8 legs share 360 degrees.
 inline constexpr double kSectorHalfWidth = 3.14159265358979323846 / 8.0;
+// The same in degrees, for the figures (max_sector_deg) and their flags.
+inline constexpr double kSectorHalfWidthDeg = 22.5;
+static_assert(kSectorHalfWidth * (180.0 / 3.14159265358979323846) == kSectorHalfWidthDeg);
 bool in_sector(const LegGeometry& leg, const Eigen::Vector3d& p_body);
 
 // Leg-overlap check of the planned stance paths (the "eq. (12)" check of issue 12; the repository

@@ -1,8 +1,8 @@
 #pragma once
 // `gaitlab walk` as a library call, so the CLI and the Python module (python/) read the same
 // walk and give the same record: the walk parameters a request names (preset, then a params file
-// over it) and the rollout's record, field by field `gaitlab walk --json` (README, "gaitlab walk
-// output").
+// over it) and the rollout's record, field by field `gaitlab walk --json` (docs/commands.md,
+// "gaitlab walk --json fields", which a test keeps complete).
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>

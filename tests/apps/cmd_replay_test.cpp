@@ -18,7 +18,7 @@ using ::testing::HasSubstr;
 using testing::Outcome;
 class CmdReplay : public testing::CliTest {};
 
-const std::string kTrained = source_path("results/thesis/params/trained_tripod.toml");
+const std::string kTrained = source_path("tests/data/params/trained_tripod.toml");
 
 TEST_F(CmdReplay, TrainedTripodPageIsTheWalkAndSmall) {
   const auto j = run_json("replay --params " + kTrained + " --out " + path("page.html"));
@@ -40,7 +40,7 @@ TEST_F(CmdReplay, TrainedTripodPageIsTheWalkAndSmall) {
 }
 
 TEST_F(CmdReplay, SeveralWalksInOnePagePresetFirst) {
-  const std::string tripod = source_path("results/thesis/params/tripod.toml");
+  const std::string tripod = source_path("tests/data/params/tripod.toml");
   const auto j = run_json("replay --seconds 0.5 --preset --params " + kTrained + " --params " +
                           tripod + " --out " + path("page.html"));
   ASSERT_EQ(j["walks"].size(), 3u) << j.dump();

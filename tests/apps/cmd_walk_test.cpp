@@ -3,6 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <set>
+
+#include "core/paths.hpp"
 #include "tests/cli_fixture.hpp"
 
 namespace gaitlab {
@@ -51,6 +55,29 @@ TEST_F(CmdWalk, HelpSaysForwardMeansLittleForATurn) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, ::testing::HasSubstr("mean little"));
   EXPECT_THAT(r.out, ::testing::HasSubstr("--rotation-path"));
+}
+
+// Every field `walk --json` prints has a row in docs/commands.md's field table, and every row
+// is a field it prints: the table cannot fall behind the record (robots/steve/walk_record.cpp).
+TEST_F(CmdWalk, EveryJsonFieldIsDocumentedAndEveryDocumentedFieldPrinted) {
+  const auto j = run_json("walk --seconds 0.2 --json");
+  std::ifstream in(source_path("docs/commands.md"));
+  ASSERT_TRUE(in) << "docs/commands.md";
+  std::set<std::string> documented;
+  bool in_table = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("## ", 0) == 0) in_table = line == "## gaitlab walk --json fields";
+    if (in_table && line.rfind("| `", 0) == 0) {
+      const auto end = line.find('`', 3);
+      ASSERT_NE(end, std::string::npos) << line;
+      EXPECT_TRUE(documented.insert(line.substr(3, end - 3)).second) << "twice: " << line;
+    }
+  }
+  ASSERT_FALSE(documented.empty()) << "no '## gaitlab walk --json fields' table";
+  for (auto it = j.begin(); it != j.end(); ++it)
+    EXPECT_TRUE(documented.count(it.key())) << it.key() << " is printed but not documented";
+  for (const std::string& name : documented)
+    EXPECT_TRUE(j.contains(name)) << name << " is documented but not printed";
 }
 
 }  // namespace

@@ -69,7 +69,9 @@ TEST_F(ProgressCli, ExperimentShowsProgressInsideEachRun) {
   ASSERT_EQ(r.code, 0) << r.err;
   // Lines mode prints a run's first in-run line at once (later ones at most every 10 s).
   EXPECT_THAT(r.err, HasSubstr("run 0/2  evaluations 100  in zdt1 nsga2 seed 1: generation 0/5"));
-  EXPECT_THAT(r.err, HasSubstr("run 2/2  evaluations 600  zdt1 nsga2 seed 2"));
+  // Evaluations are the experiment's so far (core/progress.hpp: in total), not the last run's.
+  EXPECT_THAT(r.err, HasSubstr("run 1/2  evaluations 600  zdt1 nsga2 seed 1"));
+  EXPECT_THAT(r.err, HasSubstr("run 2/2  evaluations 1200  zdt1 nsga2 seed 2"));
   // On 2 threads the two runs go side by side and either may end last.
   const Outcome both =
       run("experiment --problems zdt1 --optimisers nsga2 --seeds 2 "
@@ -77,7 +79,7 @@ TEST_F(ProgressCli, ExperimentShowsProgressInsideEachRun) {
           path("exp2"));
   ASSERT_EQ(both.code, 0) << both.err;
   EXPECT_THAT(both.err, HasSubstr("run 1/2  evaluations 600  zdt1 nsga2 seed "));
-  EXPECT_THAT(both.err, HasSubstr("run 2/2  evaluations 600  zdt1 nsga2 seed "));
+  EXPECT_THAT(both.err, HasSubstr("run 2/2  evaluations 1200  zdt1 nsga2 seed "));
 }
 
 TEST_F(ProgressCli, TerminalGetsOneUpdatingLine) {

@@ -188,7 +188,7 @@ TEST_F(Cli, IndicatorsRejectBadInput) {
 }
 
 // Hypervolume by inclusion-exclusion over every subset of the (minimised) points: slow, but
-// shares no code with benchmarks/indicators.cpp. Points must strictly dominate `ref`.
+// shares no code with analysis/indicators.cpp. Points must strictly dominate `ref`.
 double brute_hypervolume(const std::vector<Vector>& pts, const Vector& ref) {
   double total = 0;
   for (std::size_t mask = 1; mask < (std::size_t{1} << pts.size()); ++mask) {

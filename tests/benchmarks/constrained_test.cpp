@@ -7,7 +7,7 @@
 #include <iostream>
 #include <numbers>
 
-#include "benchmarks/indicators.hpp"
+#include "analysis/indicators.hpp"
 #include "core/constrained_problem.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"

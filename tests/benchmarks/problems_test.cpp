@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "benchmarks/indicators.hpp"
+#include "analysis/indicators.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 

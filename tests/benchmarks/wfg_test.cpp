@@ -7,7 +7,7 @@
 #include <numbers>
 #include <string>
 
-#include "benchmarks/indicators.hpp"
+#include "analysis/indicators.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 

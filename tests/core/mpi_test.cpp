@@ -26,9 +26,9 @@
 
 #include "core/csv.hpp"
 #include "core/evaluator.hpp"
+#include "driver/run_files.hpp"
+#include "driver/run_folder.hpp"
 #include "mpiexec_path.hpp"
-#include "results/run_files.hpp"
-#include "results/run_folder.hpp"
 #include "tests/gaitlab_binary.hpp"
 #include "tests/temp_path.hpp"
 
@@ -413,6 +413,39 @@ TEST(MpiCli, ExperimentRunsWholeRunsOnTheWorkersWithTheThreadsOnlyFiles) {
   EXPECT_EQ(pids.size(), 2u);
   EXPECT_EQ(pids.count(lock_pid(r)), 0u);
   EXPECT_EQ(pids.count(""), 0u);
+}
+
+// The table's optimisation jobs go to the workers as whole runs (studies/batch.hpp), into a
+// --work folder every rank sees; the table is the threads-only one but for its wall-time line.
+TEST(MpiCli, TableJobsRunOnTheWorkersAndGiveTheThreadsOnlyTable) {
+  SKIP_WITHOUT_MPI();
+  const std::string table = std::string(GAITLAB_BINARY) +
+                            " table --seeds 1 --generations 1 --no-honest --no-plot --quiet "
+                            "--threads 1 ";
+  const fs::path t = fresh("table-threads"), r = fresh("table-ranks3");
+  std::string err;
+  ASSERT_EQ(shell(table + "--out " + (t / "out").string(), &err), 0) << err;
+  ASSERT_EQ(shell(mpirun(3) + table + "--work " + (r / "work").string() + " --out " +
+                      (r / "out").string(),
+                  &err),
+            0)
+      << err;
+  // table.md but its "Produced by" line (wall time, threads or ranks).
+  auto body = [](const std::string& md) {
+    std::istringstream in(md);
+    std::string out;
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("Produced by", 0) != 0) out += line + "\n";
+    return out;
+  };
+  for (const char* f : {"table.csv", "outcomes.csv", "nsga2_basic_front.csv",
+                        "nsga2_tripod_front.csv", "params/trained_basic.toml"})
+    EXPECT_EQ(bytes(t / "out" / f), bytes(r / "out" / f)) << f;
+  const std::string ranked = bytes(r / "out/table.md");
+  EXPECT_EQ(body(bytes(t / "out/table.md")), body(ranked));
+  EXPECT_NE(ranked.find("on 2 MPI worker ranks (1 threads each)"), std::string::npos) << ranked;
+  // Rank 0 read the workers' finished runs back: that is not a resume from --work.
+  EXPECT_EQ(ranked.find("resumed from `--work`"), std::string::npos) << ranked;
 }
 
 TEST(MpiCli, ExperimentRunRefusedOnAWorkerIsAnExitTwo) {

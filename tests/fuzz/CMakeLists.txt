@@ -7,7 +7,7 @@ add_library(gaitlab_fuzz_lib STATIC
             ${CMAKE_SOURCE_DIR}/core/csv.cpp ${CMAKE_SOURCE_DIR}/core/param_space.cpp
             ${CMAKE_SOURCE_DIR}/core/paths.cpp ${CMAKE_SOURCE_DIR}/core/toml_guard.cpp
             ${CMAKE_SOURCE_DIR}/robots/steve/walk.cpp
-            ${CMAKE_SOURCE_DIR}/results/run_files.cpp ${CMAKE_SOURCE_DIR}/core/pareto.cpp
+            ${CMAKE_SOURCE_DIR}/driver/run_files.cpp ${CMAKE_SOURCE_DIR}/core/pareto.cpp
             # walk.cpp's gait presets need STEVE's model, hence the kinematics chain
             ${CMAKE_SOURCE_DIR}/robots/steve/leg.cpp ${CMAKE_SOURCE_DIR}/robots/steve/steve_model.cpp
             ${CMAKE_SOURCE_DIR}/core/kinematics.cpp ${CMAKE_SOURCE_DIR}/core/urdf_model.cpp)

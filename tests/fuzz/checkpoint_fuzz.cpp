@@ -1,4 +1,4 @@
-// libFuzzer target for the checkpoint readers in results/run_files.hpp: parse_state_toml and
+// libFuzzer target for the checkpoint readers in driver/run_files.hpp: parse_state_toml and
 // parse_population_csv against a small fixed problem (2 genes, a minimised and a maximised
 // objective, one metric). The first input byte picks the reader. An InputError is the documented
 // outcome; what parses must write and read back unchanged (the resume guarantee).
@@ -9,8 +9,8 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "driver/run_files.hpp"
 #include "fuzz_check.hpp"
-#include "results/run_files.hpp"
 
 namespace {
 class FuzzProblem : public gaitlab::Problem {

@@ -99,13 +99,13 @@ class RelocatedInstall(InstallTest):
                   "share/gaitlab/robots/steve/gaits/tripod.toml",
                   "share/gaitlab/robots/steve/spaces/basic.toml",
                   "share/gaitlab/robots/steve/spaces/tripod.toml",
-                  "share/gaitlab/results/reference/thesis_table.csv",
-                  "share/gaitlab/results/reference/deb2002.csv",
+                  "share/gaitlab/data/reference/thesis_table.csv",
+                  "share/gaitlab/data/reference/deb2002.csv",
                   "share/gaitlab/tools/plot_front.py"]:
             self.assertTrue(os.path.isfile(os.path.join(self.prefix, f)), f)
         # Every public header of the tree, in the tree's layout, and nothing of the sources.
-        for folder in ["core", "robots/steve", "objectives", "optimisers", "benchmarks",
-                       "results"]:
+        for folder in ["core", "analysis", "robots/steve", "objectives", "optimisers", "benchmarks",
+                       "driver", "studies"]:
             want = sorted(f for f in os.listdir(os.path.join(SOURCE, folder)) if f.endswith(".hpp"))
             got = sorted(os.listdir(os.path.join(self.prefix, "include", "gaitlab", folder)))
             self.assertEqual(got, want, folder)

@@ -13,7 +13,7 @@
 
 #include "benchmarks/problems.hpp"
 #include "core/error.hpp"
-#include "results/run.hpp"
+#include "driver/run.hpp"
 #include "test_problems.hpp"
 #include "tests/temp_path.hpp"
 

@@ -14,8 +14,8 @@
 #include "benchmarks/problems.hpp"
 #include "core/error.hpp"
 #include "core/reference_directions.hpp"
+#include "driver/run.hpp"
 #include "optimisers/nsga2.hpp"
-#include "results/run.hpp"
 #include "test_problems.hpp"
 #include "tests/temp_path.hpp"
 

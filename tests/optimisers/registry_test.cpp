@@ -206,5 +206,64 @@ TEST(Registry, ASettingChangesTheRunAndItsDefaultDoesNot) {
   EXPECT_NE(xs(base), xs(other));
 }
 
+// A plug-in's optimiser: random search under its own name.
+class Dummy : public RandomSearch {
+ public:
+  using RandomSearch::RandomSearch;
+  std::string name() const override { return "test-dummy"; }
+};
+
+TEST(Registry, HelpAndMessagesComeFromTheRegistry) {
+  EXPECT_EQ(optimiser_list_text(),
+            "ga* | nsga2 | nsga3 | moead | smsemoa | random | "
+            "nlopt:LN_BOBYQA|LN_COBYLA|LN_NELDERMEAD|LN_SBPLX* (*: single-objective)");
+  EXPECT_EQ(optimisers_taking("population"), "ga, nsga2, nsga3, moead, smsemoa and random");
+  EXPECT_EQ(optimisers_taking("weights"), "nlopt:*");
+  EXPECT_EQ(optimisers_taking("objective"), "ga and nlopt:*");
+  EXPECT_EQ(optimiser_kind("ga"), OptimiserKind::single_objective);
+  EXPECT_EQ(optimiser_kind("nlopt:LN_COBYLA"), OptimiserKind::single_objective);
+  EXPECT_EQ(optimiser_kind("smsemoa"), OptimiserKind::multi_objective);
+  EXPECT_THROW(optimiser_kind("nsga4"), InputError);
+}
+
+TEST(Registry, RegisteredOptimiserIsListedDescribedAndMadeLikeABuiltIn) {
+  auto make = [](const OptimiserConfig& c) -> std::unique_ptr<Optimiser> {
+    RandomSearchOptions o;
+    if (c.population) o.population = c.population;
+    return std::make_unique<Dummy>(o);
+  };
+  register_optimiser({"test-dummy", OptimiserKind::single_objective, make, {"population"}});
+  EXPECT_EQ(optimiser_names().back(), "test-dummy");
+  EXPECT_EQ(optimiser_kind("test-dummy"), OptimiserKind::single_objective);
+  EXPECT_TRUE(optimiser_takes("test-dummy", "population"));
+  EXPECT_FALSE(optimiser_takes("test-dummy", "weights"));
+  EXPECT_THAT(optimiser_list_text(), ::testing::HasSubstr(" | test-dummy* (*: single-objective)"));
+  EXPECT_EQ(optimisers_taking("population"),
+            "ga, nsga2, nsga3, moead, smsemoa, random and test-dummy");
+  OptimiserConfig c;
+  c.population = 7;
+  const auto zdt1 = make_benchmark("zdt1");
+  // Made by its factory with the driver's config: random search's run, bit for bit.
+  auto xs = [](const Population& p) {
+    std::vector<Vector> v;
+    for (auto& i : p) v.push_back(i.x);
+    return v;
+  };
+  EXPECT_EQ(xs(test::drive(*make_optimiser("test-dummy", c), *zdt1, 2, 3, 1)),
+            xs(test::drive(*make_optimiser("random", c), *zdt1, 2, 3, 1)));
+  c.population = 9;
+  EXPECT_NE(xs(test::drive(*make_optimiser("test-dummy", c), *zdt1, 2, 3, 1)),
+            xs(test::drive(*make_optimiser("random", OptimiserConfig{}), *zdt1, 2, 3, 1)));
+  // A second line for one name, a name no folder or CSV cell can hold, an option no driver sets.
+  EXPECT_THROW(register_optimiser({"test-dummy", OptimiserKind::multi_objective, make, {}}),
+               std::invalid_argument);
+  EXPECT_THROW(register_optimiser({"a,b", OptimiserKind::multi_objective, make, {}}),
+               std::invalid_argument);
+  EXPECT_THROW(register_optimiser({"test-other", OptimiserKind::multi_objective, make, {"eta"}}),
+               std::invalid_argument);
+  EXPECT_THROW(register_optimiser({"test-none", OptimiserKind::multi_objective, nullptr, {}}),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace gaitlab

@@ -10,11 +10,11 @@
 #include <fstream>
 #include <iostream>
 
+#include "analysis/hypervolume.hpp"
 #include "benchmarks/problems.hpp"
 #include "core/error.hpp"
-#include "core/hypervolume.hpp"
+#include "driver/run.hpp"
 #include "optimisers/nsga2.hpp"
-#include "results/run.hpp"
 #include "test_problems.hpp"
 #include "tests/temp_path.hpp"
 

@@ -154,8 +154,8 @@ inline bool identical(const Population& a, const Population& b) {
 #include <iterator>
 #include <string>
 
+#include "driver/run.hpp"
 #include "optimisers/optimiser.hpp"
-#include "results/run.hpp"
 #include "tests/temp_path.hpp"
 
 namespace gaitlab::test {
@@ -174,7 +174,7 @@ inline Population drive(const Optimiser& opt, const Problem& problem, std::size_
   return pop;
 }
 
-// The resume contract through the run driver (results/run): a run of `total` generations on one
+// The resume contract through the run driver (driver/run): a run of `total` generations on one
 // thread against one of `first` generations on two threads resumed to `total` on one. front.csv
 // and checkpoint/population.csv must be byte-identical (history.csv differs in wall time only).
 inline void expect_resume_byte_identical(const Optimiser& opt, const Problem& problem,

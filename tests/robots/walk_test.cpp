@@ -230,7 +230,7 @@ TEST(Walk, RolloutIsDeterministic) {
 
 TEST(Walk, ThesisFitnessReproducesTheThesisColumn) {
   // eq. (19) on the thesis's own rows. The table prints Y to 0.1 mm, so 1000 Y carries +-0.05.
-  const auto t = read_csv(source_path("results/reference/thesis_table.csv"));
+  const auto t = read_csv(source_path("data/reference/thesis_table.csv"));
   ASSERT_EQ(t.rows.size(), 4u);
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     EXPECT_NEAR(
@@ -401,7 +401,8 @@ TEST(Walk, SlipRatioOfAnOnTheSpotTurnIsSane) {
   }
 }
 
-// ---- Rotation along a circular path, eqs. (15)-(18) (walk.hpp, README "Rotation path") ----
+// ---- Rotation along a circular path, eqs. (15)-(18) (walk.hpp, robots/steve/README.md "Rotation
+// path") ----
 
 TEST(RotationPath, Eq15ArcAngleIsTurnRateTimesTime) {
   // theta = omega t. The basic gait's stance, 320 units x 5/720 s = 2.2222 s, at 20 deg/s turns
@@ -631,7 +632,8 @@ TEST(RotationPath, MirroredCommandPlansAndStepsMirrored) {
 // both rotation paths: at most 0.013 deg of yaw, 0.13 mm lateral and forward, 0.033 deg of
 // heading (walks that move). The tolerances are about 4x those. The preset's own -omega walk (its
 // sets not swapped) is the mirror walk half a cycle later, which differs by up to 1.7 deg of yaw,
-// 12.6 deg of heading and 13 mm (README): that is the gait's phase, not the physics.
+// 12.6 deg of heading and 13 mm (robots/steve/README.md): that is the gait's phase, not the
+// physics.
 TEST(RotationPath, MirroredTripodWalkIsMirroredWithinTolerance) {
   constexpr double kYawTolDeg = 0.05, kLateralTolM = 5e-4, kHeadingTolDeg = 0.1;
   struct Case {

@@ -49,7 +49,7 @@ def main():
         check(any("undefined_function" in l for l in console),
               "an uncaught error is found in the console log")
 
-        trained = os.path.join(SRC, "results", "thesis", "params", "trained_tripod.toml")
+        trained = os.path.join(SRC, "tests", "data", "params", "trained_tripod.toml")
         page = os.path.join(tmp, "trained_tripod.html")
         subprocess.run([BIN, "replay", "--params", trained, "--out", page], check=True)
         # ... and on a replay page whose player fails while it sets up.

@@ -1,0 +1,196 @@
+#include "driver/run_folder.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
+#include "core/csv.hpp"
+#include "core/error.hpp"
+
+namespace gaitlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kLockFile = "gaitlab.lock";
+
+std::string read_all(int fd) {
+  std::string text;
+  char buf[256];
+  for (off_t at = 0;;) {
+    const ssize_t n = ::pread(fd, buf, sizeof buf, at);
+    if (n <= 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    at += n;
+    if (text.size() > 4096) break;  // not a lock file of ours: its size is a few bytes
+  }
+  return text;
+}
+
+// The value after "key " on its line of a lock file's text, or "".
+std::string lock_field(const std::string& text, const std::string& key) {
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, end - at);
+    if (line.rfind(key + " ", 0) == 0) return line.substr(key.size() + 1);
+    at = end + 1;
+  }
+  return {};
+}
+
+bool all_digits(const std::string& s) {
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+}
+
+std::vector<std::string> list(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return out;
+  for (auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == kLockFile) continue;
+    out.push_back(name + (e.is_directory(ec) ? "/" : ""));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+bool is_temporary_name(const std::string& filename) {
+  // NAME.tmp.<pid>.<n>
+  const std::size_t last = filename.rfind('.');
+  if (last == std::string::npos || !all_digits(filename.substr(last + 1))) return false;
+  const std::size_t pid = filename.rfind('.', last - 1);
+  if (pid == std::string::npos || pid < 4 || !all_digits(filename.substr(pid + 1, last - pid - 1)))
+    return false;
+  return filename.compare(pid - 4, 4, ".tmp") == 0;
+}
+
+std::string list_entries(const std::vector<std::string>& entries) {
+  std::string out;
+  const std::size_t shown = std::min<std::size_t>(entries.size(), 5);
+  for (std::size_t i = 0; i < shown; ++i) out += (i ? ", " : "") + entries[i];
+  if (entries.size() > shown) out += " and " + std::to_string(entries.size() - shown) + " more";
+  return out;
+}
+
+RunFolder::RunFolder(const std::string& dir, const std::string& command, const std::string& flag)
+    : dir_(dir), command_(command), flag_(flag) {
+  const std::string where = flag_ + " '" + dir + "'";
+  if (dir.empty()) throw InputError(flag_ + " must name a folder");
+  std::error_code ec;
+  const auto status = fs::status(dir_, ec);
+  if (fs::exists(status) && !fs::is_directory(status))
+    throw InputError(where + " is a file, not a folder");
+  fs::create_directories(dir_, ec);
+  if (ec) throw InputError(where + ": cannot create the folder (" + ec.message() + ")");
+  const fs::path lock = dir_ / kLockFile;
+  fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (fd_ < 0)
+    throw InputError(where + ": cannot create its lock file " + kLockFile + " (" +
+                     std::strerror(errno) + ")");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    const std::string text = read_all(fd_);
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK) {
+      const std::string pid = lock_field(text, "pid");
+      throw InputError(where + " is in use by another gaitlab run (pid " +
+                       (all_digits(pid) ? pid : std::string("unknown")) + ")");
+    }
+    throw InputError(where + ": cannot lock " + kLockFile + " (" + std::strerror(err) + ")");
+  }
+  previous_ = lock_field(read_all(fd_), "gaitlab");
+  // The pid for the message of a second run; the folder's owner stays as it was until claim().
+  const std::string text = (previous_.empty() ? "" : "gaitlab " + previous_ + "\n") + "pid " +
+                           std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 ||
+      ::pwrite(fd_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
+    const int err = errno;
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(where + ": cannot write its lock file " + kLockFile + " (" +
+                     std::strerror(err) + ")");
+  }
+}
+
+RunFolder::~RunFolder() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+}
+
+std::vector<std::string> RunFolder::entries() const {
+  return list(dir_);
+}
+
+std::vector<std::string> RunFolder::entries(const std::string& sub) const {
+  return list(dir_ / sub);
+}
+
+void RunFolder::claim() {
+  const std::string text = "gaitlab " + command_ + "\npid " + std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 ||
+      ::pwrite(fd_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()))
+    throw InputError(flag_ + " '" + dir_.string() + "': cannot write its lock file " + kLockFile +
+                     " (" + std::strerror(errno) + ")");
+  previous_ = command_;
+  // Under the lock no other writer is active: any temporary here is a killed writer's.
+  std::error_code ec;
+  std::vector<fs::path> folders{dir_};
+  for (auto& e : fs::directory_iterator(dir_, ec))
+    if (e.is_directory(ec)) folders.push_back(e.path());
+  for (auto& f : folders)
+    for (auto& e : fs::directory_iterator(f, ec))
+      if (e.is_regular_file(ec) && is_temporary_name(e.path().filename().string()))
+        fs::remove(e.path(), ec);
+}
+
+void RunFolder::write(const std::string& relative, const std::string& text) {
+  write_file_atomic(path(relative).string(), text);
+  if (after_step) after_step("write " + relative);
+}
+
+void RunFolder::rename(const std::string& from, const std::string& to) {
+  std::error_code ec;
+  fs::rename(path(from), path(to), ec);
+  if (ec)
+    throw InputError(flag_ + " '" + dir_.string() + "': cannot rename " + from + " to " + to +
+                     " (" + ec.message() + ")");
+  if (after_step) after_step("rename " + from + " " + to);
+}
+
+void RunFolder::remove(const std::string& relative) {
+  std::error_code ec;
+  fs::remove_all(path(relative), ec);
+  if (ec)
+    throw InputError(flag_ + " '" + dir_.string() + "': cannot remove " + relative + " (" +
+                     ec.message() + ")");
+  if (after_step) after_step("remove " + relative);
+}
+
+std::string RunFolder::refusal(const std::string& why) const {
+  return flag_ + " '" + dir_.string() + "' holds " + list_entries(entries()) + ": " + why;
+}
+
+void check_output_file(const std::string& path, const std::string& flag, bool force) {
+  if (path.empty()) throw InputError(flag + " must name a file");
+  std::error_code ec;
+  const auto status = fs::status(path, ec);
+  if (fs::is_directory(status) || path.back() == '/')
+    throw InputError(flag + " '" + path + "' is a folder; name a file to write");
+  if (fs::exists(status) && !force)
+    throw InputError(flag + " '" + path +
+                     "' exists; nothing is overwritten unless --force is given");
+}
+
+}  // namespace gaitlab
