@@ -6,6 +6,7 @@
 
 #include "apps/command.hpp"
 #include "core/error.hpp"
+#include "optimisers/registry.hpp"
 #include "studies/experiment.hpp"
 
 namespace {
@@ -30,8 +31,8 @@ gaitlab::cli::Register reg{
                      "gait-basic, gait-tripod; NAME:M for a scalable benchmark with M objectives "
                      "(dtlz2:5)");
       app.add_option("--optimisers", a->optimisers,
-                     "Comma-separated optimisers: ga, nsga2, nsga3, moead, smsemoa, random, "
-                     "nlopt:ALGO, or names given by --variant");
+                     "Comma-separated optimisers, or names given by --variant: " +
+                         gaitlab::optimiser_list_text());
       app.add_option(
           "--constraint", a->constraints,
           "NAME<=VALUE or NAME>=VALUE on an objective or metric, for every run (e.g. "

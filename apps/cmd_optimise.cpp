@@ -14,6 +14,7 @@
 #include "driver/optimise_job.hpp"
 #include "objectives/objectives.hpp"
 #include "optimisers/ga.hpp"
+#include "optimisers/registry.hpp"
 
 namespace {
 struct Args {
@@ -34,10 +35,7 @@ struct Args {
 
 gaitlab::cli::Register reg{
     "optimise",
-    "Run an optimiser (ga, nsga2, nsga3, moead, smsemoa, random, nlopt:ALGO) on a gait or "
-    "benchmark "
-    "problem; "
-    "writes "
+    "Run an optimiser (--optimiser lists them) on a gait or benchmark problem; writes "
     "DIR/front.csv, DIR/history.csv, DIR/checkpoint/ and, for gaits, DIR/best.toml (and "
     "DIR/front/<row>.toml for every front row of a multi-objective run)",
     [](CLI::App& app) {
@@ -64,12 +62,11 @@ gaitlab::cli::Register reg{
       app.add_option(
           "--objectives", a->objectives,
           "Gait objectives by name, each once: speed, lateral, rotation, gyro, fitness "
-          "(default: fitness for ga and nlopt, all four others for nsga2, nsga3, moead, smsemoa "
-          "and random)");
+          "(default: fitness for a single-objective optimiser, the four others for the rest)");
       gaitlab::cli::add_count(
           app, "--population", a->population,
-          "Population size of ga, nsga2, nsga3, moead, smsemoa and random (default: the "
-          "optimiser's; nsga3 and moead: from their reference directions)",
+          "Population size of " + gaitlab::optimisers_taking("population") +
+              " (default: the optimiser's; nsga3 and moead: from their reference directions)",
           1, gaitlab::cli::kMaxPopulation);
       gaitlab::cli::add_count(
           app, "--generations", a->job.generations,
@@ -87,7 +84,7 @@ gaitlab::cli::Register reg{
       app.add_option("--constraint", a->constraints,
                      "NAME<=VALUE or NAME>=VALUE on an objective or metric (e.g. gyro<=40, "
                      "slip_ratio<=0.2), in its own unit; points that break one are infeasible "
-                     "(ga, nsga2, nsga3, moead, smsemoa, random, nlopt:LN_COBYLA)");
+                     "(an optimiser that cannot take constraints refuses them, exit 2)");
       app.add_option("--weights", a->weights,
                      "nlopt: minimise the weighted sum of the objectives (maximised ones "
                      "negated), w1,w2,...; with --constraint, subject to the constraints");

@@ -463,6 +463,17 @@ PYBIND11_MODULE(_gaitlab, m) {
   m.def("problem_names", &problem_names, "Every catalogue problem name.");
   m.def("optimiser_names", &optimiser_names, "Every optimiser name, in registry order.");
   m.def(
+      "optimiser_kind",
+      [](const std::string& name) {
+        return optimiser_kind(name) == OptimiserKind::single_objective ? "single_objective"
+                                                                       : "multi_objective";
+      },
+      py::arg("name"),
+      "'single_objective' or 'multi_objective', as the registry declares it (InputError for an "
+      "unknown name).");
+  m.def("optimisers_taking", &optimisers_taking, py::arg("option"),
+        "The optimisers whose options hold `option` (registry order, a family as 'nlopt:*').");
+  m.def(
       "optimiser_settings",
       [](const std::string& name) {
         py::dict d;

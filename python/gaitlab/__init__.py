@@ -34,9 +34,11 @@ from ._gaitlab import (  # noqa: F401,E402  (re-exported)
     nadir_reference,
     non_dominated_sort,
     nondominated,
+    optimiser_kind,
     optimiser_names,
     optimiser_options,
     optimiser_settings,
+    optimisers_taking,
     problem,
     problem_names,
     spread,
@@ -46,7 +48,8 @@ __all__ = [
     "InputError", "Problem", "Result", "convergence", "crowding_distances", "experiment", "gd",
     "hypervolume",
     "igd", "igd_plus", "nadir_reference", "non_dominated_sort", "nondominated", "optimise",
-    "optimiser_names", "optimiser_options", "optimiser_settings", "problem", "problem_names",
+    "optimiser_kind", "optimiser_names", "optimiser_options", "optimiser_settings",
+    "optimisers_taking", "problem", "problem_names",
     "spread", "walk",
 ]
 

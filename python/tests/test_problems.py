@@ -13,6 +13,15 @@ def test_catalogue_names():
     assert any(n.startswith("nlopt:") for n in gaitlab.optimiser_names())
 
 
+def test_the_registry_declares_kinds_and_options():
+    kinds = {n: gaitlab.optimiser_kind(n) for n in gaitlab.optimiser_names()}
+    assert kinds["ga"] == "single_objective" and kinds["nsga2"] == "multi_objective"
+    assert all(kinds[n] == "single_objective" for n in kinds if n.startswith("nlopt:"))
+    assert gaitlab.optimisers_taking("weights") == "nlopt:*"
+    with pytest.raises(gaitlab.InputError, match="unknown optimiser 'nsga4'"):
+        gaitlab.optimiser_kind("nsga4")
+
+
 def test_zdt1_description_and_values():
     p = gaitlab.problem("zdt1")
     assert p.name == "zdt1" and p.dimension == 30
