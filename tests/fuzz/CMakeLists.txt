@@ -5,7 +5,7 @@ set(GAITLAB_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
                        -fno-omit-frame-pointer -g -O1 -D_GLIBCXX_ASSERTIONS)
 add_library(gaitlab_fuzz_lib STATIC
             ${CMAKE_SOURCE_DIR}/core/csv.cpp ${CMAKE_SOURCE_DIR}/core/param_space.cpp
-            ${CMAKE_SOURCE_DIR}/core/paths.cpp ${CMAKE_SOURCE_DIR}/core/toml_guard.cpp
+            ${CMAKE_SOURCE_DIR}/core/problem.cpp ${CMAKE_SOURCE_DIR}/core/paths.cpp ${CMAKE_SOURCE_DIR}/core/toml_guard.cpp
             ${CMAKE_SOURCE_DIR}/robots/steve/walk.cpp
             ${CMAKE_SOURCE_DIR}/driver/run_files.cpp ${CMAKE_SOURCE_DIR}/core/pareto.cpp
             # walk.cpp's gait presets need STEVE's model, hence the kinematics chain
