@@ -2,7 +2,7 @@
 """Overhead per evaluation of a problem written in Python against the same problem in C++:
 NSGA-II on ZDT1 (30 variables), once with the built-in zdt1 and once with a NumPy ZDT1 whose
 values are bitwise the built-in's (so both runs take the same path, checked), one thread each.
-    PYTHONPATH=build/python /usr/bin/python3 python/benchmarks/overhead.py [--generations 200]
+    PYTHONPATH=build/python /usr/bin/python3 perf/python_overhead.py [--generations 200]
 Prints the wall time of both runs (best of --repeats), the time spent inside the NumPy
 evaluate, and per evaluation: the total overhead and the binding's share (total minus NumPy).
 """

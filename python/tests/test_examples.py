@@ -1,4 +1,4 @@
-"""examples/python_*.py and python/benchmarks/overhead.py run (small budgets), so they do not rot."""
+"""examples/python_*.py and perf/python_overhead.py run (small budgets), so they do not rot."""
 import os
 import subprocess
 import sys
@@ -37,7 +37,7 @@ def test_user_problem_example_refuses_bad_input(tmp_path, source_dir):
 
 
 def test_overhead_benchmark(source_dir):
-    p = run(source_dir / "python/benchmarks/overhead.py", "--generations", 3, "--population", 20,
+    p = run(source_dir / "perf/python_overhead.py", "--generations", 3, "--population", 20,
             "--repeats", 1)
     assert p.returncode == 0, p.stderr
     assert "identical results" in p.stdout and "us/evaluation" in p.stdout

@@ -231,11 +231,13 @@ WalkParams gait_preset(const std::string& name, const SteveModel& model) {
 
 namespace {
 // A double as TOML text: format_double's shortest exact text, which for a whole number is digits
-// alone and so reads back as a TOML integer; past int64 (|v| >= 2^63) that integer does not
-// parse, so it gets a ".0" (found by params_fuzz: looking_distance = -9223372036854775808e1).
+// alone and so reads back as a TOML integer. Past 2^53 such an integer need not equal a double
+// (toml++ then refuses it as a number: looking_distance = -9223372036854770000), past 2^63 it
+// does not parse; there it gets a ".0" and reads back as the float it is (both found by
+// params_fuzz).
 std::string toml_double(double v) {
   std::string t = format_double(v);
-  if (std::abs(v) >= 9223372036854775808.0 && t.find_first_of(".eEni") == std::string::npos)
+  if (std::abs(v) >= 9007199254740992.0 && t.find_first_of(".eEni") == std::string::npos)
     t += ".0";
   return t;
 }

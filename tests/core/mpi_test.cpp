@@ -30,6 +30,7 @@
 #include "driver/run_folder.hpp"
 #include "mpiexec_path.hpp"
 #include "tests/gaitlab_binary.hpp"
+#include "tests/studies/table_md.hpp"
 #include "tests/temp_path.hpp"
 
 using namespace gaitlab;
@@ -430,19 +431,12 @@ TEST(MpiCli, TableJobsRunOnTheWorkersAndGiveTheThreadsOnlyTable) {
                   &err),
             0)
       << err;
-  // table.md but its "Produced by" line (wall time, threads or ranks).
-  auto body = [](const std::string& md) {
-    std::istringstream in(md);
-    std::string out;
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind("Produced by", 0) != 0) out += line + "\n";
-    return out;
-  };
   for (const char* f : {"table.csv", "outcomes.csv", "nsga2_basic_front.csv",
                         "nsga2_tripod_front.csv", "params/trained_basic.toml"})
     EXPECT_EQ(bytes(t / "out" / f), bytes(r / "out" / f)) << f;
   const std::string ranked = bytes(r / "out/table.md");
-  EXPECT_EQ(body(bytes(t / "out/table.md")), body(ranked));
+  EXPECT_EQ(gaitlab::testing::table_md_body(bytes(t / "out/table.md")),
+            gaitlab::testing::table_md_body(ranked));
   EXPECT_NE(ranked.find("on 2 MPI worker ranks (1 threads each)"), std::string::npos) << ranked;
   // Rank 0 read the workers' finished runs back: that is not a resume from --work.
   EXPECT_EQ(ranked.find("resumed from `--work`"), std::string::npos) << ranked;

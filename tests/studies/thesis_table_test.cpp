@@ -14,6 +14,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "robots/steve/rollout.hpp"
+#include "tests/studies/table_md.hpp"
 #include "tests/temp_path.hpp"
 
 using namespace gaitlab;
@@ -283,14 +284,8 @@ TEST(ThesisTable, ShardsThenARunOverTheirWorkGiveTheTableOfOneRun) {
        {"table.csv", "outcomes.csv", "nsga2_basic_front.csv", "nsga2_tripod_front.csv",
         "params/trained_basic.toml", "params/trained_tripod.toml", "params/basic.toml"})
     EXPECT_EQ(bytes(whole / f), bytes(merged / f)) << f;
-  auto body = [](const std::string& md) {
-    std::istringstream in(md);
-    std::string out;
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind("Produced by", 0) != 0) out += line + "\n";
-    return out;
-  };
-  EXPECT_EQ(body(bytes(whole / "table.md")), body(bytes(merged / "table.md")));
+  EXPECT_EQ(gaitlab::testing::table_md_body(bytes(whole / "table.md")),
+            gaitlab::testing::table_md_body(bytes(merged / "table.md")));
   EXPECT_NE(bytes(merged / "table.md").find("4 of its optimisation jobs resumed"),
             std::string::npos);
 }
