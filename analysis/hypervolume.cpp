@@ -47,6 +47,37 @@ Flat filter_nondominated(const Flat& in) {
     return std::lexicographical_compare(in.at(a), in.at(a) + d, in.at(b), in.at(b) + d);
   });
   Flat out{d, {}};
+  bool finite = true;
+  for (double x : in.v) finite = finite && !std::isnan(x);
+  if (finite && d == 2) {
+    // Every kept point has f0 <= p's, so one weakly dominates p exactly when the smallest kept
+    // f1 is <= p's: O(N log N).
+    double least = std::numeric_limits<double>::infinity();
+    for (std::size_t i : order) {
+      const double* p = in.at(i);
+      if (!out.v.empty() && least <= p[1]) continue;
+      least = std::min(least, p[1]);
+      out.v.insert(out.v.end(), p, p + d);
+    }
+    return out;
+  }
+  if (finite && d == 3) {
+    // Kept points' (f1, f2) as a staircase (f2 falling as f1 rises): the step at or left of p's
+    // f1 holds the least f2 of every kept point with f1 <= p's. O(N log N), the same points in
+    // the same order as the scan below.
+    std::map<double, double> stairs;
+    for (std::size_t i : order) {
+      const double* p = in.at(i);
+      auto it = stairs.upper_bound(p[1]);
+      if (it != stairs.begin() && std::prev(it)->second <= p[2]) continue;
+      // p's step removes the steps it dominates in (f1, f2): f1 >= p's with f2 >= p's.
+      it = stairs.lower_bound(p[1]);
+      while (it != stairs.end() && it->second >= p[2]) it = stairs.erase(it);
+      stairs[p[1]] = p[2];
+      out.v.insert(out.v.end(), p, p + d);
+    }
+    return out;
+  }
   for (std::size_t i : order) {
     const double* p = in.at(i);
     bool dominated = false;

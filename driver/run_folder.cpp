@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -57,7 +58,7 @@ std::vector<std::string> list(const fs::path& dir) {
   if (!fs::is_directory(dir, ec)) return out;
   for (auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (name == kLockFile) continue;
+    if (name.rfind(kLockFile, 0) == 0) continue;  // gaitlab.lock and a shard's gaitlab.lock.*
     out.push_back(name + (e.is_directory(ec) ? "/" : ""));
   }
   std::sort(out.begin(), out.end());
@@ -84,6 +85,28 @@ std::string list_entries(const std::vector<std::string>& entries) {
   return out;
 }
 
+int open_lock_file(const fs::path& file, const std::string& where) {
+  const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0666);
+  if (fd < 0) {
+    const int err = errno;
+    throw InputError(where + ": cannot open its lock file " + file.filename().string() +
+                     (err == ELOOP ? " (it is a symbolic link, which is not followed)"
+                                   : " (" + std::string(std::strerror(err)) + ")"));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(where + ": its lock file " + file.filename().string() +
+                     " is not a regular file; remove it");
+  }
+  return fd;
+}
+
+std::string lock_holder(int fd) {
+  const std::string pid = lock_field(read_all(fd), "pid");
+  return all_digits(pid) ? pid : std::string("unknown");
+}
+
 RunFolder::RunFolder(const std::string& dir, const std::string& command, const std::string& flag)
     : dir_(dir), command_(command), flag_(flag) {
   const std::string where = flag_ + " '" + dir + "'";
@@ -94,11 +117,7 @@ RunFolder::RunFolder(const std::string& dir, const std::string& command, const s
     throw InputError(where + " is a file, not a folder");
   fs::create_directories(dir_, ec);
   if (ec) throw InputError(where + ": cannot create the folder (" + ec.message() + ")");
-  const fs::path lock = dir_ / kLockFile;
-  fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (fd_ < 0)
-    throw InputError(where + ": cannot create its lock file " + kLockFile + " (" +
-                     std::strerror(errno) + ")");
+  fd_ = open_lock_file(dir_ / kLockFile, where);
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     const std::string text = read_all(fd_);

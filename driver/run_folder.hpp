@@ -16,6 +16,14 @@
 
 namespace gaitlab {
 
+// Opens (creating it if absent) the lock file `file` for flock: O_NOFOLLOW, and refused unless it
+// is a regular file, so a symbolic link, FIFO or folder planted there is never followed or
+// written through. InputError starting with `where` otherwise. Returns the descriptor.
+int open_lock_file(const std::filesystem::path& file, const std::string& where);
+
+// The pid a lock file's text names ("pid N" line), or "unknown".
+std::string lock_holder(int fd);
+
 class RunFolder {
  public:
   // Creates `dir` when absent and locks it for `command` ("optimise", "experiment", "table");

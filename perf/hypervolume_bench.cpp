@@ -63,3 +63,20 @@ BENCHMARK(BM_ExclusiveContributions)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+// The non-dominated filter (nondominated(): every indicator's first step) on N mutually
+// non-dominated points, its worst case: O(N log N) in 2 and 3 objectives (issue 34).
+void BM_NondominatedFilter(benchmark::State& state) {
+  const auto m = static_cast<std::size_t>(state.range(0));
+  const auto n = static_cast<std::size_t>(state.range(1));
+  const auto pts = sphere_points(m, n);
+  std::size_t kept = 0;
+  for (auto _ : state) {
+    kept = gaitlab::nondominated(pts).size();
+    benchmark::DoNotOptimize(kept);
+  }
+  state.counters["kept"] = static_cast<double>(kept);
+}
+BENCHMARK(BM_NondominatedFilter)
+    ->ArgsProduct({{2, 3}, {10000, 100000, 1000000}})
+    ->Unit(benchmark::kMillisecond);

@@ -233,27 +233,53 @@ struct ProblemInfo {
 };
 
 // A shard's hold on DIR: a shared flock on DIR/gaitlab.lock, so shards run side by side while a
-// run without a shard (RunFolder's exclusive flock) cannot start, nor a shard during one.
-class SharedLock {
+// run without a shard (RunFolder's exclusive flock) cannot start, nor a shard during one; and an
+// exclusive one on DIR/gaitlab.lock.shard-K-of-N, so the same shard twice at once is refused
+// (its pid named) before either touches a run.
+class ShardLock {
  public:
-  explicit SharedLock(const fs::path& dir) {
-    const std::string lock = (dir / "gaitlab.lock").string();
-    fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-    if (fd_ < 0) throw InputError("--out '" + dir.string() + "': cannot open " + lock);
-    if (::flock(fd_, LOCK_SH | LOCK_NB) != 0) {
-      ::close(fd_);
-      throw InputError("--out '" + dir.string() +
-                       "' is in use by another gaitlab command (not a --shard of this "
+  ShardLock(const fs::path& dir, std::size_t index, std::size_t count) {
+    const std::string where = "--out '" + dir.string() + "'";
+    shared_ = open_lock_file(dir / "gaitlab.lock", where);
+    if (::flock(shared_, LOCK_SH | LOCK_NB) != 0) {
+      ::close(shared_);
+      throw InputError(where +
+                       " is in use by another gaitlab command (not a --shard of this "
                        "experiment); wait for it to finish");
     }
+    const std::string name =
+        "gaitlab.lock.shard-" + std::to_string(index) + "-of-" + std::to_string(count);
+    own_ = open_lock_file(dir / name, where);
+    if (::flock(own_, LOCK_EX | LOCK_NB) != 0) {
+      const std::string pid = lock_holder(own_);
+      ::close(own_);
+      ::close(shared_);
+      throw InputError(where + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
+                       " is already running there (pid " + pid + ")");
+    }
+    const std::string text = "pid " + std::to_string(::getpid()) + "\n";
+    if (::ftruncate(own_, 0) != 0 ||
+        ::pwrite(own_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
+      ::close(own_);
+      ::close(shared_);
+      throw InputError(where + ": cannot write " + name);
+    }
   }
-  ~SharedLock() { ::close(fd_); }
-  SharedLock(const SharedLock&) = delete;
-  SharedLock& operator=(const SharedLock&) = delete;
+  ~ShardLock() {
+    ::close(own_);
+    ::close(shared_);
+  }
+  ShardLock(const ShardLock&) = delete;
+  ShardLock& operator=(const ShardLock&) = delete;
 
  private:
-  int fd_ = -1;
+  int shared_ = -1, own_ = -1;
 };
+
+// gaitlab.lock and the shards' locks: the folder's own, never listed as its contents.
+bool is_lock_name(const std::string& name) {
+  return name.rfind("gaitlab.lock", 0) == 0;
+}
 
 void write(ExperimentResult& r, const fs::path& path, const std::string& text) {
   write_file_atomic(path.string(), text);
@@ -296,8 +322,14 @@ bool run_cell(const ExperimentOptions& o, const Cell& c, const Space& space,
   job.out = c.dir.string();
   job.quiet = true;
   job.resume = fs::exists(c.dir / "checkpoint" / "state.toml");
-  // No committed generation: whatever a killed first generation left is discarded.
-  if (!job.resume && fs::exists(c.dir)) fs::remove_all(c.dir);
+  // No committed generation: whatever a killed first generation left is discarded, under the
+  // run's lock (a live writer's folder is refused, its pid named) and keeping the lock file, which
+  // another process may hold.
+  if (!job.resume && fs::exists(c.dir)) {
+    const RunFolder held(c.dir.string(), "optimise", "run folder");
+    for (const auto& e : fs::directory_iterator(c.dir))
+      if (e.path().filename() != "gaitlab.lock") fs::remove_all(e.path());
+  }
   fs::create_directories(c.dir);
   auto log = std::make_shared<GenerationLog>((c.dir / "generations.csv").string(), space);
   job.on_generation = [log, on_generation](std::size_t g, std::size_t e, const Population& pop) {
@@ -553,14 +585,14 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   // a folder that is empty or already this experiment's (experiment.toml equal to the grid).
   const bool sharded = o.shard_count > 0;
   std::unique_ptr<RunFolder> folder;
-  std::unique_ptr<SharedLock> shard_lock;
+  std::unique_ptr<ShardLock> shard_lock;
   std::vector<std::string> entries;
   if (sharded) {
     fs::create_directories(out);
-    shard_lock = std::make_unique<SharedLock>(out);
+    shard_lock = std::make_unique<ShardLock>(out, o.shard_index, o.shard_count);
     for (const auto& e : fs::directory_iterator(out)) {
       const std::string name = e.path().filename().string();
-      if (name != "gaitlab.lock") entries.push_back(name + (e.is_directory() ? "/" : ""));
+      if (!is_lock_name(name)) entries.push_back(name + (e.is_directory() ? "/" : ""));
     }
     std::sort(entries.begin(), entries.end());
   } else {

@@ -247,6 +247,34 @@ TEST(ExclusiveContributions, HandComputed3D) {
   EXPECT_THROW(exclusive_contributions({{0, 1}}, {2, 2, 2}), InputError);
 }
 
+// The O(N log N) filters of 2 and 3 objectives keep exactly the points, in the same order, that
+// the pairwise scan keeps (written out here), on inputs full of ties and duplicates; 4
+// objectives take the scan itself.
+TEST(Nondominated, FastFiltersKeepWhatThePairwiseScanKeeps) {
+  Rng rng(34);
+  for (std::size_t m : {2u, 3u, 4u})
+    for (int round = 0; round < 20; ++round) {
+      std::vector<Vector> pts;
+      const int range = round % 2 ? 6 : 1000;  // many ties, or few
+      for (int i = 0; i < 400; ++i) {
+        Vector p(m);
+        for (double& c : p)
+          c = static_cast<double>(rng.below(static_cast<std::uint64_t>(range) + 1));
+        pts.push_back(p);
+      }
+      std::vector<Vector> sorted = pts, expected;
+      std::sort(sorted.begin(), sorted.end());
+      for (const Vector& p : sorted) {
+        bool dominated = false;
+        for (const Vector& k : expected)
+          dominated = dominated || std::equal(k.begin(), k.end(), p.begin(),
+                                              [](double a, double b) { return a <= b; });
+        if (!dominated) expected.push_back(p);
+      }
+      EXPECT_EQ(nondominated(pts), expected) << "m " << m << " round " << round;
+    }
+}
+
 TEST(Nondominated, RemovesDominatedAndDuplicates) {
   const auto nd = nondominated({{2, 2}, {1, 3}, {2, 2}, {3, 3}, {3, 1}, {1, 4}});
   EXPECT_EQ(nd, (std::vector<Vector>{{1, 3}, {2, 2}, {3, 1}}));

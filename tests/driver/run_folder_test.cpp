@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -56,6 +57,32 @@ TEST(RunFolder, ASecondOpenIsRefusedNamingTheHoldersPid) {
                 HasSubstr("in use by another gaitlab run"));
   }
   EXPECT_NO_THROW(RunFolder again(d.string(), "optimise"));  // released with the first
+}
+
+// A lock file that is a symbolic link is refused, not followed: its target keeps its bytes. A
+// FIFO or a folder there is refused too, without blocking.
+TEST(RunFolder, ALockFileThatIsNotARegularFileIsRefusedNotFollowed) {
+  const fs::path d = fresh_dir("lock_symlink"), target_dir = fresh_dir("lock_target");
+  fs::create_directories(d);
+  fs::create_directories(target_dir);
+  const fs::path target = target_dir / "precious";
+  std::ofstream(target) << "do not truncate me\n";
+  fs::create_symlink(target, d / "gaitlab.lock");
+  try {
+    RunFolder f(d.string(), "optimise");
+    ADD_FAILURE() << "a symlinked lock was followed";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("symbolic link"));
+  }
+  std::ifstream in(target);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "do not truncate me\n");
+  const fs::path fifo = fresh_dir("lock_fifo");
+  fs::create_directories(fifo);
+  ASSERT_EQ(::mkfifo((fifo / "gaitlab.lock").c_str(), 0600), 0);
+  EXPECT_THROW(RunFolder(fifo.string(), "optimise"), InputError);
+  const fs::path folder = fresh_dir("lock_folder");
+  fs::create_directories(folder / "gaitlab.lock");
+  EXPECT_THROW(RunFolder(folder.string(), "optimise"), InputError);
 }
 
 TEST(RunFolder, RemembersWhoseFolderItIsOnlyOnceClaimed) {

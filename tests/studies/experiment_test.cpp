@@ -292,6 +292,62 @@ TEST_F(Experiment, KilledExperimentResumesToTheSameResults) {
   EXPECT_EQ(slurp(path("e/history.csv")), slurp(path("ref/history.csv")));
 }
 
+// Four shards at once, two of them duplicates of the other two, 20 times: of each pair exactly
+// one exits 0 and the other exits 2 naming the holder's pid, before touching a run; the merge
+// then finds every run complete and writes the summary of a single run's grid.
+TEST_F(Experiment, DuplicateShardsAreRefusedAndNeverCorruptTheRun) {
+  const std::string grid =
+      "experiment --problems zdt1,zdt2,zdt3 --optimisers nsga2 --seeds 2 --generations 300 "
+      "--threads 1 --quiet";
+  run_json(grid + " --out " + path("ref"));
+  auto spawn = [&](const std::string& shard, const std::string& out, const std::string& err) {
+    std::vector<std::string> args{GAITLAB_BINARY};
+    std::istringstream words(grid + " --shard " + shard + " --out " + out);
+    for (std::string a; words >> a;) args.push_back(a);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    EXPECT_EQ(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&fa);
+    return pid;
+  };
+  for (int round = 0; round < 20; ++round) {
+    const std::string out = path("e" + std::to_string(round));
+    std::vector<pid_t> pids;
+    const std::vector<std::string> shards{"1/2", "1/2", "2/2", "2/2"};
+    for (std::size_t k = 0; k < shards.size(); ++k)
+      pids.push_back(spawn(shards[k], out, path("err" + std::to_string(k))));
+    std::vector<int> codes;
+    for (pid_t pid : pids) {
+      int status = 0;
+      ::waitpid(pid, &status, 0);
+      codes.push_back(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    }
+    for (std::size_t k = 0; k < shards.size(); k += 2) {
+      const int zeros = (codes[k] == 0) + (codes[k + 1] == 0);
+      EXPECT_EQ(zeros, 1) << "round " << round << " shard " << shards[k] << ": exits " << codes[k]
+                          << ", " << codes[k + 1];
+      const std::size_t loser = codes[k] == 0 ? k + 1 : k;
+      EXPECT_EQ(codes[loser], 2);
+      EXPECT_THAT(slurp(path("err" + std::to_string(loser))),
+                  ::testing::HasSubstr("shard " + shards[k] + " is already running there (pid "));
+    }
+    const auto j = run_json(
+        "experiment --problems zdt1,zdt2,zdt3 --optimisers nsga2 --seeds 2 "
+        "--generations 300 --threads 1 --quiet --merge --out " +
+        out);
+    EXPECT_EQ(j["skipped"], 6) << "round " << round;
+    EXPECT_EQ(without_seconds(slurp(out + "/runs.csv")),
+              without_seconds(slurp(path("ref/runs.csv"))));
+    EXPECT_EQ(slurp(out + "/summary.csv"), slurp(path("ref/summary.csv")));
+  }
+}
+
 // Variants of one optimiser stand side by side under their own names, each run equal to the
 // same optimiser run by `optimise --set`; NAME:M problems run with M objectives.
 TEST_F(Experiment, VariantsStandBesideTheirOptimiserAndEqualOptimiseSet) {

@@ -4,6 +4,8 @@ README's command) and a two-walk page, fails on any JavaScript error (Chromium's
 the page's own error marker), screenshots t = 0 and t = 5 s, and checks that the picture is not
 blank and that the robot moved between the two. Skips (exit 77) only when no Chromium is
 installed. Also checks that the error detection itself fires on a page with an error."""
+import html.parser
+import json
 import os
 import subprocess
 import sys
@@ -32,6 +34,17 @@ def page_errors(chromium, page, t):
     if 'data-replay-ready="' in dom:
         ready = float(dom.split('data-replay-ready="', 1)[1].split('"', 1)[0])
     return console, marker, ready is not None and abs(ready - max(t, 5 / 720)) < 1e-3
+
+
+class DomTags(html.parser.HTMLParser):
+    """Every start tag of a document with its attributes (script and style text is data)."""
+
+    def __init__(self):
+        super().__init__()
+        self.seen = []
+
+    def handle_starttag(self, tag, attrs):
+        self.seen.append((tag, attrs))
 
 
 def main():
@@ -99,6 +112,40 @@ def main():
         check(not shot.screenshot(chromium, two, 2.5, png), "two-walk page screenshot")
         n, _, _ = shot.robot_pixels(shot.read_png(png)[2])
         check(n > 2000, f"two-walk page draws the robots ({n} blue pixels)")
+
+        # Text from a file never becomes markup: parameter files whose name (the panel's "gait"
+        # cell) and file name (the walk's label) carry element, attribute, comment, script-end
+        # and CDATA payloads and non-ASCII text. No injected element or attribute may exist in
+        # the page's DOM, and the page must still reach ready.
+        payloads = [
+            ("<img src=x onerror=\"document.body.setAttribute('data-pwned','name')\">",
+             "<svg onload=\"document.body.setAttribute('data-pwned','label')\">"),
+            ("<!--<script>document.body.setAttribute('data-pwned','comment')</script>",
+             "]]><![CDATA[ <b onmouseover=alert(1)>x 歩行 é"),  # no '/' in a file name
+        ]
+        with open(trained) as f:
+            base = f.read()
+        for k, (name, stem) in enumerate(payloads):
+            params = os.path.join(tmp, stem + ".toml")
+            with open(params, "w", encoding="utf-8") as f:
+                f.write(base.replace('name = "tripod"', "name = " + json.dumps(name, ensure_ascii=False)))
+            hostile = os.path.join(tmp, f"hostile{k}.html")
+            subprocess.run([BIN, "replay", "--seconds", "0.5", "--params", params, "--out", hostile],
+                           check=True, stdout=subprocess.DEVNULL)
+            dom, console = shot.dump_dom(chromium, hostile, 0.25)
+            tags = DomTags()
+            tags.feed(dom)
+            injected = [t for t in tags.seen if t[0] in ("img", "svg", "b")]
+            handlers = [t for t in tags.seen for a in t[1] if a[0].startswith("on")]
+            # The payloads' scripts would mark <body> with data-pwned: the attribute, not the text.
+            pwned = [t for t in tags.seen for a in t[1] if a[0] == "data-pwned"]
+            check(not injected and not handlers and not pwned,
+                  f"hostile page {k}: no injected element, handler or mark "
+                  f"({injected}, {handlers}, {pwned})")
+            check(not console and 'data-replay-ready="' in dom,
+                  f"hostile page {k}: no console error and ready ({console})")
+            shown = name.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+            check(shown in dom, f"hostile page {k}: the name is shown as text")
     print("FAILED: " + "; ".join(failures) if failures else "all passed")
     return 1 if failures else 0
 
