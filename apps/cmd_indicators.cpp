@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "analysis/indicators.hpp"
@@ -66,13 +67,14 @@ Front read_front(const std::string& path) {
     }
   }
   if (t.rows.empty()) throw gaitlab::InputError("'" + path + "' has no data rows");
+  std::set<gaitlab::Vector> seen;  // O(N log N): a million rows take seconds, not hours
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     gaitlab::Vector p;
     for (std::size_t i = 0; i < cols.size(); ++i) {
       const double v = t.number(r, cols[i]);  // NaN / text: InputError naming row and column
       p.push_back(f.maximised[i] ? -v : v);
     }
-    if (std::find(f.points.begin(), f.points.end(), p) == f.points.end()) {
+    if (seen.insert(p).second) {
       f.points.push_back(std::move(p));
       f.row_of.push_back(r);
     }
