@@ -422,9 +422,8 @@ TableResult run_table(const TableOptions& o) {
     const std::string cmd = "'" + python + "' '" + script + "' matrix --front '" + o.out +
                             "/nsga2_basic_front.csv' --label 'NSGA-II basic' --front '" + o.out +
                             "/nsga2_tripod_front.csv' --label 'NSGA-II tripod' --mark '" + o.out +
-                            "/outcomes.csv' --out '" + o.out + "/front.png' >/dev/null";
+                            "/outcomes.csv' --out '" + o.out + "/front.png' --force >/dev/null";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plotting failed: " + cmd);
-    fs::rename(o.out + "/front_matrix.png", o.out + "/front.png");
   }
   if (temp_work) fs::remove_all(work);
   return result;

@@ -250,6 +250,9 @@ def _plt():
 OUT_EXTS = (".png", ".svg", ".pdf")
 
 
+FORCE = False  # --force: an existing output file may be replaced (set by main)
+
+
 def check_out(path):
     ext = os.path.splitext(path)[1].lower()
     if ext not in OUT_EXTS:
@@ -257,6 +260,8 @@ def check_out(path):
     d = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(d):
         raise InputError("--out '%s': directory '%s' does not exist" % (path, d))
+    if os.path.lexists(path) and not FORCE:
+        raise InputError("--out '%s' exists; give --force to replace it" % path)
     return ext
 
 
@@ -476,12 +481,14 @@ def cmd_front2d(a):
 
 
 def matrix_paths(out):
+    """The scatter matrix is --out itself; the parallel coordinates go beside it."""
     base, ext = os.path.splitext(out)
-    return base + "_matrix" + ext, base + "_parallel" + ext
+    return out, base + "_parallel" + ext
 
 
 def cmd_matrix(a):
-    check_out(a.out)
+    for path in matrix_paths(a.out):  # both refused before either is drawn
+        check_out(path)
     tables = [read_csv(f, "front") for f in a.front]
     labels = labels_for(a.front, a.label, tables)
     first = tables[0]
@@ -1152,6 +1159,8 @@ def _common(p, out_meta="P.png|P.svg|P.pdf"):
                    help="output image; the extension picks the format (PNG, or vector SVG/PDF)")
     p.add_argument("--title", metavar="TEXT", help="figure title (default: a descriptive one)")
     p.add_argument("--size", metavar="W,H", help="figure size in inches (default: the kind's)")
+    p.add_argument("--force", action="store_true",
+                   help="replace an output file that exists (default: refuse, exit 2)")
 
 
 def build_parser():
@@ -1182,8 +1191,8 @@ def build_parser():
     f.set_defaults(func=cmd_front2d)
 
     m = sub.add_parser("matrix", help="scatter matrix + parallel coordinates of objectives",
-                       description="Writes TWO files: for --out DIR/base.png, "
-                       "DIR/base_matrix.png (scatter matrix of every objective pair, histograms "
+                       description="Writes TWO files: --out DIR/base.png itself (scatter "
+                       "matrix of every objective pair, histograms "
                        "with a count axis on the diagonal) and DIR/base_parallel.png (parallel "
                        "coordinates, each axis scaled to the drawn range with better at the "
                        "top). Points of --mark are marked and labelled on both. Only feasible "
@@ -1289,7 +1298,9 @@ def _ensure_libraries():
 
 
 def main(argv=None):
+    global FORCE
     args = build_parser().parse_args(argv)  # --help works without matplotlib
+    FORCE = getattr(args, "force", False)
     _ensure_libraries()
     try:
         args.func(args)

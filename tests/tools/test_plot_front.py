@@ -151,17 +151,21 @@ class PlotFrontTest(unittest.TestCase):
         base = self.out("gait.png")
         r = run("matrix", "--front", self.gait, "--mark", self.named, "--out", base)
         self.assertOk(r)
-        self.assertPng(self.out("gait_matrix.png"), min_kb=40)
+        self.assertPng(base, min_kb=40)  # --out itself, the parallel plot beside it
         self.assertPng(self.out("gait_parallel.png"), min_kb=20)
-        self.assertFalse(os.path.exists(base))
+        # An existing output is not replaced without --force, and nothing is drawn then.
+        r = run("matrix", "--front", self.gait, "--out", base)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("exists; give --force", r.stderr)
+        self.assertOk(run("matrix", "--front", self.gait, "--out", base, "--force"))
 
     def test_matrix_svg_names_and_units(self):
         base = self.out("gait.svg")
         self.assertOk(run("matrix", "--front", self.gait, "--label", "nsga2", "--front",
                           self.gait, "--objectives", "speed,lateral,gyro", "--mark",
                           self.named, "--out", base))
-        for kind in ("matrix", "parallel"):
-            text = svg_texts(self.out("gait_%s.svg" % kind))
+        for kind in ("", "_parallel"):
+            text = svg_texts(self.out("gait%s.svg" % kind))
             for name in ("basic", "trained_basic", "tripod", "trained_tripod", "nsga2 (30 pts)",
                          "speed [m/s]", "gyro [rad/s]"):
                 self.assertIn(name, text, kind)
@@ -375,7 +379,7 @@ class FigureFixesTest(unittest.TestCase):
     def test_axis_labels_carry_units_from_the_headers(self):
         base = self.out("units.svg")
         self.assertEqual(run_here("matrix", "--front", self.table_front, "--out", base).returncode, 0)
-        text = svg_texts(self.out("units_matrix.svg"))
+        text = svg_texts(self.out("units.svg"))
         for s in ("speed [m/s] (maximise)", "lateral [m] (minimise)", "rotation [deg]",
                   "gyro [deg]"):
             self.assertIn(s, text)
@@ -396,7 +400,7 @@ class FigureFixesTest(unittest.TestCase):
         named = self.out("named_front.csv")
         write(named, ["optimiser: nsga2", "objectives: f1:min,f2:min"], ["f1", "f2"],
               [[0.1, 0.9], [0.5, 0.4], [0.9, 0.1]])
-        r = run_here("front2d", "--front", named, "--out", p)
+        r = run_here("front2d", "--front", named, "--out", p, "--force")  # p exists: replace it
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("nsga2 (3 pts)", svg_texts(p))
 
