@@ -237,8 +237,7 @@ namespace {
 // params_fuzz).
 std::string toml_double(double v) {
   std::string t = format_double(v);
-  if (std::abs(v) >= 9007199254740992.0 && t.find_first_of(".eEni") == std::string::npos)
-    t += ".0";
+  if (std::abs(v) >= 9007199254740992.0 && t.find_first_of(".eEni") == std::string::npos) t += ".0";
   return t;
 }
 }  // namespace
