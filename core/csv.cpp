@@ -52,12 +52,11 @@ double CsvTable::number(std::size_t row, std::size_t col) const {
   const std::string& s = rows.at(row).at(col);
   double v = 0;
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  const std::string where = (source.empty() ? std::string() : "'" + source + "' ") + "row " +
+                            std::to_string(row + 1) + ", column '" + columns[col] + "'";
   if (ec != std::errc() || ptr != s.data() + s.size() || s.empty())
-    throw InputError("row " + std::to_string(row + 1) + ", column '" + columns[col] + "': '" + s +
-                     "' is not a number");
-  if (!std::isfinite(v))
-    throw InputError("row " + std::to_string(row + 1) + ", column '" + columns[col] +
-                     "': value is not finite (" + s + ")");
+    throw InputError(where + ": '" + s + "' is not a number");
+  if (!std::isfinite(v)) throw InputError(where + ": value is not finite (" + s + ")");
   return v;
 }
 
@@ -134,6 +133,7 @@ void check_unique(const std::vector<std::string>& columns, const std::string& wh
 CsvTable parse_csv(const std::string& text, const std::string& what, const CsvOptions& options) {
   std::istringstream in(text);
   CsvTable t;
+  t.source = what;
   std::string line;
   std::size_t lineno = 0;
   bool header_seen = false;

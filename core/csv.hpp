@@ -16,11 +16,12 @@ struct CsvTable {
   std::vector<std::vector<std::string>> rows;
   bool headerless = false;  // the file had no header row; columns came from CsvOptions
   bool damaged = false;     // CsvOptions::keep_rows_before_damage dropped a torn tail
+  std::string source;       // the file (parse_csv's `what`), named by number()'s errors
 
   // Index of a column; throws InputError naming the file's columns when absent.
   std::size_t column(const std::string& name) const;
   bool has_column(const std::string& name) const;
-  // Value parsed as a finite double; throws InputError naming row and column otherwise.
+  // Value parsed as a finite double; throws InputError naming the file, row and column otherwise.
   double number(std::size_t row, std::size_t col) const;
   // Value of a "# key: value" comment line, or empty when absent.
   std::string comment_value(const std::string& key) const;

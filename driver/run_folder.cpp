@@ -115,20 +115,34 @@ RunFolder::RunFolder(const std::string& dir, const std::string& command, const s
   const auto status = fs::status(dir_, ec);
   if (fs::exists(status) && !fs::is_directory(status))
     throw InputError(where + " is a file, not a folder");
+  for (fs::path p = fs::absolute(dir_, ec); !p.empty() && !fs::exists(fs::symlink_status(p, ec));
+       p = p.parent_path())
+    created_dirs_.push_back(p);
   fs::create_directories(dir_, ec);
   if (ec) throw InputError(where + ": cannot create the folder (" + ec.message() + ")");
-  fd_ = open_lock_file(dir_ / kLockFile, where);
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    const int err = errno;
-    const std::string text = read_all(fd_);
+  const fs::path lock = dir_ / kLockFile;
+  // Locked on the file the path names when the lock is held: a refused command removes a lock
+  // file it created, so a lock taken on a file since unlinked is dropped and taken again.
+  for (int attempt = 0;; ++attempt) {
+    created_lock_ = !fs::exists(fs::symlink_status(lock, ec));
+    fd_ = open_lock_file(lock, where);
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int err = errno;
+      const std::string pid = lock_holder(fd_);
+      ::close(fd_);
+      fd_ = -1;
+      if (err == EWOULDBLOCK)
+        throw InputError(where + " is in use by another gaitlab run (pid " + pid + ")");
+      throw InputError(where + ": cannot lock " + kLockFile + " (" + std::strerror(err) + ")");
+    }
+    struct stat held {
+    }, named{};
+    if (::fstat(fd_, &held) == 0 && ::stat(lock.c_str(), &named) == 0 &&
+        held.st_ino == named.st_ino && held.st_dev == named.st_dev)
+      break;
     ::close(fd_);
     fd_ = -1;
-    if (err == EWOULDBLOCK) {
-      const std::string pid = lock_field(text, "pid");
-      throw InputError(where + " is in use by another gaitlab run (pid " +
-                       (all_digits(pid) ? pid : std::string("unknown")) + ")");
-    }
-    throw InputError(where + ": cannot lock " + kLockFile + " (" + std::strerror(err) + ")");
+    if (attempt == 100) throw InputError(where + ": its lock file keeps being replaced");
   }
   previous_ = lock_field(read_all(fd_), "gaitlab");
   // The pid for the message of a second run; the folder's owner stays as it was until claim().
@@ -145,7 +159,13 @@ RunFolder::RunFolder(const std::string& dir, const std::string& command, const s
 }
 
 RunFolder::~RunFolder() {
-  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+  if (fd_ < 0) return;
+  if (!claimed_) {  // under the lock still: nobody else is inside
+    std::error_code ec;
+    if (created_lock_) fs::remove(dir_ / kLockFile, ec);
+    for (const auto& d : created_dirs_) fs::remove(d, ec);  // only while empty
+  }
+  ::close(fd_);  // closing releases the flock
 }
 
 std::vector<std::string> RunFolder::entries() const {
@@ -163,6 +183,7 @@ void RunFolder::claim() {
     throw InputError(flag_ + " '" + dir_.string() + "': cannot write its lock file " + kLockFile +
                      " (" + std::strerror(errno) + ")");
   previous_ = command_;
+  claimed_ = true;
   // Under the lock no other writer is active: any temporary here is a killed writer's.
   std::error_code ec;
   std::vector<fs::path> folders{dir_};

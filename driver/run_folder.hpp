@@ -29,7 +29,9 @@ class RunFolder {
   // Creates `dir` when absent and locks it for `command` ("optimise", "experiment", "table");
   // `flag` names the option in messages.
   RunFolder(const std::string& dir, const std::string& command, const std::string& flag = "--out");
-  ~RunFolder();  // releases the lock
+  // Releases the lock. Never claimed (the command refused the folder, or failed first): the lock
+  // file and the folders this object created are removed, so a refused command leaves no trace.
+  ~RunFolder();
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
 
@@ -65,6 +67,8 @@ class RunFolder {
   std::filesystem::path dir_;
   std::string command_, flag_, previous_;
   int fd_ = -1;
+  bool claimed_ = false, created_lock_ = false;
+  std::vector<std::filesystem::path> created_dirs_;  // deepest first
 };
 
 // A temporary name write_file_atomic uses (NAME.tmp.<pid>.<n>): a killed writer's leftover.

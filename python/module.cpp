@@ -22,6 +22,7 @@
 #include "analysis/indicators.hpp"
 #include "benchmarks/catalogue.hpp"
 #include "benchmarks/problems.hpp"
+#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
 #include "core/pareto.hpp"
@@ -53,6 +54,18 @@ std::vector<Vector> points_of(const py::object& v, const std::string& what) {
   std::vector<Vector> out(n);
   for (std::size_t i = 0; i < n; ++i) out[i].assign(a.data() + i * m, a.data() + (i + 1) * m);
   return out;
+}
+
+// points_of, refused unless every value is finite: what the indicators measure (naming the row
+// and column of the first NaN or infinity).
+std::vector<Vector> finite_points_of(const py::object& v, const std::string& what) {
+  auto p = points_of(v, what);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < p[i].size(); ++j)
+      if (!std::isfinite(p[i][j]))
+        throw InputError(what + " row " + std::to_string(i) + " column " + std::to_string(j) +
+                         " is " + format_double(p[i][j]) + ": indicators need finite values");
+  return p;
 }
 
 Vector vector_of(const py::object& v, const std::string& what) {
@@ -217,6 +230,10 @@ void check_option(const std::string& optimiser, const std::string& option) {
 }
 
 std::size_t count_of(const py::object& v, const std::string& what) {
+  // A wrong type is the caller's TypeError naming the parameter, not pybind's cast message.
+  if (!py::isinstance<py::int_>(v) || py::isinstance<py::bool_>(v))
+    throw py::type_error(what + " must be an integer, got " +
+                         std::string(py::str(py::type::of(v).attr("__name__"))));
   const long long n = v.cast<long long>();
   if (n < 0) throw InputError(what + " must be >= 0, got " + std::to_string(n));
   return static_cast<std::size_t>(n);
@@ -376,7 +393,7 @@ py::dict optimise(const py::object& problem_arg, const std::string& optimiser,
 // Indicator of an obtained front against a true-front sample, both (n, m) minimised arrays.
 template <double (*F)(const std::vector<Vector>&, const std::vector<Vector>&)>
 double against_truth(const py::object& front, const py::object& truth) {
-  const auto a = points_of(front, "front"), b = points_of(truth, "truth");
+  const auto a = finite_points_of(front, "front"), b = finite_points_of(truth, "truth");
   if (!a.empty() && !b.empty() && width(a, "front") != width(b, "truth"))
     throw InputError("front and truth have different numbers of objectives");
   py::gil_scoped_release nogil;
@@ -566,7 +583,7 @@ PYBIND11_MODULE(_gaitlab, m) {
   m.def(
       "hypervolume",
       [](const py::object& points, const py::object& reference) {
-        const auto p = points_of(points, "points");
+        const auto p = finite_points_of(points, "points");
         const Vector ref = vector_of(reference, "reference");
         if (!p.empty() && width(p, "points") != ref.size())
           throw InputError("points have " + std::to_string(p.front().size()) +
@@ -586,7 +603,9 @@ PYBIND11_MODULE(_gaitlab, m) {
         "Deb 2002 spread (Delta), 2 objectives");
   m.def(
       "nadir_reference",
-      [](const py::object& points) { return array(nadir_reference(points_of(points, "points"))); },
+      [](const py::object& points) {
+        return array(nadir_reference(finite_points_of(points, "points")));
+      },
       py::arg("points"),
       "Reference point of a set without a conventional one: nadir + 10% of the range");
   m.def(

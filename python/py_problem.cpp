@@ -8,6 +8,7 @@
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/names.hpp"
 
 namespace py = pybind11;
 
@@ -86,6 +87,7 @@ PyProblem::PyProblem(py::object object) : object_(std::move(object)) {
   name_ = v.is_none() ? cls : py::str(v).cast<std::string>();
   const std::string what = "problem '" + name_ + "'";
   if (name_.empty()) throw InputError("problem of class " + cls + ": name is empty");
+  check_name(name_, "problem name");
   for (const char* key : {"lower", "upper", "objectives"})
     if (attribute(object_, key).is_none())
       throw InputError(what + " has no '" + key + "' (needs lower, upper, objectives, evaluate)");
@@ -122,6 +124,14 @@ PyProblem::PyProblem(py::object object) : object_(std::move(object)) {
     objectives_.push_back(info);
   }
   if (objectives_.empty()) throw InputError(what + ": objectives is empty");
+  {
+    std::vector<std::string> names;
+    for (const auto& o : objectives_) {
+      names.push_back(o.name);
+      check_unit(o.unit, what + ": objective " + o.name);
+    }
+    check_names(names, what + ": objective");
+  }
 
   v = attribute(object_, "integer");
   if (v.is_none()) {
@@ -137,8 +147,10 @@ PyProblem::PyProblem(py::object object) : object_(std::move(object)) {
   if (variables_.size() != lower_.size())
     throw InputError(what + ": variable_names has " + std::to_string(variables_.size()) +
                      " names for " + std::to_string(lower_.size()) + " variables");
+  check_names(variables_, what + ": variable");
   v = attribute(object_, "metrics");
   if (!v.is_none()) metrics_ = v.cast<std::vector<std::string>>();
+  check_names(metrics_, what + ": metric");
   v = attribute(object_, "constraints");
   if (!v.is_none()) constraints_ = v.cast<std::vector<std::string>>();
   v = attribute(object_, "reference_point");

@@ -584,6 +584,12 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   // Locked for the whole experiment (shared by the shards); its files are only ever written into
   // a folder that is empty or already this experiment's (experiment.toml equal to the grid).
   const bool sharded = o.shard_count > 0;
+  // A merge reads what shards wrote: a folder without their experiment.toml is refused before
+  // anything is created or written in it.
+  if (o.merge && !fs::exists(out / "experiment.toml"))
+    throw InputError("--merge: '" + o.out +
+                     "' holds no experiment (no experiment.toml); run its shards first (--shard "
+                     "K/N), or drop --merge");
   std::unique_ptr<RunFolder> folder;
   std::unique_ptr<ShardLock> shard_lock;
   std::vector<std::string> entries;

@@ -122,6 +122,12 @@ def test_walk_record_is_the_cli_record(cli, kwargs, flags):
     assert got["feasible"] is True and got["forward_m"] > 0
 
 
+def test_walk_params_that_is_a_folder_is_refused(tmp_path):
+    # As the CLI refuses it: a folder is no parameter file (it used to walk the preset).
+    with pytest.raises(gaitlab.InputError, match="not a file"):
+        gaitlab.walk(params=str(tmp_path), seconds=0.1)
+
+
 def test_walk_params_file(source_dir, cli):
     tripod = source_dir / "robots/steve/gaits/tripod.toml"
     expected = json.loads(cli("walk", "--json", "--params", tripod, "--seconds", 0.5).stdout)

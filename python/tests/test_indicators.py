@@ -13,6 +13,16 @@ def test_hypervolume_two_points():
         gaitlab.hypervolume([[0.0, 1.0]], [1.0, 1.0, 1.0])
 
 
+def test_non_finite_points_are_refused_not_dropped():
+    # A NaN row used to vanish from the hypervolume silently (issue 34).
+    with pytest.raises(gaitlab.InputError, match="points row 1 column 0 is nan"):
+        gaitlab.hypervolume(np.array([[0.0, 1.0], [np.nan, 0.0]]), [2.0, 2.0])
+    with pytest.raises(gaitlab.InputError, match="front row 0 column 1 is inf"):
+        gaitlab.igd(np.array([[0.0, np.inf]]), np.array([[0.0, 1.0]]))
+    with pytest.raises(gaitlab.InputError, match="points row 0"):
+        gaitlab.nadir_reference(np.array([[np.nan, 1.0]]))
+
+
 def test_distances_to_the_true_front():
     truth = gaitlab.problem("zdt1").true_front(101)
     assert gaitlab.igd(truth, truth) == 0.0

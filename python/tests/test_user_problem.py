@@ -135,6 +135,32 @@ def test_errors_reach_python():
         gaitlab.optimise(Zdt1(), "nsga4")
     with pytest.raises(TypeError, match="unknown option"):
         gaitlab.optimise(Zdt1(), "nsga2", populaton=10)
+    # A wrong type names its parameter (not pybind's "Unable to cast Python instance").
+    with pytest.raises(TypeError, match="population must be an integer, got str"):
+        gaitlab.optimise(Zdt1(), "nsga2", population="ten")
+    with pytest.raises(TypeError, match="generations must be an integer, got float"):
+        gaitlab.optimise(Zdt1(), "nsga2", generations=2.5)
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("objectives", ["f1", "f1"], "objective 'f1' is given twice"),
+    ("objectives", ["f,1", "f2"], "objective 'f,1' is not a name"),
+    ("objectives", ["f1", "f\n2"], "is not a name"),
+    ("objectives", [("f1", "min", "m,s"), "f2"], "unit 'm,s'"),
+    ("variable_names", ["x", "x"], "variable 'x' is given twice"),
+    ("metrics", ["ok", "bad name"], "metric 'bad name' is not a name"),
+    ("name", "a/b", "problem name 'a/b' is not a name"),
+])
+def test_names_that_would_break_files_are_refused(tmp_path, field, value, message):
+    # Names become CSV columns, TOML keys and folder names: each is checked where it enters,
+    # so every run folder reads back (issue 34).
+    p = Zdt1()
+    if field == "variable_names":
+        value = value + ["x%d" % i for i in range(len(p.lower) - 2)]
+    setattr(p, field, value)
+    with pytest.raises(gaitlab.InputError, match=message):
+        gaitlab.optimise(p, "nsga2", population=4, generations=1, out=str(tmp_path / "run"))
+    assert not (tmp_path / "run").exists()  # refused before anything is written
 
 
 def test_non_finite_objective_is_infeasible():

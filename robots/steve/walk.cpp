@@ -133,6 +133,9 @@ std::vector<std::string> gait_names() {
 }
 
 WalkParams load_walk_params(const std::string& path, const WalkParams* base) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError("walk parameters '" + path + "': not a file (a folder?)");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("walk parameters '" + path + "': cannot read (no such file?)");
   std::stringstream text;

@@ -92,3 +92,26 @@ TEST(Csv, NumericRow) {
 
 }  // namespace
 }  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// A bad value names the file, not only its row and column (issue 34).
+TEST(CsvNumbers, ABadValueNamesTheFileRowAndColumn) {
+  const CsvTable t = parse_csv("a,b\n1,x\n2,inf\n", "runs/front.csv");
+  try {
+    (void)t.number(0, 1);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "'runs/front.csv' row 1, column 'b': 'x' is not a number");
+  }
+  try {
+    (void)t.number(1, 1);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "'runs/front.csv' row 2, column 'b': value is not finite (inf)");
+  }
+}
+
+}  // namespace
+}  // namespace gaitlab

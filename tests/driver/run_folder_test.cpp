@@ -85,6 +85,24 @@ TEST(RunFolder, ALockFileThatIsNotARegularFileIsRefusedNotFollowed) {
   EXPECT_THROW(RunFolder(folder.string(), "optimise"), InputError);
 }
 
+// A folder a command refuses (it never claims it) is left as it was: the lock file and any folders
+// the RunFolder created go again; a claimed one keeps its lock.
+TEST(RunFolder, AnUnclaimedFolderLeavesNoTrace) {
+  const fs::path base = fresh_dir("no_trace");
+  { RunFolder f((base / "a/b").string(), "experiment"); }
+  EXPECT_FALSE(fs::exists(base)) << "created folders stay";
+  fs::create_directories(base / "foreign");
+  std::ofstream(base / "foreign/notes.txt") << "mine\n";
+  { RunFolder f((base / "foreign").string(), "experiment"); }
+  EXPECT_FALSE(fs::exists(base / "foreign/gaitlab.lock"));
+  EXPECT_TRUE(fs::exists(base / "foreign/notes.txt"));
+  {
+    RunFolder f((base / "mine").string(), "experiment");
+    f.claim();
+  }
+  EXPECT_TRUE(fs::exists(base / "mine/gaitlab.lock"));
+}
+
 TEST(RunFolder, RemembersWhoseFolderItIsOnlyOnceClaimed) {
   const fs::path d = fresh_dir("owner");
   {

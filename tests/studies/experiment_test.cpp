@@ -564,6 +564,22 @@ TEST(ExperimentOptions, Deb2002PresetIsTheirSetup) {
   EXPECT_EQ(o.truth_points, 500u);
 }
 
+// A refused experiment leaves the folders it did not create as they were: a --merge into a
+// missing folder creates nothing, one into a foreign folder leaves no lock file.
+TEST_F(Experiment, ARefusedExperimentLeavesNoTrace) {
+  const std::string grid =
+      "experiment --problems zdt1 --optimisers nsga2 --seeds 1 --generations 2 --quiet --out ";
+  expect_input_error(grid + path("missing") + " --merge", "holds no experiment");
+  EXPECT_FALSE(fs::exists(path("missing")));
+  fs::create_directories(path("foreign"));
+  std::ofstream(path("foreign/data.csv")) << "x\n1\n";
+  expect_input_error(grid + path("foreign"), "holds no gaitlab experiment");
+  EXPECT_FALSE(fs::exists(path("foreign/gaitlab.lock")));
+  expect_input_error(grid + path("foreign") + " --merge", "holds no experiment");
+  EXPECT_FALSE(fs::exists(path("foreign/gaitlab.lock")));
+  EXPECT_EQ(slurp(path("foreign/data.csv")), "x\n1\n");
+}
+
 // Job arrays: N shards (two at once) into one folder, then --merge, give the unsharded files.
 TEST_F(Experiment, ShardsThenMergeGiveTheFilesOfOneUnshardedRun) {
   const std::string grid =

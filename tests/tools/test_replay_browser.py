@@ -146,6 +146,12 @@ def main():
                   f"hostile page {k}: no console error and ready ({console})")
             shown = name.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
             check(shown in dom, f"hostile page {k}: the name is shown as text")
+
+        # The corner label shows the time of the step drawn (as the scrubber, on the same step
+        # grid, does), not the clock between two steps: #t=0.253 draws step 36, t = 0.250 s.
+        dom, _ = shot.dump_dom(chromium, hostile, 0.253)
+        label = dom.split('id="time">', 1)[1].split("<", 1)[0] if 'id="time">' in dom else ""
+        check(label == "t = 0.250 s", f"the time label shows the step drawn ({label})")
     print("FAILED: " + "; ".join(failures) if failures else "all passed")
     return 1 if failures else 0
 

@@ -1,0 +1,52 @@
+#pragma once
+// The grammar of the names gaitlab writes into file headers, TOML keys and folder names:
+// objective, variable, metric and problem names. A name is 1 to 64 characters from
+// [A-Za-z0-9_.+-], the first a letter or '_' (so it can be a CSV column, a TOML bare key and a
+// folder name, and never a number); a unit is 1 to 32 printable ASCII characters without ',' or
+// '#'. Checked where names enter (a Python problem, a space file), so every file written reads
+// back.
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace gaitlab {
+
+inline bool is_valid_name(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  const auto letter = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+  };
+  if (!letter(name[0])) return false;
+  for (char c : name)
+    if (!letter(c) && !(c >= '0' && c <= '9') && c != '.' && c != '+' && c != '-') return false;
+  return true;
+}
+
+// InputError "<what> 'NAME': ..." for a name outside the grammar.
+inline void check_name(const std::string& name, const std::string& what) {
+  if (!is_valid_name(name))
+    throw InputError(what + " '" + name +
+                     "' is not a name: 1 to 64 of A-Z a-z 0-9 _ . + -, starting with a letter or "
+                     "_ (it becomes a CSV column and a TOML key)");
+}
+
+// Every name checked, and each only once.
+inline void check_names(const std::vector<std::string>& names, const std::string& what) {
+  std::set<std::string> seen;
+  for (const std::string& n : names) {
+    check_name(n, what);
+    if (!seen.insert(n).second) throw InputError(what + " '" + n + "' is given twice");
+  }
+}
+
+inline void check_unit(const std::string& unit, const std::string& what) {
+  bool ok = !unit.empty() && unit.size() <= 32;
+  for (char c : unit) ok = ok && c >= 0x20 && c < 0x7f && c != ',' && c != '#';
+  if (!ok)
+    throw InputError(what + " unit '" + unit +
+                     "' must be 1 to 32 printable ASCII characters without ',' or '#'");
+}
+
+}  // namespace gaitlab
