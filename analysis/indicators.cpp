@@ -37,6 +37,62 @@ double nearest(const Vector& p, const std::vector<Vector>& set, Dist dist) {
   return best;
 }
 
+// The Euclidean nearest distance to a set of finite 2-D points, for many queries: the set sorted
+// by its first coordinate, each query searched outward from its own until the gap in that
+// coordinate alone exceeds the best distance so far. The distances compared are distance()'s,
+// and the stop leaves a margin over floating-point rounding, so every query gets the brute
+// force's value bit for bit, in O(log N) per query on a front (issue 34: 1e6 rows).
+class Nearest2d {
+ public:
+  explicit Nearest2d(const std::vector<Vector>& set) : set_(set) {
+    order_.resize(set.size());
+    std::iota(order_.begin(), order_.end(), std::size_t{0});
+    std::sort(order_.begin(), order_.end(),
+              [&](std::size_t a, std::size_t b) { return set[a][0] < set[b][0]; });
+  }
+  // Whether the index serves `set` and these queries: 2-D and finite throughout.
+  static bool applies(const std::vector<Vector>& set, const std::vector<Vector>& queries) {
+    for (const auto* v : {&set, &queries})
+      for (const Vector& p : *v)
+        if (p.size() != 2 || !std::isfinite(p[0]) || !std::isfinite(p[1])) return false;
+    return !set.empty();
+  }
+  double operator()(const Vector& p) const {
+    double best = std::numeric_limits<double>::infinity();
+    const auto mid = std::lower_bound(order_.begin(), order_.end(), p[0],
+                                      [&](std::size_t i, double x) { return set_[i][0] < x; });
+    const double margin = 1 + 1e-9;  // a gap this much over best cannot round below it
+    for (auto it = mid; it != order_.end(); ++it) {
+      if (set_[*it][0] - p[0] > best * margin) break;
+      best = std::min(best, distance(p, set_[*it]));
+    }
+    for (auto it = mid; it != order_.begin();) {
+      --it;
+      if (p[0] - set_[*it][0] > best * margin) break;
+      best = std::min(best, distance(p, set_[*it]));
+    }
+    return best;
+  }
+
+ private:
+  const std::vector<Vector>& set_;
+  std::vector<std::size_t> order_;
+};
+
+// Euclidean nearest distances of every query to `set`, in query order.
+std::vector<double> nearest_all(const std::vector<Vector>& queries,
+                                const std::vector<Vector>& set) {
+  std::vector<double> d;
+  d.reserve(queries.size());
+  if (Nearest2d::applies(set, queries)) {
+    const Nearest2d index(set);
+    for (const Vector& q : queries) d.push_back(index(q));
+  } else {
+    for (const Vector& q : queries) d.push_back(nearest(q, set, distance));
+  }
+  return d;
+}
+
 void check_pair(const std::vector<Vector>& front, const std::vector<Vector>& truth,
                 const char* what) {
   if (truth.empty()) throw InputError(std::string(what) + ": the true-front sample is empty");
@@ -58,7 +114,7 @@ std::optional<std::size_t> point_not_dominating(const std::vector<Vector>& front
 double igd(const std::vector<Vector>& front, const std::vector<Vector>& truth) {
   check_pair(front, truth, "igd");
   double sum = 0;
-  for (auto& z : truth) sum += nearest(z, front, distance);
+  for (double d : nearest_all(truth, front)) sum += d;
   return sum / static_cast<double>(truth.size());
 }
 
@@ -73,10 +129,7 @@ double gd(const std::vector<Vector>& front, const std::vector<Vector>& truth) {
   check_pair(front, truth, "gd");
   if (front.empty()) return std::numeric_limits<double>::infinity();
   double sum = 0;
-  for (auto& a : front) {
-    const double da = nearest(a, truth, distance);
-    sum += da * da;
-  }
+  for (double da : nearest_all(front, truth)) sum += da * da;
   return std::sqrt(sum) / static_cast<double>(front.size());
 }
 
@@ -84,7 +137,7 @@ double convergence(const std::vector<Vector>& front, const std::vector<Vector>& 
   check_pair(front, truth, "convergence");
   if (front.empty()) return std::numeric_limits<double>::infinity();
   double sum = 0;
-  for (auto& a : front) sum += nearest(a, truth, distance);
+  for (double d : nearest_all(front, truth)) sum += d;
   return sum / static_cast<double>(front.size());
 }
 

@@ -116,3 +116,32 @@ TEST(Indicators, NadirReferenceAddsATenthOfTheRange) {
 
 }  // namespace
 }  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// The 2-D nearest-point index gives the brute force's distances bit for bit: the same sets with a
+// third coordinate of 0 (the same distances, found by the plain scan) give identical indicators.
+TEST(Indicators, TwoObjectiveIndexMatchesThePlainScanBitForBit) {
+  Rng rng(2026);
+  for (int round = 0; round < 30; ++round) {
+    std::vector<Vector> front, truth;
+    const double grid = round % 3 == 0 ? 8.0 : 1e6;  // ties and repeats, or none
+    for (int i = 0; i < 300; ++i)
+      front.push_back(
+          {std::floor(rng.uniform() * grid) / grid, std::floor(rng.uniform() * grid) / grid});
+    for (int i = 0; i < 40; ++i) truth.push_back({rng.uniform(), rng.uniform()});
+    auto lift = [](const std::vector<Vector>& v) {
+      std::vector<Vector> out;
+      for (const Vector& p : v) out.push_back({p[0], p[1], 0.0});
+      return out;
+    };
+    const auto f3 = lift(front), t3 = lift(truth);
+    EXPECT_EQ(igd(front, truth), igd(f3, t3)) << round;
+    EXPECT_EQ(gd(front, truth), gd(f3, t3)) << round;
+    EXPECT_EQ(convergence(front, truth), convergence(f3, t3)) << round;
+  }
+}
+
+}  // namespace
+}  // namespace gaitlab
