@@ -47,12 +47,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string join(const std::vector<std::string>& v, const std::string& sep = ",") {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
-  return s;
-}
-
 // The registry optimiser behind a grid name (a variant's base, else the name itself).
 std::string base_optimiser(const ExperimentOptions& o, const std::string& name) {
   const auto it = o.variants.find(name);

@@ -11,12 +11,6 @@ namespace gaitlab {
 
 namespace {
 
-std::string join(const std::vector<std::string>& v, const std::string& sep) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s.append(i ? sep : "").append(v[i]);
-  return s;
-}
-
 std::string vector_text(const Vector& v) {
   std::vector<std::string> t;
   for (double x : v) t.push_back(format_double(x));
@@ -52,6 +46,12 @@ std::string median_iqr(const SummaryCell& c) {
 }
 
 }  // namespace
+
+std::string join(const std::vector<std::string>& v, const std::string& sep) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s.append(i ? sep : "").append(v[i]);
+  return s;
+}
 
 std::string field(double v) {
   return std::isnan(v) ? "NA" : format_double(v);

@@ -12,6 +12,8 @@
 
 namespace gaitlab {
 
+// The items with `sep` between them.
+std::string join(const std::vector<std::string>& v, const std::string& sep = ",");
 // "NA" for not applicable, else round-trip exact text (the CSV files' cells).
 std::string field(double v);
 // "%.4g", or "NA": the Markdown and LaTeX cells.

@@ -15,17 +15,16 @@ namespace gaitlab {
 
 namespace {
 
-// The table's four figures of an individual in the problem's indicator space (GaitProblem:
+// The table's four figures of an individual in its problem's indicator space (GaitProblem:
 // -speed, |lateral|, rotation, gyro), so GA and NSGA-II runs are compared on the same numbers.
-Vector minimised4(const Problem& problem, const Individual& ind) {
-  const auto axes = problem.indicator_space();
+Vector minimised4(const std::vector<IndicatorAxis>& axes, const Individual& ind) {
   Vector v(axes.size());
   for (std::size_t k = 0; k < v.size(); ++k) v[k] = axes[k].value(ind.eval);
   return v;
 }
 // The same with speed as measured (maximised).
-Vector four(const Problem& problem, const Individual& ind) {
-  Vector v = minimised4(problem, ind);
+Vector four(const std::vector<IndicatorAxis>& axes, const Individual& ind) {
+  Vector v = minimised4(axes, ind);
   v[0] = -v[0];
   return v;
 }
@@ -138,10 +137,11 @@ GaitAnalysis analyse_gait(const std::string& gait, const std::vector<OptimiseOut
     a.evaluations += out.run.evaluations;
     ps.evaluations = out.run.evaluations;
     const Population nd = non_dominated_feasible(out.run.population, out.problem->objectives());
+    const auto axes = out.problem->indicator_space(), ga_axes = ga[i].problem->indicator_space();
     std::vector<Vector> front, ga_pop;
     bool dominates = false, fitter = false;
     for (auto& ind : nd) {
-      Vector f = four(*out.problem, ind);
+      Vector f = four(axes, ind);
       dominates = dominates || (f[0] >= ga_row[0] && f[1] <= ga_row[1] && f[2] <= ga_row[2] &&
                                 f[3] <= ga_row[3]);
       fitter = fitter || ind.eval.metrics[m.fitness] >= a.trained.fitness;
@@ -152,7 +152,7 @@ GaitAnalysis analyse_gait(const std::string& gait, const std::vector<OptimiseOut
           {first_seed + i, front.back(), ind.eval.metrics[m.fitness], ind.eval.metrics[m.slip]});
     }
     for (auto& ind : ga[i].run.population)
-      if (ind.eval.feasible) ga_pop.push_back(four(*ga[i].problem, ind));
+      if (ind.eval.feasible) ga_pop.push_back(four(ga_axes, ind));
     // One reference per seed for both sets: the nadir of their union + 10% of its range.
     std::vector<Vector> fmin, gmin;
     for (auto& f : front) fmin.push_back(minimised(f));
