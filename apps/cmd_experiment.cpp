@@ -116,7 +116,7 @@ gaitlab::cli::Register reg{
           nlohmann::ordered_json j{{"out", o.out},           {"runs", r.runs.size()},
                                    {"executed", r.executed}, {"resumed", r.resumed},
                                    {"skipped", r.skipped},   {"references", refs},
-                                   {"files", r.files}};
+                                   {"files", r.files},       {"runs_by_rank", r.runs_by_rank}};
           if (!shard.empty()) {
             j["shard"] = shard;
             j["runs"] = r.shard_runs;

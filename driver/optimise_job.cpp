@@ -403,6 +403,7 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
                                                            std::to_string(order[r]) + ")"));
     }
   }
+  folder.finish();
   return out;
 }
 

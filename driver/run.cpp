@@ -318,7 +318,14 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
     s.config_text = options.config_text;
     s.history = history_file->checksums();
     s.population_columns = column_checksums(table);
-    folder.write(kState, state_toml(s));
+    try {
+      folder.write(kState, state_toml(s));
+    } catch (const InputError&) {
+      // Not committed (a full disk, say): the pending population is nobody's, and goes.
+      std::error_code ec;
+      fs::remove(folder.path(kPending), ec);
+      throw;
+    }
     folder.rename(kPending, kPopulation);
     last_checkpoint = generation;
     last_checkpoint_s = now_s();
@@ -336,7 +343,11 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   };
 
   if (options.resume) {
-    const std::string& owner = folder.previous_command();
+    // A finished folder has no lock file naming its command: an experiment's is known by its
+    // experiment.toml, a table's by its table.csv.
+    std::string owner = folder.previous_command();
+    if (owner.empty() && fs::exists(folder.path("experiment.toml"))) owner = "experiment";
+    if (owner.empty() && fs::exists(folder.path("table.csv"))) owner = "table";
     if (!owner.empty() && owner != "optimise")
       throw InputError("cannot resume '" + options.out_dir + "': it is a gaitlab " + owner +
                        " folder, not an optimise run");
@@ -428,6 +439,7 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   result.session_s = now_s() - t0;
   result.elapsed_s = elapsed_before + result.session_s;
   result.population = std::move(pop);
+  if (own_folder) own_folder->finish();
   return result;
 }
 

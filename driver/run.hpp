@@ -4,7 +4,8 @@
 //
 // Out-dir layout (driver/run_files.hpp has the formats):
 //   gaitlab.lock               held (flock) for the run's life: a second run on the folder is an
-//                              InputError naming the holder's pid (driver/run_folder.hpp)
+//                              InputError naming the holder's pid (driver/run_folder.hpp);
+//                              removed when the run ends well, kept by a killed or failed one
 //   checkpoint/population.csv  the last complete generation
 //   checkpoint/state.toml      generation, evaluations, RNG state, population hash, config_text,
 //                              checksums of history.csv's columns and of each of its own fields
@@ -23,7 +24,8 @@
 //   - a state.toml whose population is on disk (as population.csv, or as the pending file when
 //     the kill fell between the last two steps; resume finishes that rename) and a history with
 //     at least its rows (later rows are dropped): --resume continues it.
-// Temporaries a kill leaves are removed by the next run that claims the folder.
+// Temporaries a kill leaves are removed by the next run that claims the folder. A state.toml that
+// cannot be written (a full disk) fails the run and removes the pending file: nothing committed.
 //
 // Fresh run: the folder must be absent, empty, or the leftovers above; anything else (a finished
 // run, a best.toml, another command's files, a user's file) is an InputError naming the folder

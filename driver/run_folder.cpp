@@ -107,6 +107,41 @@ std::string lock_holder(int fd) {
   return all_digits(pid) ? pid : std::string("unknown");
 }
 
+int take_lock_file(const fs::path& file, int op, const std::string& where, std::string* holder,
+                   bool* created) {
+  std::error_code ec;
+  for (int attempt = 0;; ++attempt) {
+    if (created) *created = !fs::exists(fs::symlink_status(file, ec));
+    const int fd = open_lock_file(file, where);
+    if (::flock(fd, op | LOCK_NB) != 0) {
+      const int err = errno;
+      if (holder) *holder = lock_holder(fd);
+      ::close(fd);
+      if (err == EWOULDBLOCK) return -1;
+      throw InputError(where + ": cannot lock " + file.filename().string() + " (" +
+                       std::strerror(err) + ")");
+    }
+    struct stat held {
+    }, named{};
+    if (::fstat(fd, &held) == 0 && ::stat(file.c_str(), &named) == 0 &&
+        held.st_ino == named.st_ino && held.st_dev == named.st_dev)
+      return fd;
+    ::close(fd);
+    if (attempt == 100)
+      throw InputError(where + ": its lock file " + file.filename().string() +
+                       " keeps being replaced");
+  }
+}
+
+void drop_lock_file(int fd, const fs::path& file) {
+  struct stat held {
+  }, named{};
+  if (::fstat(fd, &held) == 0 && ::lstat(file.c_str(), &named) == 0 &&
+      held.st_ino == named.st_ino && held.st_dev == named.st_dev)
+    ::unlink(file.c_str());
+  ::close(fd);
+}
+
 RunFolder::RunFolder(const std::string& dir, const std::string& command, const std::string& flag)
     : dir_(dir), command_(command), flag_(flag) {
   const std::string where = flag_ + " '" + dir + "'";
@@ -120,30 +155,9 @@ RunFolder::RunFolder(const std::string& dir, const std::string& command, const s
     created_dirs_.push_back(p);
   fs::create_directories(dir_, ec);
   if (ec) throw InputError(where + ": cannot create the folder (" + ec.message() + ")");
-  const fs::path lock = dir_ / kLockFile;
-  // Locked on the file the path names when the lock is held: a refused command removes a lock
-  // file it created, so a lock taken on a file since unlinked is dropped and taken again.
-  for (int attempt = 0;; ++attempt) {
-    created_lock_ = !fs::exists(fs::symlink_status(lock, ec));
-    fd_ = open_lock_file(lock, where);
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      const int err = errno;
-      const std::string pid = lock_holder(fd_);
-      ::close(fd_);
-      fd_ = -1;
-      if (err == EWOULDBLOCK)
-        throw InputError(where + " is in use by another gaitlab run (pid " + pid + ")");
-      throw InputError(where + ": cannot lock " + kLockFile + " (" + std::strerror(err) + ")");
-    }
-    struct stat held {
-    }, named{};
-    if (::fstat(fd_, &held) == 0 && ::stat(lock.c_str(), &named) == 0 &&
-        held.st_ino == named.st_ino && held.st_dev == named.st_dev)
-      break;
-    ::close(fd_);
-    fd_ = -1;
-    if (attempt == 100) throw InputError(where + ": its lock file keeps being replaced");
-  }
+  std::string pid;
+  fd_ = take_lock_file(dir_ / kLockFile, LOCK_EX, where, &pid, &created_lock_);
+  if (fd_ < 0) throw InputError(where + " is in use by another gaitlab run (pid " + pid + ")");
   previous_ = lock_field(read_all(fd_), "gaitlab");
   // The pid for the message of a second run; the folder's owner stays as it was until claim().
   const std::string text = (previous_.empty() ? "" : "gaitlab " + previous_ + "\n") + "pid " +
@@ -166,6 +180,12 @@ RunFolder::~RunFolder() {
     for (const auto& d : created_dirs_) fs::remove(d, ec);  // only while empty
   }
   ::close(fd_);  // closing releases the flock
+}
+
+void RunFolder::finish() {
+  if (fd_ < 0) return;
+  drop_lock_file(fd_, dir_ / kLockFile);
+  fd_ = -1;
 }
 
 std::vector<std::string> RunFolder::entries() const {

@@ -5,7 +5,10 @@
 //                     command owns DIR: a second command on DIR is an InputError "--out 'DIR' is
 //                     in use by another gaitlab run (pid N)". Its first line says whose folder DIR
 //                     is, so a command can tell its own leftovers (a killed run's) from files it
-//                     did not write. It is never deleted (deleting a lock file races).
+//                     did not write. A command that ends well removes it (finish()), so a
+//                     finished folder holds none; a killed or failed one leaves it, naming it.
+//                     Removal under the lock is safe because every opener checks, once it holds
+//                     the lock, that the path still names the file it locked (take_lock_file).
 // What a command may overwrite is its own decision (driver/run.cpp, studies/experiment.cpp,
 // studies/thesis_table.cpp); this class gives it the facts (entries(), previous_command()) and
 // one-line refusals. Every error is an InputError naming the flag and the path.
@@ -24,13 +27,24 @@ int open_lock_file(const std::filesystem::path& file, const std::string& where);
 // The pid a lock file's text names ("pid N" line), or "unknown".
 std::string lock_holder(int fd);
 
+// Opens `file` (open_lock_file) and takes flock(op | LOCK_NB) on it, op LOCK_EX or LOCK_SH; when
+// the file opened was removed meanwhile (a finishing command's, drop_lock_file), the new one is
+// opened and locked instead, so the lock held is on the file the path names. Returns the
+// descriptor, or -1 when another process holds a conflicting lock (its pid in *holder).
+// *created (optional): whether the path was absent before. InputError on other failures.
+int take_lock_file(const std::filesystem::path& file, int op, const std::string& where,
+                   std::string* holder = nullptr, bool* created = nullptr);
+// Removes the lock file `file` if it is still the one `fd` holds exclusively, then closes `fd`.
+void drop_lock_file(int fd, const std::filesystem::path& file);
+
 class RunFolder {
  public:
   // Creates `dir` when absent and locks it for `command` ("optimise", "experiment", "table");
   // `flag` names the option in messages.
   RunFolder(const std::string& dir, const std::string& command, const std::string& flag = "--out");
-  // Releases the lock. Never claimed (the command refused the folder, or failed first): the lock
-  // file and the folders this object created are removed, so a refused command leaves no trace.
+  // Releases the lock, keeping the lock file (a killed or failed command's folder). Never claimed
+  // (the command refused the folder, or failed first): the lock file and the folders this object
+  // created are removed, so a refused command leaves no trace.
   ~RunFolder();
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
@@ -47,6 +61,9 @@ class RunFolder {
   // Marks DIR as `command`'s folder (call once the command has accepted what DIR holds) and
   // removes temporaries that a killed writer left in DIR and its direct subfolders.
   void claim();
+  // The command has ended well: the lock file is removed (under the lock) and the lock released,
+  // so a finished folder holds no gaitlab.lock. Nothing may be written through this object after.
+  void finish();
 
   std::filesystem::path path(const std::string& relative) const { return dir_ / relative; }
   // Atomic replacement of DIR/relative (write_file_atomic), then the step hook.

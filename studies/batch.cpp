@@ -84,6 +84,7 @@ std::string batch_reply(const BatchDone& d) {
   r.insert("resumed", d.resumed);
   r.insert("evaluations", static_cast<std::int64_t>(d.evaluations));
   r.insert("summary", d.summary);
+  r.insert("rank", static_cast<std::int64_t>(mpi::rank()));
   std::ostringstream s;
   s << toml::toml_formatter(r, toml::format_flags::none);
   return s.str();
@@ -95,6 +96,7 @@ BatchDone parse_batch_reply(const std::string& reply) {
   d.resumed = r["resumed"].value_or(false);
   d.evaluations = static_cast<std::size_t>(r["evaluations"].value_or(std::int64_t{0}));
   d.summary = r["summary"].value_or(std::string());
+  d.rank = static_cast<std::size_t>(r["rank"].value_or(std::int64_t{0}));
   return d;
 }
 

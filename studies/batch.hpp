@@ -27,6 +27,7 @@ struct BatchDone {
   std::size_t evaluations = 0;
   bool resumed = false;  // continued from a checkpoint
   std::string summary;   // appended to its progress line ("" : none)
+  std::size_t rank = 0;  // the MPI rank that ran it (0: this process)
 };
 
 struct BatchOptions {
@@ -52,7 +53,8 @@ std::vector<BatchDone> run_batch(
     const std::vector<BatchItem>& items, const BatchOptions& options, const BatchFn& run,
     const std::function<void(std::size_t, const BatchDone&)>& done = {});
 
-// A worker's reply for a finished item, and its reading on rank 0 (TOML: resumed, evaluations).
+// A worker's reply for a finished item, and its reading on rank 0 (TOML: resumed, evaluations,
+// summary, and the rank of the process that wrote it).
 std::string batch_reply(const BatchDone& done);
 BatchDone parse_batch_reply(const std::string& reply);
 

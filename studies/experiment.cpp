@@ -232,21 +232,23 @@ struct ProblemInfo {
 // (its pid named) before either touches a run.
 class ShardLock {
  public:
-  ShardLock(const fs::path& dir, std::size_t index, std::size_t count) {
+  ShardLock(const fs::path& dir, std::size_t index, std::size_t count)
+      : own_path_(dir / ("gaitlab.lock.shard-" + std::to_string(index) + "-of-" +
+                         std::to_string(count))) {
     const std::string where = "--out '" + dir.string() + "'";
-    shared_ = open_lock_file(dir / "gaitlab.lock", where);
-    if (::flock(shared_, LOCK_SH | LOCK_NB) != 0) {
-      ::close(shared_);
+    shared_ = take_lock_file(dir / "gaitlab.lock", LOCK_SH, where);
+    if (shared_ < 0)
       throw InputError(where +
                        " is in use by another gaitlab command (not a --shard of this "
                        "experiment); wait for it to finish");
+    std::string pid;
+    try {
+      own_ = take_lock_file(own_path_, LOCK_EX, where, &pid);
+    } catch (...) {
+      ::close(shared_);
+      throw;
     }
-    const std::string name =
-        "gaitlab.lock.shard-" + std::to_string(index) + "-of-" + std::to_string(count);
-    own_ = open_lock_file(dir / name, where);
-    if (::flock(own_, LOCK_EX | LOCK_NB) != 0) {
-      const std::string pid = lock_holder(own_);
-      ::close(own_);
+    if (own_ < 0) {
       ::close(shared_);
       throw InputError(where + ": shard " + std::to_string(index) + "/" + std::to_string(count) +
                        " is already running there (pid " + pid + ")");
@@ -256,17 +258,24 @@ class ShardLock {
         ::pwrite(own_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
       ::close(own_);
       ::close(shared_);
-      throw InputError(where + ": cannot write " + name);
+      throw InputError(where + ": cannot write " + own_path_.filename().string());
     }
   }
   ~ShardLock() {
-    ::close(own_);
+    if (own_ >= 0) ::close(own_);
     ::close(shared_);
+  }
+  // The shard has ended well: its own lock file goes. gaitlab.lock stays (other shards may hold
+  // it) until the merge, which finishes the folder.
+  void finish() {
+    drop_lock_file(own_, own_path_);
+    own_ = -1;
   }
   ShardLock(const ShardLock&) = delete;
   ShardLock& operator=(const ShardLock&) = delete;
 
  private:
+  fs::path own_path_;
   int shared_ = -1, own_ = -1;
 };
 
@@ -712,9 +721,14 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
         executed[to_run[k]] = true;
         ++result.executed;
         result.resumed += d.resumed;
+        if (result.runs_by_rank.size() <= d.rank) result.runs_by_rank.resize(d.rank + 1, 0);
+        ++result.runs_by_rank[d.rank];
       });
 
-  if (sharded) return result;  // the summary needs every run: a run without --shard merges
+  if (sharded) {  // the summary needs every run: a run without --shard merges
+    shard_lock->finish();
+    return result;
+  }
 
   // Every run's generations, from disk (so executed and skipped runs are treated alike).
   std::vector<std::vector<Block>> logs(cells.size());
@@ -836,6 +850,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o) {
   write(result, out / "summary.csv", summary_csv(summary));
   write(result, out / "summary.md", summary_md(design, summary, references, deb2002, hv));
   write(result, out / "summary.tex", summary_tex(summary));
+  folder->finish();
   return result;
 }
 

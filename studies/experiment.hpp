@@ -148,11 +148,14 @@ struct RunRecord {
 };
 
 struct ExperimentResult {
-  std::vector<RunRecord> runs;               // grid order: problem, then optimiser, then seed
-  std::size_t executed = 0;                  // runs this call ran (fresh or resumed)
-  std::size_t resumed = 0;                   // of which continued from a checkpoint
-  std::size_t skipped = 0;                   // runs already complete, not run again
-  std::size_t shard_runs = 0;                // a shard: the runs of its slice (runs stays empty)
+  std::vector<RunRecord> runs;  // grid order: problem, then optimiser, then seed
+  std::size_t executed = 0;     // runs this call ran (fresh or resumed)
+  std::size_t resumed = 0;      // of which continued from a checkpoint
+  std::size_t skipped = 0;      // runs already complete, not run again
+  std::size_t shard_runs = 0;   // a shard: the runs of its slice (runs stays empty)
+  // Runs this call ran, by the MPI rank that ran them (index 0: this process; without mpirun
+  // the one entry is `executed`); empty when none ran.
+  std::vector<std::size_t> runs_by_rank;
   std::map<std::string, Vector> references;  // hypervolume reference per problem
   std::vector<std::string> files;            // files written into out
 };

@@ -20,6 +20,7 @@
 #include "core/error.hpp"
 #include "core/mpi.hpp"
 #include "core/paths.hpp"
+#include "core/process.hpp"
 #include "driver/optimise_job.hpp"
 #include "driver/run_files.hpp"
 #include "driver/run_folder.hpp"
@@ -129,7 +130,7 @@ namespace {
 // Chosen before the jobs: a missing matplotlib must not cost them.
 std::string plotting_python() {
   auto plots = [](const std::string& py) {
-    return std::system(("'" + py + "' -c 'import matplotlib, numpy' >/dev/null 2>&1").c_str()) == 0;
+    return run_program({py, "-c", "import matplotlib, numpy"}, true, true) == 0;
   };
   const char* env = std::getenv("GAITLAB_PYTHON");
   const std::vector<std::string> candidates =
@@ -419,13 +420,30 @@ TableResult run_table(const TableOptions& o) {
   write_file_atomic(o.out + "/table.md", table_markdown(setup, result, thesis_reference()));
   if (o.plot) {
     const std::string script = source_path("tools/plot_front.py");
-    const std::string cmd = "'" + python + "' '" + script + "' matrix --front '" + o.out +
-                            "/nsga2_basic_front.csv' --label 'NSGA-II basic' --front '" + o.out +
-                            "/nsga2_tripod_front.csv' --label 'NSGA-II tripod' --mark '" + o.out +
-                            "/outcomes.csv' --out '" + o.out + "/front.png' --force >/dev/null";
-    if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plotting failed: " + cmd);
+    const std::vector<std::string> cmd{python,
+                                       script,
+                                       "matrix",
+                                       "--front",
+                                       o.out + "/nsga2_basic_front.csv",
+                                       "--label",
+                                       "NSGA-II basic",
+                                       "--front",
+                                       o.out + "/nsga2_tripod_front.csv",
+                                       "--label",
+                                       "NSGA-II tripod",
+                                       "--mark",
+                                       o.out + "/outcomes.csv",
+                                       "--out",
+                                       o.out + "/front.png",
+                                       "--force"};
+    if (run_program(cmd) != 0) {
+      std::string words;
+      for (const auto& a : cmd) words.append(words.empty() ? "" : " ").append(a);
+      throw std::runtime_error("plotting failed: " + words);
+    }
   }
   if (temp_work) fs::remove_all(work);
+  folder->finish();
   return result;
 }
 

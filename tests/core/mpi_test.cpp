@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -83,11 +84,16 @@ std::string mpirun(int ranks) {
   return std::string(GAITLAB_MPIEXEC) + " --oversubscribe -np " + std::to_string(ranks) + " ";
 }
 
-// Runs a shell command (a timeout kills a hang), stderr into `err` when given; its exit code.
-int shell(const std::string& cmd, std::string* err = nullptr) {
+// Runs a shell command (a timeout kills a hang), stderr into `err` and stdout into `out` when
+// given; its exit code.
+int shell(const std::string& cmd, std::string* err = nullptr, std::string* out = nullptr) {
   const fs::path e = gaitlab::testing::temp_path("stderr.txt");
-  const int status = std::system(("timeout 120 " + cmd + " >/dev/null 2>" + e.string()).c_str());
+  const fs::path o = gaitlab::testing::temp_path("stdout.txt");
+  const int status = std::system(
+      ("timeout 120 " + cmd + " >" + (out ? o.string() : "/dev/null") + " 2>" + e.string())
+          .c_str());
   if (err) *err = bytes(e);
+  if (out) *out = bytes(o);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -142,13 +148,6 @@ std::size_t checkpointed_generation(const fs::path& dir) {
   const std::string s = bytes(dir / "checkpoint/state.toml");
   const auto at = s.find("\ngeneration = ");  // not evaluations_per_generation in config
   return at == std::string::npos ? 0 : std::stoul(s.substr(at + 14));
-}
-
-// The pid in a folder's gaitlab.lock ("gaitlab <command>\npid <N>\n").
-std::string lock_pid(const fs::path& dir) {
-  const std::string s = bytes(dir / "gaitlab.lock");
-  const auto at = s.find("pid ");
-  return at == std::string::npos ? "" : s.substr(at + 4, s.find('\n', at) - at - 4);
 }
 
 // runs.csv without its last column (seconds).
@@ -392,16 +391,14 @@ TEST(MpiCli, ExperimentRunsWholeRunsOnTheWorkersWithTheThreadsOnlyFiles) {
       " experiment --problems zdt1,dtlz2 --optimisers nsga2,random --seeds 3 --evaluations 200 "
       "--population 20 --threads 1 --out ";
   const fs::path t = fresh("threads"), r = fresh("ranks3");
-  std::string err;
+  std::string err, out;
   ASSERT_EQ(shell(grid + t.string(), &err), 0) << err;
-  ASSERT_EQ(shell(mpirun(3) + grid + r.string(), &err), 0) << err;
+  ASSERT_EQ(shell(mpirun(3) + grid + r.string() + " --json", &err, &out), 0) << err;
   const std::string a = bytes(t / "runs.csv");
   EXPECT_NE(a, without_seconds(a));
   EXPECT_EQ(without_seconds(a), without_seconds(bytes(r / "runs.csv")));
   for (const char* f : {"history.csv", "summary.csv", "summary.md", "references.csv"})
     EXPECT_EQ(bytes(t / f), bytes(r / f)) << f;
-  // Each run's lock names the rank that ran it: the two workers, never rank 0 (the folder's).
-  std::set<std::string> pids;
   for (const char* p : {"zdt1", "dtlz2"})
     for (const char* o : {"nsga2", "random"})
       for (int k = 1; k <= 3; ++k) {
@@ -409,11 +406,15 @@ TEST(MpiCli, ExperimentRunsWholeRunsOnTheWorkersWithTheThreadsOnlyFiles) {
         EXPECT_EQ(bytes(run / "front.csv"),
                   bytes(t / "runs" / p / o / run.filename() / "front.csv"))
             << run;
-        pids.insert(lock_pid(run));
+        EXPECT_FALSE(fs::exists(run / "gaitlab.lock")) << "a finished run keeps its lock";
       }
-  EXPECT_EQ(pids.size(), 2u);
-  EXPECT_EQ(pids.count(lock_pid(r)), 0u);
-  EXPECT_EQ(pids.count(""), 0u);
+  // The two workers ran the 12 runs, never rank 0 (the folder's).
+  const auto by_rank = nlohmann::json::parse(out)["runs_by_rank"];
+  ASSERT_EQ(by_rank.size(), 3u) << out;
+  EXPECT_EQ(by_rank[0], 0);
+  EXPECT_GT(by_rank[1], 0);
+  EXPECT_GT(by_rank[2], 0);
+  EXPECT_EQ(by_rank[1].get<int>() + by_rank[2].get<int>(), 12);
 }
 
 // The table's optimisation jobs go to the workers as whole runs (studies/batch.hpp), into a

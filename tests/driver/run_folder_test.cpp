@@ -2,6 +2,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -101,6 +102,36 @@ TEST(RunFolder, AnUnclaimedFolderLeavesNoTrace) {
     f.claim();
   }
   EXPECT_TRUE(fs::exists(base / "mine/gaitlab.lock"));
+}
+
+// A command that ends well removes its lock file; the next command on the folder takes a new
+// one, and a process that opened the old file before it went locks nothing that counts.
+TEST(RunFolder, AFinishedFolderHoldsNoLockFile) {
+  const fs::path d = fresh_dir("finished");
+  int stale = -1;
+  {
+    RunFolder f(d.string(), "optimise");
+    f.claim();
+    f.write("front.csv", "x\n1\n");
+    stale = open_lock_file(d / "gaitlab.lock", "test");  // opened while the command runs
+    f.finish();
+    EXPECT_FALSE(fs::exists(d / "gaitlab.lock"));
+  }
+  EXPECT_FALSE(fs::exists(d / "gaitlab.lock")) << "the destructor brought it back";
+  EXPECT_EQ(::flock(stale, LOCK_EX | LOCK_NB), 0);  // a lock on the removed file only
+  {
+    RunFolder again(d.string(), "optimise");
+    EXPECT_EQ(again.previous_command(), "");
+    EXPECT_EQ(again.entries(), std::vector<std::string>{"front.csv"});
+    struct stat a {
+    }, b{};
+    ASSERT_EQ(::fstat(stale, &a), 0);
+    ASSERT_EQ(::stat((d / "gaitlab.lock").c_str(), &b), 0);
+    EXPECT_NE(a.st_ino, b.st_ino) << "the new command locked the removed file";
+    // A second opener of the path sees the new command's lock.
+    EXPECT_EQ(take_lock_file(d / "gaitlab.lock", LOCK_EX, "test"), -1);
+  }
+  ::close(stale);
 }
 
 TEST(RunFolder, RemembersWhoseFolderItIsOnlyOnceClaimed) {

@@ -378,6 +378,31 @@ TEST(Run, KillBeforeStateCommitLeavesAStalePendingFileThatIsIgnored) {
   expect_same_run(whole, part);
 }
 
+// A state.toml that cannot be written (a full disk; here a folder in its place) fails the run
+// with an InputError and leaves no pending population behind: nothing was committed.
+TEST(Run, AStateThatCannotBeWrittenLeavesNoPendingPopulation) {
+  TradeOff prob;
+  FewPoints opt;
+  const fs::path dir = fresh_dir("state_unwritable");
+  {
+    RunFolder f(dir.string(), "optimise");
+    f.after_step = [&](const std::string& step) {
+      if (step == "write checkpoint/population.pending.csv")
+        fs::create_directories(dir / "checkpoint/state.toml/blocked");
+    };
+    RunOptions o = opts(dir, 3);
+    o.folder = &f;
+    EXPECT_THROW(run(opt, prob, o), InputError);
+  }
+  EXPECT_TRUE(fs::exists(dir / "history.csv"));
+  EXPECT_FALSE(fs::exists(dir / "checkpoint/population.pending.csv"));
+  fs::remove_all(dir / "checkpoint/state.toml");
+  run(opt, prob, opts(dir, 3));  // what is left is a fresh run's to take
+  const fs::path whole = fresh_dir("state_unwritable_whole");
+  run(opt, prob, opts(whole, 3));
+  expect_same_run(whole, dir);
+}
+
 class CorruptCheckpoint : public ::testing::Test {
  protected:
   void SetUp() override {

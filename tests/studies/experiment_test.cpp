@@ -345,6 +345,9 @@ TEST_F(Experiment, DuplicateShardsAreRefusedAndNeverCorruptTheRun) {
     EXPECT_EQ(without_seconds(slurp(out + "/runs.csv")),
               without_seconds(slurp(path("ref/runs.csv"))));
     EXPECT_EQ(slurp(out + "/summary.csv"), slurp(path("ref/summary.csv")));
+    // Finished and merged: no lock file is left, the folder's nor any shard's or run's.
+    for (auto& e : fs::recursive_directory_iterator(out))
+      EXPECT_NE(e.path().filename().string().rfind("gaitlab.lock", 0), 0u) << e.path();
   }
 }
 

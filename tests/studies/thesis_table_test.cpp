@@ -21,7 +21,10 @@ using namespace gaitlab;
 namespace fs = std::filesystem;
 
 TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
-  const auto out = gaitlab::testing::temp_path("table").string();
+  // A folder name with a quote and a command substitution: the plot still lands (no shell
+  // between the table and plot_front.py) and nothing runs.
+  const auto out = gaitlab::testing::temp_path("table 'q' $(touch table_pwned)").string();
+  fs::remove("table_pwned");  // touched in the working folder if a shell ran it
   fs::remove_all(out);
   // An earlier table's folder, as results/thesis/ is committed (no lock file): its files are the
   // table's to replace; a file the table does not write stays.
@@ -99,6 +102,8 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
     EXPECT_EQ(walk.forward_m, t.number(i, t.column("forward_m"))) << name;
     EXPECT_EQ(walk.gyro_deg, t.number(i, t.column("gyro_deg"))) << name;
   }
+  EXPECT_FALSE(fs::exists("table_pwned"));
+  EXPECT_FALSE(fs::exists(out + "/gaitlab.lock")) << "a finished table keeps its lock file";
   std::ifstream notes(out + "/notes.txt");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(notes), {}), "keep");
   // Evaluations add up: per gait 1 default + 1 GA run + 1 NSGA-II run, then the refinement.
