@@ -1,8 +1,9 @@
 #pragma once
 // The grammar of the names gaitlab writes into file headers, TOML keys and folder names:
 // objective, variable, metric and problem names. A name is 1 to 64 characters from
-// [A-Za-z0-9_.+-], the first a letter or '_' (so it can be a CSV column, a TOML bare key and a
-// folder name, and never a number); a unit is 1 to 32 printable ASCII characters without ',' or
+// [A-Za-z0-9_.+-], the first a letter or '_' (so it can be a CSV column, a TOML key (quoted by
+// toml++ when it holds '.' or '+') and a folder name other than "." and "..", and never a
+// number); a unit is 1 to 32 printable ASCII characters without ',' or
 // '#'. Checked where names enter (a Python problem, a space file), so every file written reads
 // back.
 #include <set>
@@ -38,6 +39,23 @@ inline void check_names(const std::vector<std::string>& names, const std::string
   for (const std::string& n : names) {
     check_name(n, what);
     if (!seen.insert(n).second) throw InputError(what + " '" + n + "' is given twice");
+  }
+}
+
+// Objective names, which stand bare beside the columns the run files add (population.csv,
+// front.csv: driver/run_files.cpp) and beside the genes' and metrics' prefixed ones: checked as
+// names, and none may be one of those columns or carry those prefixes.
+inline void check_objective_names(const std::vector<std::string>& names, const std::string& what) {
+  check_names(names, what);
+  for (const std::string& n : names) {
+    for (const char* taken : {"generation", "individual", "feasible", "violation", "reason"})
+      if (n == taken)
+        throw InputError(what + " '" + n +
+                         "' is a column the run files hold already (generation, individual, "
+                         "feasible, violation, reason); give it another name");
+    if (n.rfind("x.", 0) == 0 || n.rfind("m.", 0) == 0)
+      throw InputError(what + " '" + n +
+                       "' starts like a gene ('x.') or metric ('m.') column; give it another name");
   }
 }
 

@@ -130,7 +130,7 @@ PyProblem::PyProblem(py::object object) : object_(std::move(object)) {
       names.push_back(o.name);
       check_unit(o.unit, what + ": objective " + o.name);
     }
-    check_names(names, what + ": objective");
+    check_objective_names(names, what + ": objective");
   }
 
   v = attribute(object_, "integer");

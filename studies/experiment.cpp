@@ -29,6 +29,7 @@
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
 #include "core/mpi.hpp"
+#include "core/names.hpp"
 #include "core/paths.hpp"
 #include "core/progress.hpp"
 #include "driver/optimise_job.hpp"
@@ -487,9 +488,7 @@ void validate(const ExperimentOptions& o) {
   for (const auto& [name, v] : o.variants) {
     if (std::find(known.begin(), known.end(), name) != known.end())
       throw InputError("variant '" + name + "' has the name of an optimiser; give it its own");
-    if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWX"
-                                               "YZ0123456789-_.+") != std::string::npos)
-      throw InputError("variant '" + name + "': names hold letters, digits and - _ . + only");
+    check_name(name, "variant");  // a folder name under runs/: never "..", never a path
     if (std::find(known.begin(), known.end(), v.optimiser) == known.end())
       throw InputError("variant '" + name + "': unknown optimiser '" + v.optimiser +
                        "' (valid: " + join(known, ", ") + ")");

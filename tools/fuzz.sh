@@ -29,12 +29,16 @@ cmake --build build-fuzz -j"$(nproc)" --target fuzz_targets
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 failed=()
-targets=(csv_fuzz space_fuzz params_fuzz checkpoint_fuzz)
+targets=(csv_fuzz space_fuzz params_fuzz checkpoint_fuzz replay_fuzz names_fuzz)
 for target in "${targets[@]}"; do
   work="build-fuzz/corpus/$target" artifacts="build-fuzz/artifacts/$target/"
   rm -rf "$work" "$artifacts" && mkdir -p "$work" "$artifacts"
   cp tests/fuzz/corpus/"$target"/* "$work"/
-  dict=tests/fuzz/csv.dict; [ "$target" = csv_fuzz ] || dict=tests/fuzz/toml.dict
+  case "$target" in
+    csv_fuzz | names_fuzz) dict=tests/fuzz/csv.dict ;;
+    replay_fuzz) dict=tests/fuzz/html.dict ;;
+    *) dict=tests/fuzz/toml.dict ;;
+  esac
   log="build-fuzz/$target.log"
   echo "fuzz: $target for ${seconds}s"
   if build-fuzz/"$target" -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \

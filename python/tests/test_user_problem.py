@@ -150,6 +150,10 @@ def test_errors_reach_python():
     ("variable_names", ["x", "x"], "variable 'x' is given twice"),
     ("metrics", ["ok", "bad name"], "metric 'bad name' is not a name"),
     ("name", "a/b", "problem name 'a/b' is not a name"),
+    # Beside the columns the run files add, an objective of their name would be a column twice.
+    ("objectives", ["feasible", "f2"], "objective 'feasible' is a column the run files hold"),
+    ("objectives", ["generation", "f2"], "objective 'generation' is a column"),
+    ("objectives", ["f1", "x.x0"], "starts like a gene"),
 ])
 def test_names_that_would_break_files_are_refused(tmp_path, field, value, message):
     # Names become CSV columns, TOML keys and folder names: each is checked where it enters,

@@ -4,19 +4,15 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "core/paths.hpp"
 #include "core/urdf_model.hpp"
 
 namespace gaitlab::steve {
 namespace {
 
-constexpr const char* kDataId = "gaitlab-replay-data";
 constexpr const char* kB64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
@@ -40,63 +36,6 @@ void put(std::vector<std::uint8_t>& bytes, double v) {
   std::uint32_t u;
   std::memcpy(&u, &f, 4);
   for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<std::uint8_t>(u >> (8 * k)));
-}
-
-constexpr const char* kPageTemplate = "robots/steve/replay_page.html";
-constexpr const char* kThreeWhy =
-    "three.js r111 (Debian package libjs-three; bash tools/setup.sh installs it)";
-
-std::string read_text(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  if (!in || s.str().empty())
-    throw std::runtime_error("replay needs '" + path + "', missing or unreadable: " + what);
-  return s.str();
-}
-
-// Where the template's "<!-- NAME -->" is.
-std::size_t marker(const std::string& page, const std::string& name) {
-  const auto at = page.find("<!-- " + name + " -->");
-  if (at == std::string::npos)
-    throw std::runtime_error(std::string(kPageTemplate) + " has no <!-- " + name + " -->");
-  return at;
-}
-
-// Text inlined into a <script> element must not close it early.
-std::string script_safe(std::string text) {
-  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
-    text.replace(at, 2, "<\\/");
-  return text;
-}
-
-// JSON text for a <script type="application/json"> element that no HTML parser state can leave:
-// '<', '>' and '&' occur only inside JSON strings, where \u003c, \u003e and \u0026 mean the
-// same to JSON.parse, so no "</script", "<!--" or "]]>" is left for the tokenizer to find.
-std::string json_for_script(const std::string& json) {
-  std::string out;
-  out.reserve(json.size());
-  for (char c : json) {
-    if (c == '<')
-      out += "\\u003c";
-    else if (c == '>')
-      out += "\\u003e";
-    else if (c == '&')
-      out += "\\u0026";
-    else
-      out += c;
-  }
-  return out;
-}
-
-// The page's CSP nonce: derived from its data (FNV-1a, 64 bits), so a page is the same bytes for
-// the same walks; text injected into the data cannot name it, since it changes with that text.
-std::string nonce_of(const std::string& data) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : data) h = (h ^ c) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
 }
 
 nlohmann::ordered_json pose_json(const Eigen::Isometry3d& t) {
@@ -151,14 +90,6 @@ std::vector<ReplayField> replay_fields(const RolloutResult& r) {
           {"yaw_change_deg", r.yaw_change_deg, "deg"},
           {"fitness", thesis_fitness(r.forward_m, r.lateral_m, r.rotation_deg, r.gyro_deg), ""},
           {"feasible", r.feasible ? 1.0 : 0.0, ""}};
-}
-
-ReplayAssets load_replay_assets(const std::string& three_dir) {
-  ReplayAssets a;
-  a.page = read_text(source_path(kPageTemplate), "the page template (part of gaitlab's sources)");
-  a.three_js = read_text(three_dir + "/three.min.js", kThreeWhy);
-  a.orbit_controls = read_text(three_dir + "/examples/js/controls/OrbitControls.js", kThreeWhy);
-  return a;
 }
 
 bool ReplayOptions::valid(std::string* why) const {
@@ -269,35 +200,7 @@ std::string replay_html(const Robot& robot, const std::vector<ReplayWalk>& walks
                              {"feet", base64(foot)},
                              {"contact", base64(contact)}});
   }
-  // Markers found in the template only, so no label or library text is taken for one.
-  const std::string json = json_for_script(data.dump());
-  const std::string nonce = nonce_of(json);
-  std::string page = assets.page;
-  for (std::size_t at = 0; (at = page.find("GAITLAB_NONCE", at)) != std::string::npos;)
-    page.replace(at, 13, nonce), at += nonce.size();
-  const std::size_t three = marker(page, "THREE"), data_at = marker(page, "DATA");
-  const std::size_t mark = std::string("<!-- THREE -->").size();
-  const std::size_t data_mark = std::string("<!-- DATA -->").size();
-  if (data_at < three) throw std::runtime_error(std::string(kPageTemplate) + ": DATA before THREE");
-  // three.js and OrbitControls.js are MIT-licensed (Debian libjs-three): the notice goes with
-  // every copy, and Debian's minified file carries none.
-  const std::string script = "<script nonce=\"" + nonce + "\">\n";
-  return page.substr(0, three) + script +
-         "/*! three.js r111 and OrbitControls.js, MIT License, Copyright (c) 2010-2017 three.js "
-         "authors (https://threejs.org/license) */\n" +
-         script_safe(assets.three_js) + "\n</script>\n" + script +
-         script_safe(assets.orbit_controls) + "\n</script>" +
-         page.substr(three + mark, data_at - three - mark) +
-         "<script type=\"application/json\" id=\"" + kDataId + "\">" + json + "</script>" +
-         page.substr(data_at + data_mark);
-}
-
-std::string replay_data_json(const std::string& html) {
-  const std::string open = std::string("id=\"") + kDataId + "\">";
-  const auto a = html.find(open);
-  if (a == std::string::npos) throw InputError("not a gaitlab replay page: no data block");
-  const auto b = html.find("</script>", a);
-  return html.substr(a + open.size(), b - a - open.size());  // json_for_script's: plain JSON
+  return replay_page(assets, data);
 }
 
 std::vector<std::uint8_t> decode_base64(const std::string& b64) {

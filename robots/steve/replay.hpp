@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "robots/steve/replay_page.hpp"
 #include "robots/steve/robot.hpp"
 #include "robots/steve/rollout.hpp"
 #include "robots/steve/walk.hpp"
@@ -53,16 +54,6 @@ struct ReplayWalk {
 // forward, lateral, fitness, feasible).
 std::vector<ReplayField> replay_fields(const RolloutResult& r);
 
-struct ReplayAssets {
-  std::string page;            // robots/steve/replay_page.html: the page, with its markers
-  std::string three_js;        // three.min.js
-  std::string orbit_controls;  // examples/js/controls/OrbitControls.js
-};
-// The page template from the sources and Debian's libjs-three from `three_dir` (its
-// /usr/share/javascript/three layout). A missing or unreadable file is a std::runtime_error
-// naming it (and, for three.js, the package): an installation fault, not the user's input.
-ReplayAssets load_replay_assets(const std::string& three_dir = "/usr/share/javascript/three");
-
 struct ReplayOptions {
   double spacing = 0.6;  // m between walks drawn side by side (display only; data stay world)
   bool valid(std::string* why) const;
@@ -72,8 +63,7 @@ struct ReplayOptions {
 std::string replay_html(const Robot& robot, const std::vector<ReplayWalk>& walks,
                         const ReplayAssets& assets, const ReplayOptions& options = {});
 
-// For readers of a page (tests): the data block's JSON text, and base64 decoding.
-std::string replay_data_json(const std::string& html);
+// For readers of a page (tests): base64 decoding (replay_data_json: robots/steve/replay_page.hpp).
 std::vector<std::uint8_t> decode_base64(const std::string& base64);
 std::vector<float> decode_float32(const std::string& base64);
 

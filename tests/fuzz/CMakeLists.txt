@@ -6,7 +6,7 @@ set(GAITLAB_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
 add_library(gaitlab_fuzz_lib STATIC
             ${CMAKE_SOURCE_DIR}/core/csv.cpp ${CMAKE_SOURCE_DIR}/core/param_space.cpp
             ${CMAKE_SOURCE_DIR}/core/problem.cpp ${CMAKE_SOURCE_DIR}/core/paths.cpp ${CMAKE_SOURCE_DIR}/core/toml_guard.cpp
-            ${CMAKE_SOURCE_DIR}/robots/steve/walk.cpp
+            ${CMAKE_SOURCE_DIR}/robots/steve/walk.cpp ${CMAKE_SOURCE_DIR}/robots/steve/replay_page.cpp
             ${CMAKE_SOURCE_DIR}/driver/run_files.cpp ${CMAKE_SOURCE_DIR}/core/pareto.cpp
             # walk.cpp's gait presets need STEVE's model, hence the kinematics chain
             ${CMAKE_SOURCE_DIR}/robots/steve/leg.cpp ${CMAKE_SOURCE_DIR}/robots/steve/steve_model.cpp
@@ -17,7 +17,7 @@ target_include_directories(gaitlab_fuzz_lib PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_B
 target_include_directories(gaitlab_fuzz_lib SYSTEM PUBLIC ${URDFDOM_INCLUDE_DIRS})
 target_link_libraries(gaitlab_fuzz_lib PUBLIC Eigen3::Eigen Ceres::ceres PkgConfig::URDFDOM)
 
-set(GAITLAB_FUZZ_TARGETS csv_fuzz space_fuzz params_fuzz checkpoint_fuzz)
+set(GAITLAB_FUZZ_TARGETS csv_fuzz space_fuzz params_fuzz checkpoint_fuzz replay_fuzz names_fuzz)
 foreach(target ${GAITLAB_FUZZ_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE gaitlab_fuzz_lib)

@@ -165,3 +165,32 @@ TEST(Replay, WalkWithoutTraceAndMissingThreeJsAreNamed) {
 
 }  // namespace
 }  // namespace gaitlab::steve
+
+namespace gaitlab::steve {
+namespace {
+
+// A label from a file name need not be UTF-8: the page is still written (nlohmann's strict
+// dump threw before, a crash for `gaitlab replay --params $'\xff.toml'`), with U+FFFD shown in
+// its place; markup in it stays text in the data block.
+TEST(ReplayPage, TextThatIsNotUtf8OrHoldsMarkupStaysData) {
+  ReplayAssets a;
+  a.page = "<html><!-- THREE --><p>x</p><!-- DATA --></html>";
+  a.three_js = "var THREE = {};";
+  a.orbit_controls = "";
+  nlohmann::ordered_json data;
+  data["label"] = std::string(
+      "b\xff"
+      "x</script><!--");
+  const std::string page = replay_page(a, data);
+  const auto back = nlohmann::json::parse(replay_data_json(page));
+  EXPECT_EQ(back["label"],
+            "b\xef\xbf\xbd"
+            "x</script><!--");
+  EXPECT_EQ(page.find("</script><!--"), std::string::npos);
+  // Library text that would switch a <script> into its escaped states is refused, not inlined.
+  a.three_js = "var s = '<!--<script>';";
+  EXPECT_THROW(replay_page(a, data), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace gaitlab::steve

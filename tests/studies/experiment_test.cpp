@@ -431,6 +431,11 @@ TEST_F(Experiment, VariantsAndObjectiveCountsAreChecked) {
   expect_input_error(
       "experiment --problems zdt1 --optimisers nsga2 --variant nsga2=nsga2:eta_c=1" + out,
       "has the name of an optimiser");
+  // A variant names a folder under runs/PROBLEM/: ".." or a slash would leave it.
+  for (const char* name : {"..", ".hidden", "a/b", "2fast"})
+    expect_input_error("experiment --problems zdt1 --optimisers nsga2," + std::string(name) +
+                           " --variant " + name + "=nsga2:eta_c=5" + out,
+                       "variant '" + std::string(name) + "' is not a name");
   expect_input_error("experiment --problems zdt1 --optimisers v --variant v=nsga2:p_c=2" + out,
                      "variant 'v': nsga2: p_c");
   expect_input_error("experiment --problems zdt1 --optimisers v --variant v=cmaes" + out,
