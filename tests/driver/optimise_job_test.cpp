@@ -640,3 +640,72 @@ TEST_F(OptimiseCli, GaitResumeWithOtherPhysicsIsRefused) {
   EXPECT_EQ(run(resume + " --kp 20").code, 0);
   expect_input_error("optimise --problem zdt1 --kp 20 --out " + path("z"), "--kp");
 }
+
+// ---- the progress line's hypervolume --------------------------------------------------------
+
+#include "analysis/hypervolume.hpp"
+#include "analysis/indicators.hpp"
+#include "benchmarks/catalogue.hpp"
+
+namespace {
+// ZDT1 without its reference point, as a user's problem (or the gait problem) has none.
+class NoReference : public Problem {
+ public:
+  NoReference() : inner_(make_problem("zdt1")) {}
+  std::string name() const override { return "zdt1-noref"; }
+  std::size_t dimension() const override { return inner_->dimension(); }
+  Vector lower() const override { return inner_->lower(); }
+  Vector upper() const override { return inner_->upper(); }
+  std::vector<ObjectiveInfo> objectives() const override { return inner_->objectives(); }
+  Evaluation evaluate(const Vector& x) const override { return inner_->evaluate(x); }
+
+ private:
+  std::unique_ptr<Problem> inner_;
+};
+}  // namespace
+
+// Without a problem reference the progress line measures every generation against one point,
+// set from the first generation's front and stated (it followed each front's own nadir before,
+// so a run's figure could fall while its front improved).
+TEST(OptimiseJob, ProgressHypervolumeUsesOneReferenceForTheRun) {
+  OptimiseJob job;
+  job.problem = "zdt1-noref";
+  job.problem_object = std::make_shared<NoReference>();
+  job.optimiser = "nsga2";
+  job.optimiser_config.population = 20;
+  job.generations = 12;
+  job.threads = 1;
+  job.out = gaitlab::testing::temp_path("progress_reference").string();
+  fs::remove_all(job.out);
+  std::vector<Population> pops;
+  job.on_generation = [&](std::size_t, std::size_t, const Population& p) { pops.push_back(p); };
+  std::ostringstream err;
+  std::streambuf* old = std::cerr.rdbuf(err.rdbuf());
+  run_job(job);
+  std::cerr.rdbuf(old);
+  ASSERT_EQ(pops.size(), 13u);
+  const Problem& problem = *job.problem_object;
+  auto points = [&](const Population& p) {
+    std::vector<Vector> out;
+    for (std::size_t i : nondominated_feasible(problem, p)) out.push_back(p[i].eval.objectives);
+    return out;
+  };
+  const Vector ref = nadir_reference(points(pops.front()));
+  const std::string text = err.str();
+  const std::string key = "hypervolume ";
+  std::size_t lines = 0, differs = 0;
+  for (std::size_t at = 0; (at = text.find(key, at)) != std::string::npos; at += key.size()) {
+    const double shown = std::stod(text.substr(at + key.size()));
+    const std::string stated = "(reference fixed at generation 0's nadir + 10%; best";
+    EXPECT_EQ(text.compare(text.find('(', at), stated.size(), stated), 0) << text.substr(at, 120);
+    // The line for generation g (the last line is the closing report of generation 12).
+    const std::size_t g = std::min<std::size_t>(lines, 12);
+    const double fixed = hypervolume(points(pops[g]), ref);
+    const double moving = hypervolume(points(pops[g]), nadir_reference(points(pops[g])));
+    EXPECT_NEAR(shown, fixed, 1e-5 * std::abs(fixed)) << "generation " << g;
+    differs += std::abs(moving - fixed) > 1e-3 * std::abs(fixed);
+    ++lines;
+  }
+  EXPECT_GE(lines, 2u) << text;
+  EXPECT_GE(differs, 1u) << "the test cannot tell a fixed reference from a moving one";
+}
