@@ -143,7 +143,7 @@ CLI::Option* add_json(CLI::App& app, bool& json, const std::string& help) {
 CLI::Option* add_quiet(CLI::App& app, bool& quiet) {
   return app.add_flag("--quiet", quiet,
                       "No progress on stderr (default: one updating line on a terminal, a line "
-                      "per step otherwise)");
+                      "per step otherwise; a run's generations at most one a second)");
 }
 
 CLI::Option* add_sim_seconds(CLI::App& app, double& seconds) {

@@ -38,6 +38,9 @@ void validate(const ProgressOptions& options) {
     throw InputError("progress: start (" + std::to_string(options.start) +
                      ") must not exceed total (" + std::to_string(options.total) + ")");
   if (options.label.empty()) throw InputError("progress: label must not be empty");
+  if (!(options.min_interval_s >= 0))
+    throw InputError("progress: min_interval_s must be >= 0 (got " +
+                     std::to_string(options.min_interval_s) + ")");
   if (!(options.partial_interval_s >= 0))
     throw InputError("progress: partial_interval_s must be >= 0 (got " +
                      std::to_string(options.partial_interval_s) + ")");
@@ -125,6 +128,19 @@ std::string Progress::report(std::size_t step, std::size_t evaluations, const st
   std::string line = format(step, evaluations, summary, el, eta_s);
   print(line, last);
   return line;
+}
+
+std::string Progress::report(std::size_t step, std::size_t evaluations,
+                             const std::function<std::string()>& summary, bool last) {
+  const double interval =
+      overwrite_ ? std::min(options_.min_interval_s, 0.1) : options_.min_interval_s;
+  const double el = elapsed();
+  if (!last && reports_ > 0 && el - last_line_ < interval) {
+    ++reports_;  // a step all the same, for the ETA
+    return "";
+  }
+  last_line_ = el;
+  return report(step, evaluations, options_.quiet ? std::string() : summary(), last);
 }
 
 std::string Progress::report_partial(std::size_t step, double fraction, std::size_t evaluations,

@@ -38,6 +38,12 @@ struct ProgressOptions {
   // default 10 s: in lines mode, report_partial prints at most one line per this many seconds
   // (a log gets a sign of life, not a line per generation of every run); must be >= 0.
   double partial_interval_s = 10.0;
+  // default 0: every report() prints. Else the reports that take their summary as a function
+  // print at most one line per this many seconds (redrawn lines: per the lesser of this and
+  // 0.1 s), the first and the last always; the others count for the ETA unprinted, and their
+  // summary is never built (a front's hypervolume each generation cost a fast run more than its
+  // optimiser did). Must be >= 0.
+  double min_interval_s = 0.0;
   std::size_t width = 0;  // default 0: the terminal's width (overwrite mode cuts lines to it)
   bool show_evaluations = true;  // default true: false leaves "evaluations N" out (bench stages)
 };
@@ -57,6 +63,10 @@ class Progress {
   // here (ETA 0, the overwritten line is ended), also when it stopped before `total`.
   std::string report(std::size_t step, std::size_t evaluations, const std::string& summary = "",
                      bool last = false);
+  // The same, rate-limited by min_interval_s: `summary` is called only for a line that prints.
+  // Returns the line, or "" when none printed.
+  std::string report(std::size_t step, std::size_t evaluations,
+                     const std::function<std::string()>& summary, bool last);
   // Report from inside the step after `step`: `fraction` (clamped to 0..1) of it is done. The
   // line shows `step` and the ETA counts the fraction; it is not a step (reports() unchanged).
   std::string report_partial(std::size_t step, double fraction, std::size_t evaluations,
@@ -90,6 +100,7 @@ class Progress {
   bool overwrite_ = false;
   bool pending_ = false;  // an overwritten line not yet ended
   double last_partial_ = -1e300;
+  double last_line_ = -1e300;  // elapsed() of the last rate-limited line printed
 };
 
 }  // namespace gaitlab

@@ -379,6 +379,7 @@ OptimiseOutcome run_job(const OptimiseJob& job) {
   ro.cache = job.cache;
   ro.checkpoint_every = job.checkpoint_every;
   ro.checkpoint_seconds = job.checkpoint_seconds;
+  ro.progress_interval_s = job.progress_interval_s;
   ro.config_text = job_config(job, problem);
   // The generation a progress line reports comes through on_generation, which runs first.
   std::size_t reported = 0;

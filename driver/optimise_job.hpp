@@ -49,6 +49,7 @@ struct OptimiseJob {
   bool cache = true;                 // RunOptions::cache: outputs are byte-identical either way
   std::size_t checkpoint_every = 0;  // RunOptions::checkpoint_every (0: no generation rule)
   double checkpoint_seconds = 1.0;   // RunOptions::checkpoint_seconds
+  double progress_interval_s = 1.0;  // RunOptions::progress_interval_s
   // default empty: passed to RunOptions::on_generation (see driver/run.hpp).
   std::function<void(std::size_t, std::size_t, const Population&)> on_generation;
 };

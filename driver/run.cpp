@@ -257,6 +257,9 @@ void validate(const RunOptions& o) {
   if (std::isnan(o.checkpoint_seconds) || o.checkpoint_seconds < 0)
     throw InputError("checkpoint_seconds must be >= 0 (infinity: no time rule), got " +
                      format_double(o.checkpoint_seconds));
+  if (!(o.progress_interval_s >= 0))
+    throw InputError("progress_interval_s must be >= 0, got " +
+                     format_double(o.progress_interval_s));
   try {
     (void)toml::parse(o.config_text, std::string("config_text"));
   } catch (const toml::parse_error& e) {
@@ -381,14 +384,18 @@ RunResult run_optimisation(const Optimiser& optimiser, const Problem& problem, E
   po.steps_per_report_vary = by_evaluations;
   po.quiet = options.quiet;
   po.out = options.log;
-  Progress progress(po);
   // `last`: no generation follows. An optimiser that stops by its own rule (NLopt's tolerances)
   // ends before the generation limit or budget the ETA counts down to, so its last line must
   // not still project the steps it will never run.
+  po.min_interval_s = options.progress_interval_s;
+  Progress progress(po);
   auto report = [&](bool last) {
-    if (options.quiet) return;  // the summary (a hypervolume, say) is not free
-    std::string summary = options.summary ? options.summary(pop) : default_summary(problem, pop);
-    if (by_evaluations) summary = "generation " + std::to_string(generation) + "  " + summary;
+    if (options.quiet) return;
+    // Built only for a line that prints: the summary (a front's hypervolume, say) is not free.
+    auto summary = [&] {
+      std::string s = options.summary ? options.summary(pop) : default_summary(problem, pop);
+      return by_evaluations ? "generation " + std::to_string(generation) + "  " + s : s;
+    };
     progress.report(by_evaluations ? evaluator.count() : generation, evaluator.count(), summary,
                     last);
   };

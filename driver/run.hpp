@@ -73,6 +73,9 @@ struct RunOptions {
   std::string config_text;
   bool quiet = false;           // default false: true prints no progress lines
   std::ostream* log = nullptr;  // default nullptr: progress lines go to std::cerr
+  // default 1 s: at most one progress line per this many seconds (a redrawn terminal line: per
+  // 0.1 s), the first and last generation always; 0: a line per generation.
+  double progress_interval_s = 1.0;
   // default empty: text for the progress line (e.g. hypervolume); empty gives the best first
   // objective and the feasible count.
   std::function<std::string(const Population&)> summary;

@@ -44,6 +44,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
+#include "core/process.hpp"
 #include "core/rng.hpp"
 #include "driver/run.hpp"
 #include "optimisers/nsga2.hpp"
@@ -280,6 +281,20 @@ int timing(int repeats) {
     }
     (void)run_optimisation(nsga2, *zdt1, evaluator, ro);
   };
+  // The CLI as a user meets it: `gaitlab optimise` beside this binary, progress lines on (to
+  // /dev/null: a log's lines mode), its start-up cancelled by a 1-generation run.
+  const std::string cli =
+      (std::filesystem::read_symlink("/proc/self/exe").parent_path() / "gaitlab").string();
+  auto cli_run = [&](std::size_t generations) {
+    std::filesystem::remove_all(dir);
+    const int code =
+        run_program({cli, "optimise", "--problem", "zdt1", "--optimiser", "nsga2", "--population",
+                     std::to_string(kPopulation), "--generations", std::to_string(generations),
+                     "--threads", "1", "--out", dir.string()},
+                    true, true);
+    if (code != 0)
+      throw std::runtime_error("'" + cli + " optimise' failed (exit " + std::to_string(code) + ")");
+  };
   const std::vector<double> t =
       interleaved({[&] {
                      const pagmo::problem prob{PagmoProblem{zdt1}};
@@ -295,8 +310,10 @@ int timing(int repeats) {
                      for (std::size_t g = 0; g < kGenerations; ++g)
                        pop = nsga2.evolve(*zdt1, pop, evaluator, rng);
                    },
-                   [&] { gaitlab_run(1); }, [&] { gaitlab_run(100); }, [&] { gaitlab_run(0); }},
+                   [&] { gaitlab_run(1); }, [&] { gaitlab_run(100); }, [&] { gaitlab_run(0); },
+                   [&] { cli_run(kGenerations + 1); }, [&] { cli_run(1); }},
                   repeats);
+  const double cli_s = t[5] - t[6];
   std::filesystem::remove_all(dir);
   const double per = 1e3 / double(kGenerations);
   std::cout << std::fixed << std::setprecision(3)
@@ -309,7 +326,9 @@ int timing(int repeats) {
             << "  gaitlab run, checkpoint every 100     " << t[3] * per << "  (" << t[3] / t[0]
             << "x pagmo)\n"
             << "  gaitlab run, default cadence (1 s)    " << t[4] * per << "  (" << t[4] / t[0]
-            << "x pagmo)\n";
+            << "x pagmo)\n"
+            << "  gaitlab optimise CLI, progress on     " << cli_s * per << "  (" << cli_s / t[0]
+            << "x pagmo; 1001 minus 1 generation)\n";
 
   std::cout << "Exact hypervolume, 2000 points on the unit sphere, reference 1.1 [s]\n";
   for (std::size_t m : {4u, 5u}) {

@@ -162,6 +162,36 @@ TEST(Progress, AStreamGetsOneLinePerReport) {
   EXPECT_EQ(out.str().find('\r'), std::string::npos);
 }
 
+// Rate-limited reports: a line per min_interval_s at most (first and last always), the summary
+// built for printed lines only, and every report a step for the ETA.
+TEST(Progress, RateLimitedReportsBuildOnlyThePrintedSummaries) {
+  std::ostringstream out;
+  double now = 0;
+  ProgressOptions o;
+  o.total = 10;
+  o.out = &out;
+  o.clock = [&] { return now; };
+  o.min_interval_s = 1.0;
+  Progress p(o);
+  int built = 0;
+  auto summary = [&] { return "s" + std::to_string(++built); };
+  std::vector<std::string> printed;
+  for (std::size_t step = 1; step <= 10; ++step) {
+    now = 0.4 * static_cast<double>(step);  // 0.4 s a step: every third step is a second on
+    const std::string line = p.report(step, step, summary, step == 10);
+    if (!line.empty()) printed.push_back(line);
+  }
+  ASSERT_EQ(printed.size(), 4u);  // steps 1 (first), 4, 7 and 10 (last)
+  EXPECT_EQ(built, 4);
+  EXPECT_EQ(newlines(out.str()), 4);
+  EXPECT_EQ(printed[1].rfind("generation 4/10 ", 0), 0u) << printed[1];
+  // Step 4 at 1.6 s after 4 reports: 0.4 s a step, 6 left.
+  EXPECT_NE(printed[1].find("ETA 2.4 s"), std::string::npos) << printed[1];
+  EXPECT_EQ(p.reports(), 10u);
+  o.min_interval_s = -1;
+  EXPECT_THROW(validate(o), InputError);
+}
+
 TEST(Progress, PartialReportsCountTheirFractionAndAreRateLimitedInLines) {
   FakeClock clock;
   std::ostringstream out;

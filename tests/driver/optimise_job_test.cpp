@@ -675,6 +675,7 @@ TEST(OptimiseJob, ProgressHypervolumeUsesOneReferenceForTheRun) {
   job.optimiser_config.population = 20;
   job.generations = 12;
   job.threads = 1;
+  job.progress_interval_s = 0;  // a line per generation
   job.out = gaitlab::testing::temp_path("progress_reference").string();
   fs::remove_all(job.out);
   std::vector<Population> pops;
@@ -698,8 +699,9 @@ TEST(OptimiseJob, ProgressHypervolumeUsesOneReferenceForTheRun) {
     const double shown = std::stod(text.substr(at + key.size()));
     const std::string stated = "(reference fixed at generation 0's nadir + 10%; best";
     EXPECT_EQ(text.compare(text.find('(', at), stated.size(), stated), 0) << text.substr(at, 120);
-    // The line for generation g (the last line is the closing report of generation 12).
-    const std::size_t g = std::min<std::size_t>(lines, 12);
+    const std::size_t line_start = text.rfind('\n', at) + 1;  // npos + 1 == 0
+    ASSERT_EQ(text.compare(line_start, 11, "generation "), 0) << text.substr(line_start, 80);
+    const std::size_t g = std::stoul(text.substr(line_start + 11));
     const double fixed = hypervolume(points(pops[g]), ref);
     const double moving = hypervolume(points(pops[g]), nadir_reference(points(pops[g])));
     EXPECT_NEAR(shown, fixed, 1e-5 * std::abs(fixed)) << "generation " << g;

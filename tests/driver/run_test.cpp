@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -906,6 +907,7 @@ TEST(Run, ProgressLinesUnlessQuiet) {
   RunOptions o = opts(fresh_dir("progress"), 3);
   o.quiet = false;
   o.log = &log;
+  o.progress_interval_s = 0;  // a line per generation
   o.summary = [](const Population& p) { return "size " + std::to_string(p.size()); };
   run(opt, prob, o);
   std::vector<std::string> lines;
@@ -923,6 +925,36 @@ TEST(Run, ProgressLinesUnlessQuiet) {
   o.log = &quiet_log;
   run(opt, prob, o);
   EXPECT_TRUE(quiet_log.str().empty());
+}
+
+// By default a fast run prints a line a second at most (the first and the last generation
+// always), and builds the summary of the lines it prints only.
+TEST(Run, ProgressLinesAreRateLimitedAndOnlyPrintedOnesBuildTheirSummary) {
+  Sphere prob;
+  RandomWalk opt;
+  std::ostringstream log;
+  RunOptions o = opts(fresh_dir("progress_limited"), 2000);
+  o.quiet = false;
+  o.log = &log;
+  EXPECT_EQ(o.progress_interval_s, 1.0);
+  std::size_t summaries = 0;
+  o.summary = [&](const Population&) { return "call " + std::to_string(++summaries); };
+  const auto t0 = std::chrono::steady_clock::now();
+  run(opt, prob, o);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<std::string> lines;
+  std::istringstream in(log.str());
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_LE(lines.size(), 2u + static_cast<std::size_t>(seconds)) << log.str();
+  EXPECT_EQ(summaries, lines.size());
+  EXPECT_EQ(lines.front().rfind("generation 0/2000 ", 0), 0u);
+  EXPECT_EQ(lines.back().rfind("generation 2000/2000 ", 0), 0u);
+  EXPECT_TRUE(contains(lines.back(), "ETA 0.0 s")) << lines.back();
+  o = opts(fresh_dir("progress_bad"), 1);
+  o.progress_interval_s = -1;
+  EXPECT_THROW(validate(o), InputError);
 }
 
 TEST(Run, ValidationNamesTheField) {
