@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/rng.hpp"
 
 namespace gaitlab {
 
@@ -25,6 +26,20 @@ double quantile(std::vector<double> sample, double p) {
 
 double median(const std::vector<double>& sample) {
   return quantile(sample, 0.5);
+}
+
+Interval bootstrap_median_interval(const std::vector<double>& sample, double level,
+                                   std::size_t resamples, std::uint64_t seed) {
+  if (sample.empty()) throw InputError("bootstrap: empty sample");
+  if (!(level > 0 && level < 1)) throw InputError("bootstrap: level must be in (0, 1)");
+  if (resamples == 0) throw InputError("bootstrap: resamples must be > 0");
+  Rng rng(seed);
+  std::vector<double> medians(resamples), draw(sample.size());
+  for (double& m : medians) {
+    for (double& d : draw) d = sample[rng.below(sample.size())];
+    m = median(draw);
+  }
+  return {quantile(medians, (1 - level) / 2), quantile(medians, (1 + level) / 2)};
 }
 
 double mean(const std::vector<double>& v) {

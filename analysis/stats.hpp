@@ -1,6 +1,7 @@
 #pragma once
 // Summary statistics and the Wilcoxon rank-sum test used to compare optimisers over repeated runs.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace gaitlab {
@@ -22,6 +23,20 @@ struct Quartiles {
   double iqr() const { return q3 - q1; }
 };
 Quartiles quartiles(const std::vector<double>& sample);
+
+// A confidence interval [lo, hi].
+struct Interval {
+  double lo = 0, hi = 0;
+  bool contains(double v) const { return v >= lo && v <= hi; }
+};
+// The `level` percentile bootstrap interval of the sample median (Efron & Tibshirani 1993,
+// ch. 13): `resamples` samples of the same size drawn with replacement by Rng(seed), and the
+// (1 - level) / 2 and (1 + level) / 2 quantiles (type 7) of their medians. Deterministic for a
+// seed. With few values it is coarse (5 seeds: its ends are order statistics of the sample) and
+// can only be as wide as the sample. InputError for an empty sample, level outside (0, 1) or
+// no resamples.
+Interval bootstrap_median_interval(const std::vector<double>& sample, double level = 0.95,
+                                   std::size_t resamples = 10000, std::uint64_t seed = 1);
 
 struct RankSumResult {
   double w = 0;        // sum of the ranks of sample a in the pooled sample (mid-ranks for ties)

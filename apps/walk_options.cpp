@@ -16,8 +16,10 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
       ->check(real_in(0, kMaxWalkSpeed, "m/s"));
   app.add_option("--turn", o.turn, "Turn rate, deg/s CCW")->check(real_in(-360, 360, "deg/s"));
   app.add_option("--rotation-path", o.rotation_path,
-                 "Stance planning of a turning walk: circle (the thesis's eqs. (15)-(18)) or "
-                 "twist (gaitlab's earlier planner, for comparison); no effect when straight")
+                 "Stance planning of a turning walk: circle (the rotation procedure with its "
+                 "search line through the start coordinate), thesis (through the leg's mount, as "
+                 "the thesis's text has it, lines 434-438) or twist (gaitlab's first planner); "
+                 "no effect when straight")
       ->capture_default_str();
   add_sim_seconds(app, o.seconds);
   add_urdf(app, o.urdf);
@@ -50,8 +52,7 @@ PhysicsOptions physics_options(const PhysicsChoice& o) {
 }
 
 void check_walk_options(const WalkOptions& o) {
-  if (o.rotation_path != "circle" && o.rotation_path != "twist")
-    throw InputError("--rotation-path must be circle or twist, got '" + o.rotation_path + "'");
+  (void)steve::parse_rotation_path(o.rotation_path, "--rotation-path");
 }
 
 steve::WalkParams walk_params(const WalkOptions& o, const steve::Robot& robot,
@@ -69,8 +70,7 @@ steve::RolloutOptions rollout_options(const WalkOptions& o) {
   steve::RolloutOptions opt;
   opt.seconds = o.seconds;
   opt.physics = physics_options(o.physics);
-  opt.rotation_path =
-      o.rotation_path == "twist" ? steve::RotationPath::twist : steve::RotationPath::circle;
+  opt.rotation_path = steve::parse_rotation_path(o.rotation_path, "--rotation-path");
   return opt;
 }
 

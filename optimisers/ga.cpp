@@ -135,12 +135,14 @@ Population Ga::evolve(const Problem& problem, const Population& current, const E
     const Individual& a = current[roulette(weights, rng)];
     const Individual& b = current[roulette(weights, rng)];
     auto [c1, c2] = uniform_crossover(a.x, b.x, rng);
+    const bool pair = options_.crossover == GaCrossover::two_children;
     for (Vector* c : {&c1, &c2}) {
+      if (c == &c2 && !pair) break;
       uniform_reset_mutation(*c, lo, hi, integer, rate, rng);
       repair(*c, lo, hi, integer);
     }
     children.push_back(std::move(c1));
-    if (children.size() < n_children) children.push_back(std::move(c2));
+    if (pair && children.size() < n_children) children.push_back(std::move(c2));
   }
   Population next;
   for (std::size_t i = 0; i < n_elites; ++i) next.push_back(current[order[i]]);

@@ -1,7 +1,7 @@
 #pragma once
 // The thesis's elitist genetic algorithm, single-objective: a population of 10, the top 40%
 // copied unchanged, the rest bred by fitness-proportional parent choice, uniform crossover and
-// uniform reset mutation.
+// uniform reset mutation (../shared/reference/thesis.md lines 487-503 and 517-531).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -9,6 +9,11 @@
 #include "optimisers/optimiser.hpp"
 
 namespace gaitlab {
+
+// How many children one uniform crossover gives: the thesis draws two parents per child and
+// flips a coin per gene for that child alone (thesis.md line 495); two_children also keeps the
+// complementary child of the same coin flips (gaitlab's earlier GA, kept for comparison).
+enum class GaCrossover { one_child, two_children };
 
 struct GaOptions {
   std::size_t population = 10;  // thesis: 10 individuals; >= 2
@@ -20,6 +25,7 @@ struct GaOptions {
   // a minimised one. NaN: never stop.
   std::optional<double> target;
   double epsilon = 1e-6;  // > 0; margin added when shifting non-positive scores
+  GaCrossover crossover = GaCrossover::one_child;  // thesis: one child per crossover
   bool valid(std::string* why) const;
 };
 

@@ -97,10 +97,15 @@ std::vector<Field<O>> fields();
 template <>
 std::vector<Field<GaOptions>> fields() {
   using O = GaOptions;
-  return {count("elites", &O::elites, "members copied unchanged, < population (thesis: 4)"),
-          real("mutation_rate", &O::mutation_rate,
-               "per-gene probability of a uniform reset in [0, 1]; 0 means 1/n"),
-          real("epsilon", &O::epsilon, "margin added when shifting non-positive scores, > 0")};
+  return {
+      count("elites", &O::elites, "members copied unchanged, < population (thesis: 4)"),
+      real("mutation_rate", &O::mutation_rate,
+           "per-gene probability of a uniform reset in [0, 1]; 0 means 1/n"),
+      real("epsilon", &O::epsilon, "margin added when shifting non-positive scores, > 0"),
+      choice("crossover", &O::crossover,
+             {{"one_child", GaCrossover::one_child}, {"two_children", GaCrossover::two_children}},
+             "children per uniform crossover: the thesis's one (its line 495), or also the "
+             "complementary one")};
 }
 
 template <>

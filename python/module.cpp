@@ -657,8 +657,7 @@ PYBIND11_MODULE(_gaitlab, m) {
       [](const std::optional<std::string>& gait, const std::string& params,
          std::optional<double> direction, std::optional<double> speed, std::optional<double> turn,
          const std::string& rotation_path, double seconds) {
-        if (rotation_path != "circle" && rotation_path != "twist")
-          throw InputError("rotation_path must be circle or twist, got '" + rotation_path + "'");
+        const auto path = steve::parse_rotation_path(rotation_path, "rotation_path");
         steve::WalkRequest req;
         req.gait = gait.value_or("basic");
         req.gait_given = gait.has_value();
@@ -670,8 +669,7 @@ PYBIND11_MODULE(_gaitlab, m) {
         req.speed_mps = speed.value_or(NAN);
         req.turn_degps = turn.value_or(NAN);
         req.seconds = seconds;
-        req.rotation_path =
-            rotation_path == "twist" ? steve::RotationPath::twist : steve::RotationPath::circle;
+        req.rotation_path = path;
         std::string text;
         {
           py::gil_scoped_release nogil;

@@ -123,6 +123,15 @@ GaitAnalysis analyse_gait(const std::string& gait, const std::vector<OptimiseOut
   const std::size_t med = lower_median(best);
   a.trained = seed_row("trained_" + gait, ga, all, med, first_seed, m);
   a.trained_seed = first_seed + med;
+  std::vector<double> speeds;
+  for (const auto& run : ga) speeds.push_back(run.run.population[run.best].eval.metrics[m.speed]);
+  const Interval ci = bootstrap_median_interval(speeds, 0.95, 10000, kTableBootstrapSeed);
+  a.trained.speed_ci_lo = ci.lo;
+  a.trained.speed_ci_hi = ci.hi;
+  const std::size_t top = static_cast<std::size_t>(std::max_element(best.begin(), best.end()) -
+                                                   best.begin());  // first of equals
+  a.best = seed_row("best_trained_" + gait, ga, all, top, first_seed, m);
+  a.best_seed = first_seed + top;
 
   // Past the thesis: NSGA-II on the four objectives, same rollout budget, same seeds.
   ParetoSummary& ps = a.pareto;

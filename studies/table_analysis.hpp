@@ -2,6 +2,7 @@
 // `gaitlab table`, stage 3 (analyse): the table's rows and summaries from its finished runs, as
 // values. Pure: no rollouts and no files, so each piece is testable on made-up populations.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,9 @@
 #include "studies/thesis_table.hpp"
 
 namespace gaitlab {
+
+// The seed of the table's bootstrap resampling: fixed, so a table is the same bytes every time.
+inline constexpr std::uint64_t kTableBootstrapSeed = 20261221;
 
 // Where GaitProblem::metric_names() keeps each figure the table reads, found by name once.
 struct GaitMetrics {
@@ -39,6 +43,10 @@ struct FrontPoint {
 struct GaitAnalysis {
   TableRow trained;              // the GA run with the median best fitness
   std::size_t trained_seed = 0;  // its seed: params/trained_<gait>.toml is its best.toml
+  // best_trained_<gait>: the GA run with the highest best fitness, as the thesis reported one
+  // chosen run (thesis.md lines 613-617), so that run is compared like with like.
+  TableRow best;
+  std::size_t best_seed = 0;
   ParetoSummary pareto;
   std::vector<FrontPoint> front;  // every seed's front, for nsga2_<gait>_front.csv
   TableRow honest;                // honest_<gait>; seed 0 when no seed found an honest walk

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "analysis/stats.hpp"
 #include "core/csv.hpp"
 
 namespace gaitlab {
@@ -62,7 +63,10 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
       "ratios dimensionless; evaluations = rollouts per run",
       "trained rows: the GA run with the median best fitness over the seeds; honest rows: the "
       "fastest walk over the seeds whose NSGA-II run met every honesty constraint "
-      "(feasible_seeds); *_q1/_q3 are quartiles over those seeds",
+      "(feasible_seeds); best_trained rows: the GA run with the highest best fitness (the "
+      "thesis reported one chosen run); *_q1/_q3 are quartiles over those seeds; speed_ci_lo/hi: "
+      "trained rows' 95% percentile bootstrap interval of the median speed over the seeds "
+      "(10000 resamples; m/s; nan for other rows)",
       "units: leg_contact_steps control steps; max_sector_deg deg (largest |hip yaw - psi|); "
       "torque_reversals count over 5 s; *_fine: the same walk at substeps_fine physics "
       "sub-steps (4x the table's; m/s, m, deg, 1); converged 1 when no figure moved past its "
@@ -78,6 +82,8 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
                  "fitness_q3",
                  "speed_q1",
                  "speed_q3",
+                 "speed_ci_lo",
+                 "speed_ci_hi",
                  "slip_ratio",
                  "support_ratio",
                  "unreachable_updates",
@@ -112,6 +118,8 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
                         format_double(r.fitness_q3),
                         format_double(r.speed_q1),
                         format_double(r.speed_q3),
+                        format_double(r.speed_ci_lo),
+                        format_double(r.speed_ci_hi),
                         format_double(r.slip_ratio),
                         format_double(r.support_ratio),
                         format_double(r.unreachable_updates),
@@ -136,6 +144,58 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
                         format_double(r.sector_fine)});
   return csv;
 }
+
+namespace {
+
+// The trained rows against the thesis's: its speed and ratio inside our 95% interval of the
+// median or not, and its one reported run beside our best of seeds (like with like).
+std::string against_thesis(const TableResult& result, const std::vector<ThesisRow>& ref) {
+  auto find = [&](const std::string& outcome) -> const TableRow* {
+    for (const TableRow& r : result.rows)
+      if (r.outcome == outcome) return &r;
+    return nullptr;
+  };
+  auto thesis = [&](const std::string& outcome) -> const ThesisRow* {
+    for (const ThesisRow& r : ref)
+      if (r.outcome == outcome) return &r;
+    return nullptr;
+  };
+  const TableRow* basic = find("basic");
+  const ThesisRow* thesis_basic = thesis("basic");
+  if (!basic || !thesis_basic) return "";
+  std::ostringstream md;
+  md << "\n### Against the thesis, with uncertainty\n\nThe thesis reports one chosen training "
+        "run per gait (thesis.md lines 613–617), not a median, so its trained rows are set "
+        "beside our median seed's 95% interval and beside our best seed. × Basic is each "
+        "table's own ratio to its own untrained basic row (ours is one deterministic rollout, "
+        "so the ratio's interval is the speed's divided by it).\n\n| Gait | Thesis speed (m/s; × "
+        "Basic) | Our median (m/s; × Basic) | Our 95% CI (m/s; × Basic) | Thesis inside the CI: "
+        "speed, × Basic | Our best of seeds (m/s; × Basic) |\n|---|---|---|---|---|---|\n";
+  for (const char* gait : {"basic", "tripod"}) {
+    const std::string name = std::string("trained_") + gait;
+    const TableRow* r = find(name);
+    const TableRow* b = find("best_" + name);
+    const ThesisRow* t = thesis(name);
+    if (!r || !t || std::isnan(r->speed_ci_lo)) continue;
+    const double tr = t->speed_mps / thesis_basic->speed_mps, s0 = basic->speed_mps;
+    const Interval ratio{r->speed_ci_lo / s0, r->speed_ci_hi / s0};
+    const Interval speed{r->speed_ci_lo, r->speed_ci_hi};
+    auto where = [](const Interval& ci, double v) {
+      return ci.contains(v) ? std::string("yes") : v < ci.lo ? "no, below" : "no, above";
+    };
+    md << "| " << gait << " | " << fmt(t->speed_mps, 4) << " (" << fmt(tr, 2) << "×) | "
+       << fmt(r->speed_mps, 4) << " (" << fmt(r->speed_mps / s0, 2) << "×) | " << fmt(speed.lo, 4)
+       << "–" << fmt(speed.hi, 4) << " (" << fmt(ratio.lo, 2) << "–" << fmt(ratio.hi, 2) << "×) | "
+       << where(speed, t->speed_mps) << ", " << where(ratio, tr) << " | "
+       << (b ? fmt(b->speed_mps, 4) + " (" + fmt(b->speed_mps / s0, 2) + "×, seed " +
+                   std::to_string(b->seed) + ")"
+             : std::string("–"))
+       << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace
 
 std::string table_markdown(const TableSetup& s, const TableResult& result,
                            const std::vector<ThesisRow>& ref) {
@@ -163,14 +223,17 @@ std::string table_markdown(const TableSetup& s, const TableResult& result,
         "population 10 with 40% elites, "
      << s.generations << " generations (" << s.ga_evaluations << " rollouts per run), seeds "
      << s.first_seed << ".." << s.first_seed + s.seeds - 1
-     << ". Trained rows show the run with the median best fitness; the IQR columns give the "
-        "spread over seeds. Angles in degrees.\n\n";
+     << ". Trained rows show the run with the median best fitness, with the 95% bootstrap "
+        "interval of the median speed over the seeds (percentile method, 10,000 resamples); "
+        "best_trained rows show the run with the highest best fitness, as the thesis reported "
+        "one chosen run; the IQR columns give the spread over seeds. Angles in degrees.\n\n";
   const double basic_speed = result.rows[0].speed_mps;
   md << "## Ours\n\n| Outcome | Fitness | Forward Distance (m) | Lateral Distance (m) | Rotation "
-        "(degrees) | Orientation (degrees) | Speed (m/s) | × Basic | Fitness IQR | Speed IQR (m/s) "
+        "(degrees) | Orientation (degrees) | Speed (m/s) | × Basic | Speed 95% CI (m/s; × Basic) | "
+        "Fitness IQR | Speed IQR (m/s) "
         "| Slip | Support | Leg contacts | Sector (degrees) | Servo reversals | Converged: at 4× "
         "finer steps, speed, slip, rotation, orientation | Rollouts "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (auto& r : result.rows) {
     md << "| " << r.outcome << (r.slides ? " ⚠ slides" : "")
        << (r.left_sector ? " ⚠ leaves sector" : "") << (r.chatters ? " ⚠ chatters" : "")
@@ -178,6 +241,12 @@ std::string table_markdown(const TableSetup& s, const TableResult& result,
        << fmt(r.forward_m, 4) << " | " << fmt(r.lateral_m, 5) << " | " << fmt(r.rotation_deg, 4)
        << " | " << fmt(r.gyro_deg, 4) << " | " << fmt(r.speed_mps, 5) << " | "
        << fmt(r.speed_mps / basic_speed, 2) << "× | ";
+    if (!std::isnan(r.speed_ci_lo))
+      md << fmt(r.speed_ci_lo, 4) << "–" << fmt(r.speed_ci_hi, 4) << " ("
+         << fmt(r.speed_ci_lo / basic_speed, 2) << "–" << fmt(r.speed_ci_hi / basic_speed, 2)
+         << "×) | ";
+    else
+      md << "– | ";
     if (r.seed)
       md << fmt(r.fitness_q1, 1) << "–" << fmt(r.fitness_q3, 1) << " | " << fmt(r.speed_q1, 4)
          << "–" << fmt(r.speed_q3, 4);
@@ -198,6 +267,7 @@ std::string table_markdown(const TableSetup& s, const TableResult& result,
          << fmt(r.lateral_m, 5) << " | " << fmt(r.rotation_deg, 4) << " | " << fmt(r.gyro_deg, 4)
          << " | " << fmt(r.speed_mps, 5) << " | " << fmt(r.speed_mps / ref[0].speed_mps, 2)
          << "× |\n";
+    md << against_thesis(result, ref);
   }
   md << "\nBoth presets command 0.05 m/s: the thesis gives no commanded speed for its tripod (its "
         "tripod row is the speed it measured), so what the tripod gait itself adds is measured "

@@ -334,7 +334,7 @@ TableResult run_table(const TableOptions& o) {
 
   // Stage 3 (analyse), per gait, beside its preset row (one rollout) and its honest row's speed
   // ladder (rollouts); the rows' parameter files are written as they are chosen.
-  std::vector<TableRow> rows, honest_rows;
+  std::vector<TableRow> rows, honest_rows, best_rows;
   const auto robot = steve::Robot::load();
   std::string refine_start;  // trained basic best.toml, for the refinement
   double refine_fitness = 0;
@@ -373,6 +373,8 @@ TableResult run_table(const TableOptions& o) {
                                   plan.honest_constraints.at(gait), o.first_seed);
     result.evaluations += a.evaluations;
     copy_best("ga", gait, a.trained_seed, "trained_" + gait);
+    copy_best("ga", gait, a.best_seed, "best_trained_" + gait);
+    best_rows.push_back(a.best);
     if (gait == "basic") {
       refine_start = o.out + "/params/trained_basic.toml";
       refine_fitness = a.trained.fitness;
@@ -396,9 +398,11 @@ TableResult run_table(const TableOptions& o) {
     rows.push_back(untrained);
     rows.push_back(a.trained);
   }
-  // Thesis row order: basic, trained_basic, tripod, trained_tripod; then the honest rows.
+  // Thesis row order: basic, trained_basic, tripod, trained_tripod; then the honest rows, then
+  // the best-of-seeds rows.
   result.rows = rows;
   result.rows.insert(result.rows.end(), honest_rows.begin(), honest_rows.end());
+  result.rows.insert(result.rows.end(), best_rows.begin(), best_rows.end());
 
   check_walks(o, work, *robot, refine_start, refine_fitness, result);  // stage 4
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,6 +6,7 @@
 // trained rows: speed under constraints that forbid winning by sliding, rolling or legs
 // leaving their sectors (issue 12), with the speed ladder that shows which constraint binds.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct TableRow {
   double unreachable_updates = 0;
   double leg_contact_steps = 0, max_sector_deg = 0;  // leg honesty (robots/steve/README.md)
   double fitness_q1 = 0, fitness_q3 = 0, speed_q1 = 0, speed_q3 = 0;  // over seeds
+  // Trained (median-seed) rows: the 95% percentile bootstrap interval of the median speed over
+  // the seeds (analysis/stats.hpp, 10,000 resamples); NaN for rows that are not a median.
+  double speed_ci_lo = std::numeric_limits<double>::quiet_NaN();
+  double speed_ci_hi = std::numeric_limits<double>::quiet_NaN();
   std::size_t evaluations = 0;     // rollouts behind the row (per seed for trained rows)
   std::size_t seed = 0;            // the run shown (median fitness); 0 for untrained rows
   bool slides = false;             // slip_ratio > 0.1: the walk wins by sliding, flagged

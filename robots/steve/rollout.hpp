@@ -23,7 +23,7 @@ struct RolloutOptions {
   // Leg-leg contact measure: Bullet narrowphase between links of different legs, every
   // control step (World::links_touch; no effect on the physics).
   bool measure_leg_contact = true;
-  // How a turning walk's stance is planned (walk.hpp): eqs. (15)-(18), or the earlier twist
+  // How a turning walk's stance is planned (walk.hpp): the rotation procedure, or the earlier twist
   // planner, for comparison. No effect on straight walks.
   RotationPath rotation_path = RotationPath::circle;
   // Stance plans to run instead of plan_leg's (what-if runs, tests); empty: plan_leg's.

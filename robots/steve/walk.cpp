@@ -321,12 +321,12 @@ Eigen::Vector3d stance_rate(const WalkParams& w, const Eigen::Vector3d& p) {
 }
 
 // Where the stance motion takes a foot from `from` in `seconds`. Straight: -v t. Turning, circle:
-// eqs. (15)-(16), the arc about the turning centre. Turning, twist: gaitlab's earlier closed form
-// of a constant planar twist (exact rotation, then the translation rotated along): the same
+// the arc about the turning centre (thesis and circle). Turning, twist: gaitlab's earlier closed
+// form of a constant planar twist (exact rotation, then the translation rotated along): the same
 // circle, computed differently, kept so that RotationPath::twist reproduces the earlier walks.
 Eigen::Vector3d advance(const WalkParams& w, RotationPath path, const Eigen::Vector3d& from,
                         double seconds) {
-  if (path == RotationPath::circle) {
+  if (path != RotationPath::twist) {
     if (const auto centre = turning_centre(w))
       return arc_point(*centre, from, -arc_angle(w.turn_rate, seconds));
   }
@@ -379,6 +379,40 @@ const std::vector<Eigen::Vector2d>& shift_offsets() {
 
 }  // namespace
 
+Eigen::Vector2d thesis_rotate(const Eigen::Vector2d& a, double theta) {
+  const double r = a.norm(), bearing = std::atan2(a.x(), a.y());
+  return {r * std::sin(theta + bearing), r * std::cos(theta + bearing)};
+}
+
+std::vector<Eigen::Vector2d> thesis_line_circle(const Eigen::Vector2d& point, double theta,
+                                                double r) {
+  const double x = point.x(), y = point.y();
+  if (std::abs(std::sin(theta)) < 1e-12) {  // along +-y: x = const
+    const double d = r * r - x * x;
+    if (d < 0) return {};
+    if (d == 0) return {{x, 0.0}};
+    return {{x, std::sqrt(d)}, {x, -std::sqrt(d)}};
+  }
+  const double m = std::cos(theta) / std::sin(theta);  // (15)
+  const double c = y - m * x;                          // (16)
+  const double disc = r * r * (1 + m * m) - c * c;
+  if (disc < 0) return {};
+  const double root = std::sqrt(disc), den = 1 + m * m;
+  auto at = [&](double sign) {
+    return Eigen::Vector2d((-m * c + sign * root) / den,
+                           (c + sign * m * root) / den);  // (17), (18)
+  };
+  if (disc == 0) return {at(1.0)};
+  return {at(1.0), at(-1.0)};
+}
+
+RotationPath parse_rotation_path(const std::string& name, const std::string& flag) {
+  if (name == "circle") return RotationPath::circle;
+  if (name == "twist") return RotationPath::twist;
+  if (name == "thesis") return RotationPath::thesis;
+  throw InputError(flag + " must be thesis, circle or twist, got '" + name + "'");
+}
+
 double arc_angle(double turn_rate, double seconds) {
   return turn_rate * seconds;
 }
@@ -422,33 +456,47 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit
   const Eigen::Vector3d c(p.start[i].x(), p.start[i].y(), -p.walk_height);
   const auto centre = turning_centre(p);
   bool fits = false;
-  if (centre && path == RotationPath::circle) {
-    // Eqs. (15)-(18) (walk.hpp): the arc of angle theta about C, centred where the leg's search
-    // line (through the start coordinate along psi) meets the circle of radius r, grown from
-    // the start coordinate's own radius until start, middle and stop are valid.
+  if (centre && path != RotationPath::twist) {
+    // The rotation procedure (walk.hpp): the arc of angle theta about C, centred where the leg's
+    // search line meets the circle of radius r, grown from the start coordinate's own radius
+    // until start, middle and stop are valid. The search line runs along psi through the mount
+    // (thesis) or through the start coordinate (circle).
     const Eigen::Vector2d C = *centre;
     const double theta = arc_angle(p.turn_rate, stance_s);
     const Eigen::Vector2d line(std::cos(leg.psi), std::sin(leg.psi));
     const double r0 = (c.head<2>() - C).norm();
-    auto arc_start = [&](double r) -> std::optional<Eigen::Vector3d> {
-      const auto s = line_circle(c.head<2>(), line, C, r);
+    // The arc's start for a search line through `through` and radius r (thesis: only a root on
+    // the leg's side of the mount, whose bearing lies in its sector).
+    auto arc_start = [&](const Eigen::Vector2d& through, bool thesis,
+                         double r) -> std::optional<Eigen::Vector3d> {
+      std::vector<double> s = line_circle(through, line, C, r);
+      if (thesis) std::erase_if(s, [](double v) { return v <= 0.0; });
       if (s.empty()) return std::nullopt;
       // The intersection nearest the start coordinate: the one that moves on as r grows.
-      const double at = std::abs(s.front()) <= std::abs(s.back()) ? s.front() : s.back();
-      const Eigen::Vector3d mid(c.x() + at * line.x(), c.y() + at * line.y(), c.z());
+      double at = std::abs(s.front()) <= std::abs(s.back()) ? s.front() : s.back();
+      if (thesis) {
+        const Eigen::Vector2d from_start = through - c.head<2>();
+        auto gap = [&](double v) { return (from_start + v * line).norm(); };
+        at = gap(s.front()) <= gap(s.back()) ? s.front() : s.back();
+      }
+      const Eigen::Vector3d mid(through.x() + at * line.x(), through.y() + at * line.y(), c.z());
       // Half the arc ahead of the middle (against the stance motion), plus the looking distance
       // as arc length; a foot on the centre itself stays put.
       const double ahead = r > 1e-9 ? std::copysign(p.looking_distance / r, p.turn_rate) : 0.0;
       return arc_point(C, mid, 0.5 * theta + ahead);
     };
+    const bool thesis = path == RotationPath::thesis;
+    const Eigen::Vector2d through = thesis ? Eigen::Vector2d(leg.mount.head<2>()) : c.head<2>();
     const int steps = static_cast<int>(std::lround(kRadiusReach / kRadiusStep));
     const auto r = grow_radius(r0, kRadiusStep, steps, [&](double radius) {
-      const auto s = arc_start(radius);
+      const auto s = arc_start(through, thesis, radius);
       return s && stance_path_valid(leg, p, path, *s, stance_s);
     });
     fits = r.has_value();
-    // r0's circle passes through the start coordinate, so arc_start(r0) exists.
-    plan.start = *arc_start(fits ? *r : r0);
+    // r0's circle passes through the start coordinate, so the line through it meets it: the
+    // fallback when no radius worked (or, thesis, the sector's middle line misses r0's circle).
+    const auto found = fits ? arc_start(through, thesis, *r) : std::optional<Eigen::Vector3d>();
+    plan.start = found ? *found : arc_start(c.head<2>(), false, r0).value();
     plan.radius_steps = fits ? static_cast<int>(std::lround((*r - r0) / kRadiusStep)) : -1;
   } else {
     // The leg looks for its start point half a stride ahead of its start coordinate (against
@@ -498,7 +546,7 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit
       plan.correction = plan.stop - advance(p, path, plan.start, stance_s);
     }
   }
-  if (centre && path == RotationPath::circle)
+  if (centre && path != RotationPath::twist)
     plan.path_radius = (plan.start.head<2>() - *centre).norm();
   return plan;
 }

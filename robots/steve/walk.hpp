@@ -2,10 +2,10 @@
 // The thesis's walk ("The Basic Walk"): every leg runs a 360-unit cycle, swing then stance.
 // Stance moves the foot, relative to the body, against the commanded motion so the body moves
 // along it; swing returns the foot from where it is (FK of the joint sensors) to its start point
-// on a semi-ellipse (eq. 13). Rotation combines with the translation: eq. (14) is the planar
-// motion, eqs. (15)-(18) the rotation along a circular path about the turning centre (below, and
-// README "Rotation path, eqs. (15)-(18)"). One WalkParams struct drives it: these are the
-// hyperparameters optimisers tune.
+// on a semi-ellipse (eq. 13). Rotation combines with the translation: the stance foot moves on a
+// circle about the turning centre, placed by the thesis's rotation procedure (eqs. (14)-(18) and
+// thesis.md lines 434-438; below, and README "Rotation path"). One WalkParams struct drives it:
+// these are the hyperparameters optimisers tune.
 #include <Eigen/Core>
 #include <array>
 #include <functional>
@@ -60,42 +60,65 @@ std::string gait_directory();
 // TOML text of every value (angles stored in degrees with _deg keys, as the files are).
 std::string to_toml(const WalkParams& p);
 
-// Rotation along a circular path, eqs. (15)-(18). The thesis's text is not in the repository;
-// this is gaitlab's reading of the issue's summary ("the arc's angle from rotation speed and
-// time, the line-circle intersection, the radius-growing search"). Body frame, planar (x, y).
+// The thesis's two rotation equations as printed (../shared/reference/thesis.md), in its own
+// convention: points (x, y) with bearings measured from +y towards +x, so a positive angle turns
+// clockwise seen from above.
 //
-// Eq. (15), arc angle: a stance foot turns theta = omega t about the turning centre in t seconds.
+// Eq. (14) [line 414]: the point A turned by theta about the origin, keeping its radius:
+// B = r (sin(theta + atan2(x, y)), cos(theta + atan2(x, y))), r = |A|.
+Eigen::Vector2d thesis_rotate(const Eigen::Vector2d& a, double theta);
+// Eqs. (15)-(18) [lines 421-431]: where the line through `point` at bearing theta meets the
+// circle of radius r about the origin. With m = cos(theta) / sin(theta) (15), c = y - m x (16),
+// x^2 + (m x + c)^2 = r^2 gives
+//   x = (-m c +- sqrt(r^2 (1 + m^2) - c^2)) / (1 + m^2)          (17, corrected)
+//   y = m x + c = (c +- m sqrt(r^2 (1 + m^2) - c^2)) / (1 + m^2)  (18, corrected)
+// The printed roots have -m^2 where 1 + m^2 belongs (in the root and the denominator) and lack
+// y's factor m; as printed they do not lie on the circle. A line along +-y (sin theta = 0) has no
+// slope: there x is the point's and y = +-sqrt(r^2 - x^2). Returns 0, 1 or 2 points, the "+"
+// root first.
+std::vector<Eigen::Vector2d> thesis_line_circle(const Eigen::Vector2d& point, double theta,
+                                                double r);
+
+// gaitlab's planner, in its own convention (body frame: x forward, y left, angles CCW > 0).
+//
+// The arc a stance foot turns in t seconds [line 436]: theta = omega t.
 double arc_angle(double turn_rate, double seconds);
-// Eq. (16), the circle the foot travels on: the turning centre C = (-v_y, v_x) / omega is the body
+// The circle the foot travels on: the turning centre C = (-v_y, v_x) / omega is the body
 // point the commanded motion (v, omega) leaves at rest, and a ground-fixed foot at p0 is, after a
 // body turn theta, at C + R(-theta) (p0 - C). arc_point rotates `from` by `theta` (CCW > 0) about
 // `centre`, keeping z. Straight walks (omega = 0) have no centre: turning_centre is empty.
 std::optional<Eigen::Vector2d> turning_centre(const WalkParams& p);
 Eigen::Vector3d arc_point(const Eigen::Vector2d& centre, const Eigen::Vector3d& from, double theta);
-// Eq. (17), line-circle intersection: the points a + s d (d a unit vector) with |a + s d - c| = r,
-// i.e. s^2 + 2 s d.(a - c) + |a - c|^2 - r^2 = 0. Returns the s values in ascending order: two,
-// one (tangent, within 1e-12 m^2), or none.
+// Eqs. (15)-(18) in parametric form (any direction, any centre): the points a + s d (d a unit
+// vector) with |a + s d - c| = r, i.e. s^2 + 2 s d.(a - c) + |a - c|^2 - r^2 = 0. Returns the s
+// values in ascending order: two, one (tangent, within 1e-12 m^2), or none.
 std::vector<double> line_circle(const Eigen::Vector2d& a, const Eigen::Vector2d& d,
                                 const Eigen::Vector2d& c, double r);
-// Eq. (18), radius-growing search: tries r0, r0 + step, ..., r0 + steps x step and returns the
+// The radius-growing search [line 438]: tries r0, r0 + step, ..., r0 + steps x step and returns the
 // first radius for which `valid` holds (none: empty). Radii are computed as r0 + k step, not
 // summed, so the k-th try is exact.
 std::optional<double> grow_radius(double r0, double step, int steps,
                                   const std::function<bool(double)>& valid);
-// The planner's use of them (plan_leg): a leg's search line runs through its start coordinate
-// along its sector centre psi; the stance arc is centred where that line meets the foot's circle
-// about C (eq. 17), starting at r0 = |start coordinate - C|; it spans theta = omega x stance time
-// (eq. 15) and starts half of it ahead (plus the looking distance as arc length). While start,
-// middle or stop of the arc is invalid, the radius grows by kRadiusStep up to kRadiusReach
-// (eq. 18); failing that, the straight-walk fallbacks below (shift, early lift-off) apply.
+// The planner's use of them (plan_leg), RotationPath::thesis (the procedure of lines 434-438):
+// the search line is the middle line of the leg's sector, through its mount along psi; the
+// stance arc is centred where it meets the foot's circle about C, on the leg's side of the mount
+// (the root whose bearing lies in the sector; of two such, the one nearer the start coordinate:
+// the text does not say), starting at r0 = |start coordinate - C| (the text gives no first
+// radius); it spans theta = omega x stance time and its ends lie half of it either way (plus the
+// looking distance as arc length, ahead). While start, middle or stop is invalid, the radius grows
+// by kRadiusStep up to kRadiusReach; failing that, the straight-walk fallbacks below (shift, early
+// lift-off) apply. RotationPath::circle is the same but for the search line, which runs through
+// the start coordinate (gaitlab's earlier reading, before the text was at hand).
 inline constexpr double kRadiusStep = 0.002;  // m
 inline constexpr double kRadiusReach = 0.04;  // m, as far as the whole-path shift reaches
 
-// How plan_leg places a turning leg's stance. circle: eqs. (15)-(18) as above. twist: gaitlab's
-// earlier planner, kept for comparison (README): the start point half a stride ahead along the
-// tangent at the start coordinate, no radius search. Both move the stance foot on the same
-// circle (a constant body twist is a rotation about C); straight walks are identical in both.
-enum class RotationPath { circle, twist };
+// How plan_leg places a turning leg's stance: thesis and circle as above; twist: gaitlab's first
+// planner, kept for comparison (README): the start point half a stride ahead along the tangent
+// at the start coordinate, no radius search. All move the stance foot on the same circle (a
+// constant body twist is a rotation about C); straight walks are identical in all three.
+enum class RotationPath { circle, twist, thesis };
+// "circle", "twist", "thesis"; InputError naming `flag` and the valid names otherwise.
+RotationPath parse_rotation_path(const std::string& name, const std::string& flag);
 
 struct LegPlan {
   Eigen::Vector3d start;  // start point (body frame), where stance begins
@@ -112,7 +135,7 @@ struct LegPlan {
   bool valid = true;  // both points reachable and inside the hip-yaw sector
   int moves = 0;      // how often the search moved a point along the sector boundary
   // Turning walks, RotationPath::circle: the stance circle's radius about the turning centre
-  // (m; 0 when straight or twist) and how many kRadiusStep steps eq. (18) grew it (-1: no
+  // (m; 0 when straight or twist) and how many kRadiusStep steps the radius search grew it (-1: no
   // radius up to kRadiusReach gave a valid arc, the fallbacks were used).
   double path_radius = 0;
   int radius_steps = 0;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/rng.hpp"
 
 namespace gaitlab {
 namespace {
@@ -197,6 +198,48 @@ TEST(Friedman, ChiSquareTailAgainstClosedForms) {
     EXPECT_NEAR(chi2_upper_tail(x, 4), std::exp(-x / 2) * (1 + x / 2), 1e-14) << x;
   }
   EXPECT_THROW(chi2_upper_tail(1, 0), InputError);
+}
+
+}  // namespace
+}  // namespace gaitlab
+
+namespace gaitlab {
+namespace {
+
+// The bootstrap interval of the median: deterministic, inside the sample, of the width the
+// asymptotics give (the median's standard error is sqrt(pi / 2) sigma / sqrt(n) for a normal
+// sample), and covering the true median about 95% of the time.
+TEST(Bootstrap, MedianIntervalIsDeterministicAndCoversAtItsLevel) {
+  const std::vector<double> five{0.1349, 0.1432, 0.1362, 0.1401, 0.1330};
+  const Interval a = bootstrap_median_interval(five), b = bootstrap_median_interval(five);
+  EXPECT_EQ(a.lo, b.lo);
+  EXPECT_EQ(a.hi, b.hi);
+  EXPECT_GE(a.lo, 0.1330);
+  EXPECT_LE(a.hi, 0.1432);
+  EXPECT_LT(a.lo, median(five));
+  EXPECT_GT(a.hi, median(five));
+  const Interval flat = bootstrap_median_interval({2.5, 2.5, 2.5});
+  EXPECT_EQ(flat.lo, 2.5);
+  EXPECT_EQ(flat.hi, 2.5);
+  Rng rng(7);
+  std::vector<double> normal(400);
+  for (double& v : normal) {  // Box-Muller
+    const double u1 = rng.uniform(1e-12, 1.0), u2 = rng.uniform(0.0, 1.0);
+    v = std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  }
+  const Interval n = bootstrap_median_interval(normal);
+  const double expected = 2 * 1.959964 * std::sqrt(M_PI / 2) / std::sqrt(400.0);
+  EXPECT_NEAR(n.hi - n.lo, expected, 0.25 * expected);
+  int covered = 0;
+  for (int rep = 0; rep < 400; ++rep) {
+    std::vector<double> u(25);
+    for (double& v : u) v = rng.uniform(0.0, 1.0);
+    covered += bootstrap_median_interval(u, 0.95, 2000, 100 + rep).contains(0.5);
+  }
+  EXPECT_GT(covered, 0.88 * 400);
+  EXPECT_LT(covered, 0.995 * 400);
+  EXPECT_THROW(bootstrap_median_interval({}), InputError);
+  EXPECT_THROW(bootstrap_median_interval(five, 1.0), InputError);
 }
 
 }  // namespace

@@ -199,6 +199,49 @@ TEST(Leg, SolversAgree) {
       compared, worst, box_reachable, box_unreachable);
 }
 
+// The thesis's IK, eqs. (4)-(11) of ../shared/reference/thesis.md (lines 223-252), written out
+// as printed, in degrees, and mapped onto gaitlab's joints: a third, independent solver beside
+// leg_ik's re-derivation and Ceres. The thesis measures from the downward vertical with depth
+// positive (its z is gaitlab's -z once its Y/Z swap is undone, line 215); alpha is the knee's
+// interior angle and gamma + beta the femur's angle from the downward vertical, so gaitlab's
+// knee is alpha - 180 = -(theta1 + 90) and its hip pitch gamma + beta - 90 = -theta2; the yaw
+// theta3 is gaitlab's. Eq. (6) is an arctan, not atan2: it holds for a foot below the hip-pitch
+// axis, the walk's whole workspace, and the points here are drawn there.
+TEST(Leg, ThesisIkEquationsFourToElevenEqualLegIk) {
+  const double deg = 180.0 / M_PI;
+  Rng rng(411);
+  int compared = 0;
+  double worst = 0;
+  for (const auto& leg : model().legs()) {
+    const double L1 = leg.coxa, L2 = leg.femur, L3 = leg.tibia;
+    for (int k = 0; k < 2000; ++k) {
+      const Eigen::Vector3d p = leg_fk(leg, random_angles(leg, rng));
+      const double x = p.x(), y = p.y(), depth = -p.z();
+      if (depth <= 0.0 || x <= 0.0) continue;     // eq. (6)'s arctan and eq. (11)'s y/x need both
+      const double L = std::sqrt(x * x + y * y);  // (4)
+      const double Lt = std::sqrt((L - L1) * (L - L1) + depth * depth);                       // (5)
+      const double gamma = std::atan((L - L1) / depth) * deg;                                 // (6)
+      const double beta = std::acos((L3 * L3 - L2 * L2 - Lt * Lt) / (-2.0 * L2 * Lt)) * deg;  // (7)
+      const double alpha =
+          std::acos((Lt * Lt - L2 * L2 - L3 * L3) / (-2.0 * L2 * L3)) * deg;  // (8)
+      const double theta1 = 90.0 - alpha;                                     // (9)
+      const double theta2 = 90.0 - (gamma + beta);                            // (10)
+      const double theta3 = std::atan(y / x) * deg;                           // (11)
+      const Eigen::Vector3d thesis(theta3 / deg, -theta2 / deg, -(theta1 + 90.0) / deg);
+      const auto q = leg_ik(leg, p);
+      ASSERT_TRUE(q) << leg.name << " p=" << p.transpose();
+      const double d = (thesis - *q).cwiseAbs().maxCoeff();
+      worst = std::max(worst, d);
+      // acos loses digits near a straight or folded knee; 5.8e-12 rad is the worst seen.
+      EXPECT_LT(d, 1e-9) << leg.name << " p=" << p.transpose() << " thesis " << thesis.transpose()
+                         << " leg_ik " << q->transpose();
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 8000);
+  std::printf("thesis eqs. (4)-(11) against leg_ik: %d points, worst %.3g rad\n", compared, worst);
+}
+
 TEST(Leg, UnreachablePointsAreReportedByBothSolvers) {
   for (const auto& leg : model().legs()) {
     const Eigen::Vector3d seed = standing_angles(leg);

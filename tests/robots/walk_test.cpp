@@ -9,6 +9,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "core/rng.hpp"
 #include "robots/steve/rollout.hpp"
 #include "tests/temp_path.hpp"
 
@@ -401,10 +402,10 @@ TEST(Walk, SlipRatioOfAnOnTheSpotTurnIsSane) {
   }
 }
 
-// ---- Rotation along a circular path, eqs. (15)-(18) (walk.hpp, robots/steve/README.md "Rotation
-// path") ----
+// ---- Rotation along a circular path, the procedure of thesis.md lines 434-438 (walk.hpp,
+// robots/steve/README.md "Rotation path") ----
 
-TEST(RotationPath, Eq15ArcAngleIsTurnRateTimesTime) {
+TEST(RotationPath, ArcAngleIsTurnRateTimesTime) {
   // theta = omega t. The basic gait's stance, 320 units x 5/720 s = 2.2222 s, at 20 deg/s turns
   // 20 x 2.2222 = 44.444 deg; -10 deg/s for 1.5 s turns -15 deg; no turn, no arc.
   EXPECT_NEAR(arc_angle(20 * M_PI / 180, 320 * kUnit), 44.4444444444 * M_PI / 180, 1e-10);
@@ -412,7 +413,7 @@ TEST(RotationPath, Eq15ArcAngleIsTurnRateTimesTime) {
   EXPECT_EQ(arc_angle(0.0, 2.0), 0.0);
 }
 
-TEST(RotationPath, Eq16TurningCentreAndTheFootsCircle) {
+TEST(RotationPath, TurningCentreAndTheFootsCircle) {
   WalkParams p;
   // 0.05 m/s forward turning at 0.5 rad/s CCW: the body point left of the centre at
   // v / omega = 0.1 m stands still: C = (-v_y, v_x) / omega = (0, 0.1).
@@ -444,7 +445,7 @@ TEST(RotationPath, Eq16TurningCentreAndTheFootsCircle) {
   EXPECT_NEAR((r - Eigen::Vector3d(0, -0.1, -0.1)).norm(), 0.0, 1e-15);
 }
 
-TEST(RotationPath, Eq17LineCircleIntersection) {
+TEST(RotationPath, LineCircleIntersectionInParametricForm) {
   const Eigen::Vector2d origin(0, 0), x_axis(1, 0);
   // The x axis and the circle about (3, 4) of radius 5: s^2 - 6 s + (9 + 16 - 25) = 0, so
   // s = 0 (the origin lies on the circle) and s = 6, the point (6, 0): (6-3)^2 + 4^2 = 25.
@@ -466,7 +467,7 @@ TEST(RotationPath, Eq17LineCircleIntersection) {
   EXPECT_NEAR(s[1], 1.0, 1e-12);
 }
 
-TEST(RotationPath, Eq18RadiusSearchStopsAtTheFirstValidRadius) {
+TEST(RotationPath, RadiusSearchStopsAtTheFirstValidRadius) {
   // Valid from 0.1055 m on, from 0.100 m in 2 mm steps: 0.100, 0.102, 0.104 fail, 0.106 is the
   // first valid radius (k = 3), and the search stops there: four tries.
   std::vector<double> tried;
@@ -519,9 +520,10 @@ TEST(RotationPath, PlannerCentresTheArcOnTheStartCoordinate) {
   EXPECT_EQ(twist.path_radius, 0.0);
 }
 
-// Eq. (18) in the planner: where the arc at the start coordinate's radius leaves the sector or
-// the reach, the radius grows in kRadiusStep steps, and the plan takes the first radius whose
-// start, middle and stop are all valid (checked here with the public in_sector and leg_ik).
+// The radius search in the planner (line 438): where the arc at the start coordinate's radius
+// leaves the sector or the reach, the radius grows in kRadiusStep steps, and the plan takes the
+// first radius whose start, middle and stop are all valid (checked here with the public in_sector
+// and leg_ik).
 TEST(RotationPath, PlannerGrowsTheRadiusToTheFirstValidArc) {
   auto p = gait_preset("tripod", robot().kinematics());
   p.speed = 0;
@@ -555,7 +557,93 @@ TEST(RotationPath, PlannerGrowsTheRadiusToTheFirstValidArc) {
       }
     }
   }
-  EXPECT_GT(grown, 0) << "no leg needed eq. (18) here; pick a case that does";
+  EXPECT_GT(grown, 0) << "no leg needed the radius search here; pick a case that does";
+}
+
+// Eq. (14) as printed (thesis.md line 414), hand-worked: bearings from +y, positive clockwise.
+TEST(ThesisRotation, EquationFourteenTurnsClockwiseAboutTheOrigin) {
+  const auto b = thesis_rotate({0, 1}, M_PI / 2);  // north, a quarter turn clockwise: east
+  EXPECT_NEAR(b.x(), 1, 1e-15);
+  EXPECT_NEAR(b.y(), 0, 1e-15);
+  const auto n = thesis_rotate({3, 4}, -std::atan2(3.0, 4.0));  // back onto +y, radius kept
+  EXPECT_NEAR(n.x(), 0, 1e-15);
+  EXPECT_NEAR(n.y(), 5, 1e-15);
+  // gaitlab's arc_point turns counter-clockwise: the same turn is a negative angle there.
+  const Eigen::Vector3d q = arc_point({0, 0}, {3, 4, 0}, -0.3);
+  const auto t = thesis_rotate({3, 4}, 0.3);
+  EXPECT_NEAR(q.x(), t.x(), 1e-15);
+  EXPECT_NEAR(q.y(), t.y(), 1e-15);
+}
+
+// Eqs. (15)-(18) (lines 421-431), corrected, on hand-worked cases; the roots as printed (with
+// -m^2 for 1 + m^2 and no m in y) give no point on the circle.
+TEST(ThesisRotation, EquationsFifteenToEighteenMeetTheCircle) {
+  const double h = std::sqrt(0.5);
+  auto near = [](const Eigen::Vector2d& a, double x, double y) {
+    return std::abs(a.x() - x) < 1e-15 && std::abs(a.y() - y) < 1e-15;
+  };
+  auto diag = thesis_line_circle({0, 0}, M_PI / 4, 1);  // bearing 45 deg through the origin
+  ASSERT_EQ(diag.size(), 2u);
+  EXPECT_TRUE(near(diag[0], h, h)) << diag[0].transpose();
+  EXPECT_TRUE(near(diag[1], -h, -h)) << diag[1].transpose();
+  auto east = thesis_line_circle({0, 1}, M_PI / 2, 2);  // y = 1, heading east: m = 0, c = 1
+  ASSERT_EQ(east.size(), 2u);
+  EXPECT_NEAR(east[0].x(), std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(east[0].y(), 1, 1e-15);
+  EXPECT_NEAR(east[1].x(), -std::sqrt(3.0), 1e-15);
+  auto north = thesis_line_circle({1, 0}, 0, 2);  // x = 1, no slope
+  ASSERT_EQ(north.size(), 2u);
+  EXPECT_NEAR(north[0].y(), std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(north[1].y(), -std::sqrt(3.0), 1e-15);
+  EXPECT_TRUE(thesis_line_circle({3, 0}, 0, 2).empty());   // misses
+  EXPECT_EQ(thesis_line_circle({2, 0}, 0, 2).size(), 1u);  // touches
+  // The printed roots on the first case: x = (-m c +- sqrt(r^2 (-m^2) - c^2)) / (-m^2) with
+  // m = 1, c = 0 takes the root of -1.
+  EXPECT_TRUE(std::isnan(std::sqrt(1.0 * (-1.0) - 0.0)));
+  // Random lines: both points on the circle and on the line, and the parametric form's points.
+  Rng rng(15);
+  for (int k = 0; k < 1000; ++k) {
+    const Eigen::Vector2d a(rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2));
+    const double bearing = rng.uniform(-M_PI, M_PI), r = rng.uniform(0.05, 0.4);
+    const Eigen::Vector2d d(std::sin(bearing), std::cos(bearing));
+    const auto pts = thesis_line_circle(a, bearing, r);
+    const auto s = line_circle(a, d, {0, 0}, r);
+    ASSERT_EQ(pts.size(), s.size());
+    for (const auto& q : pts) {
+      EXPECT_NEAR(q.norm(), r, 1e-12);
+      EXPECT_NEAR(d.x() * (q.y() - a.y()) - d.y() * (q.x() - a.x()), 0, 1e-12);  // on the line
+      const double at = (q - a).dot(d);
+      EXPECT_TRUE(std::abs(at - s.front()) < 1e-9 || std::abs(at - s.back()) < 1e-9);
+    }
+  }
+}
+
+// The thesis's procedure (RotationPath::thesis): the arc's middle lies on the leg's sector middle
+// line through its mount, on the leg's side, on the circle about the turning centre.
+TEST(RotationPath, ThesisPathCentresTheArcOnTheSectorMiddleLine) {
+  auto p = gait_preset("tripod", robot().kinematics());
+  p.speed = 0;
+  p.turn_rate = 10 * M_PI / 180;
+  const double theta = arc_angle(p.turn_rate, 180 * kUnit);
+  int on_line = 0;
+  for (int i = 0; i < kLegCount; ++i) {
+    const auto& leg = robot().kinematics().leg(i);
+    const auto plan = plan_leg(leg, p, i, kUnit, RotationPath::thesis);
+    EXPECT_TRUE(plan.valid) << kLegNames[i];
+    if (plan.radius_steps < 0) continue;  // no radius worked: the circle's fallback
+    // Back from the start by half the arc (and the looking distance) to the middle.
+    const double ahead = std::copysign(p.looking_distance / plan.path_radius, p.turn_rate);
+    const Eigen::Vector3d mid = arc_point({0, 0}, plan.start, -(0.5 * theta + ahead));
+    const Eigen::Vector2d rel = mid.head<2>() - leg.mount.head<2>();
+    const Eigen::Vector2d line(std::cos(leg.psi), std::sin(leg.psi));
+    EXPECT_NEAR(line.x() * rel.y() - line.y() * rel.x(), 0, 1e-12) << kLegNames[i];
+    EXPECT_GT(rel.dot(line), 0) << kLegNames[i];
+    EXPECT_NEAR(mid.head<2>().norm(), plan.path_radius, 1e-12) << kLegNames[i];
+    ++on_line;
+  }
+  EXPECT_GT(on_line, 4);
+  EXPECT_EQ(parse_rotation_path("thesis", "--rotation-path"), RotationPath::thesis);
+  EXPECT_THROW(parse_rotation_path("spiral", "--rotation-path"), InputError);
 }
 
 TEST(RotationPath, StraightWalksDoNotDependOnTheRotationPath) {
@@ -565,8 +653,11 @@ TEST(RotationPath, StraightWalksDoNotDependOnTheRotationPath) {
       const auto& leg = robot().kinematics().leg(i);
       const auto a = plan_leg(leg, p, i, kUnit, RotationPath::circle);
       const auto b = plan_leg(leg, p, i, kUnit, RotationPath::twist);
+      const auto t = plan_leg(leg, p, i, kUnit, RotationPath::thesis);
       EXPECT_EQ(a.start, b.start);
       EXPECT_EQ(a.stop, b.stop);
+      EXPECT_EQ(a.start, t.start);
+      EXPECT_EQ(a.stop, t.stop);
       EXPECT_EQ(a.path_radius, 0.0);
       EXPECT_EQ(a.radius_steps, 0);
     }
@@ -602,7 +693,7 @@ TEST(RotationPath, MirroredCommandPlansAndStepsMirrored) {
   p.direction = 30 * M_PI / 180;
   p.turn_rate = 20 * M_PI / 180;
   const WalkParams m = mirrored(p);
-  for (auto path : {RotationPath::circle, RotationPath::twist}) {
+  for (auto path : {RotationPath::circle, RotationPath::twist, RotationPath::thesis}) {
     WalkController a(robot().kinematics(), p, kUnit, nullptr, path);
     WalkController b(robot().kinematics(), m, kUnit, nullptr, path);
     for (int k = 0; k < 4; ++k)

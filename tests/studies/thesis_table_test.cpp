@@ -67,11 +67,20 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
         << i;
   }
   // The thesis's rows in its order, then the honest rows.
-  ASSERT_EQ(t.rows.size(), ref.rows.size() + 2);
+  ASSERT_EQ(t.rows.size(), ref.rows.size() + 4);
   for (std::size_t i = 0; i < ref.rows.size(); ++i)
     EXPECT_EQ(t.rows[i][t.column("outcome")], ref.rows[i][ref.column("outcome")]);
   EXPECT_EQ(t.rows[4][t.column("outcome")], "honest_basic");
   EXPECT_EQ(t.rows[5][t.column("outcome")], "honest_tripod");
+  EXPECT_EQ(t.rows[6][t.column("outcome")], "best_trained_basic");
+  EXPECT_EQ(t.rows[7][t.column("outcome")], "best_trained_tripod");
+  // One seed: the best seed is the median seed, and the median's interval is that one value.
+  for (auto [i, best] : {std::pair<std::size_t, std::size_t>{1, 6}, {3, 7}}) {
+    EXPECT_EQ(t.rows[best][t.column("seed")], t.rows[i][t.column("seed")]);
+    EXPECT_EQ(t.number(i, t.column("speed_ci_lo")), t.number(i, t.column("speed_mps")));
+    EXPECT_EQ(t.number(i, t.column("speed_ci_hi")), t.number(i, t.column("speed_mps")));
+  }
+  EXPECT_EQ(t.rows[0][t.column("speed_ci_lo")], "nan");  // a single rollout, not a median
   // The tripod preset meets every honesty constraint and NSGA-II starts from it: an honest walk
   // exists on any budget, and it keeps to the constraints it was trained under.
   ASSERT_EQ(t.number(5, t.column("feasible_seeds")), 1.0);
@@ -107,7 +116,7 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   std::ifstream notes(out + "/notes.txt");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(notes), {}), "keep");
   // Evaluations add up: per gait 1 default + 1 GA run + 1 NSGA-II run, then the refinement.
-  EXPECT_EQ(r.rows.size(), 6u);
+  EXPECT_EQ(r.rows.size(), 8u);
   EXPECT_GT(r.evaluations, 4u * 10);
   EXPECT_EQ(r.pareto.size(), 2u);
   // Eq. (19) is monotone in each objective: a front that dominates the GA row is also as fit.
