@@ -2,9 +2,15 @@
 
 #include <stdexcept>
 
+#include "core/paths.hpp"
+
 namespace gaitlab {
 
 namespace {
+
+std::string tripod_free_space() {
+  return source_path("robots/steve/spaces/tripod_free.toml");
+}
 
 OptimiseJob table_job(const TableOptions& o, const std::string& work, const std::string& optimiser,
                       const std::string& name, const std::string& gait, std::size_t seed) {
@@ -53,6 +59,8 @@ TablePlan plan_table(const TableOptions& o, const std::string& work) {
         job.optimiser_config.population = o.honest_population;
         job.generations = o.honest_generations;
         job.constraints = plan.honest_constraints.at(gait);
+        // Past the thesis: the tripod's honest search frees what its protocol keeps fixed.
+        if (gait == "tripod") job.problem_config.space = tripod_free_space();
         add("honest", gait, s, std::move(job));
       }
   for (const auto& gait : plan.gaits)

@@ -54,7 +54,8 @@ TEST(TomlGuard, AcceptsNonAsciiInStringsAndComments) {
   EXPECT_EQ(toml_unsafe_text("d = '''\n\\\n\xc2\xa7'''\n"), "");  // no escapes in literal strings
   // The repository's own TOML files pass.
   for (const char* f : {"robots/steve/spaces/basic.toml", "robots/steve/spaces/tripod.toml",
-                        "robots/steve/gaits/basic.toml", "robots/steve/gaits/tripod.toml"}) {
+                        "robots/steve/spaces/tripod_free.toml", "robots/steve/gaits/basic.toml",
+                        "robots/steve/gaits/tripod.toml"}) {
     std::ifstream in(source_path(f));
     std::stringstream text;
     text << in.rdbuf();

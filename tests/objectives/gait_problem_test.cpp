@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/evaluator.hpp"
+#include "core/paths.hpp"
 
 using namespace gaitlab;
 using namespace gaitlab::steve;
@@ -15,9 +16,22 @@ std::shared_ptr<const Robot> robot() {
 }
 }  // namespace
 
+// The spaces follow the thesis's protocol (thesis.md lines 542-571 for the basic walk, 655-667
+// for the tripod): every hyperparameter it trained is free, direction fixed; the tripod keeps
+// its start coordinates, looking distance and walk height at their defaults, which
+// spaces/tripod_free.toml frees (gaitlab past the thesis, for the honest rows).
 TEST(GaitProblem, SpacesFreeTheThesisHyperparametersAndFixDirection) {
-  for (auto gait : {"basic", "tripod"}) {
-    GaitProblem p(robot(), gait, "", {"fitness"});
+  {
+    GaitProblem p(robot(), "tripod", "", {"fitness"});
+    const auto names = p.variable_names();
+    EXPECT_EQ(names.size(), 10u);  // speed, 8 swing starts, the return-path ratio
+    for (auto n : {"start.L1.x", "looking_distance", "walk_height", "swing_duration"})
+      EXPECT_EQ(std::find(names.begin(), names.end(), n), names.end()) << n;
+  }
+  for (auto [gait, space] : {std::pair{"basic", ""}, std::pair{"tripod", "tripod_free"}}) {
+    GaitProblem p(robot(), gait,
+                  *space ? source_path(std::string("robots/steve/spaces/") + space + ".toml") : "",
+                  {"fitness"});
     const auto names = p.variable_names();
     auto has = [&](const std::string& n) {
       return std::find(names.begin(), names.end(), n) != names.end();
