@@ -106,6 +106,8 @@ gaitlab::cli::Register reg{
                     r.max_sector_deg, r.left_sector ? "  LEFT SECTOR (> 22.5 deg)" : "");
         if (r.planned_overlaps > 0)
           std::printf("  planned leg footprints overlap: %s\n", r.overlap_legs.c_str());
+        if (r.overlap_steps > 0)
+          std::printf("  leg footprints overlap (eq. 12) in %d control steps\n", r.overlap_steps);
         std::printf("  physics: %d sub-steps per control step, servo %s, servo reversals %ld\n",
                     opt.physics.substeps, opt.physics.servo_description().c_str(),
                     r.torque_reversals);

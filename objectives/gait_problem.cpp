@@ -43,8 +43,9 @@ std::vector<std::string> GaitProblem::metric_names() const {
   return {"forward_m", "lateral_m", "rotation_deg", "gyro_deg", "speed_mps", "fitness",
           "slip_ratio", "support_ratio", "unreachable_updates", "seconds_s",
           // Leg honesty (issue 12): steps with leg-leg contact, the measured hip-yaw excursion
-          // from the sector centre (deg), and planned leg pairs whose footprints overlap.
-          "leg_contact_steps", "max_sector_deg", "planned_overlaps"};
+          // from the sector centre (deg), planned leg pairs whose footprints overlap, and steps
+          // with two footprints overlapping (eq. 12, every step).
+          "leg_contact_steps", "max_sector_deg", "planned_overlaps", "overlap_steps"};
 }
 
 std::vector<IndicatorAxis> GaitProblem::indicator_space() const {
@@ -71,7 +72,8 @@ Vector GaitProblem::metrics(const RolloutResult& r) {
           r.seconds,
           static_cast<double>(r.leg_contact_steps),
           r.max_sector_deg,
-          static_cast<double>(r.planned_overlaps)};
+          static_cast<double>(r.planned_overlaps),
+          static_cast<double>(r.overlap_steps)};
 }
 
 std::vector<std::pair<std::string, std::string>> GaitProblem::settings() const {

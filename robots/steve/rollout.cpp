@@ -215,6 +215,7 @@ RolloutResult run_walk(const Robot& robot, const WalkParams& params,
   }
   r.speed_mps = r.seconds > 0 ? r.forward_m / r.seconds : 0;
   r.unreachable_updates = controller.unreachable_updates();
+  r.overlap_steps = controller.overlap_steps();
   r.support_ratio = k > 0 ? static_cast<double>(supported) / k : 0;
   // Slip relative to the body points' travel (rollout.hpp); their mean speed is floored at
   // 1 mm/s so a standing robot reports its foot creep, not a division by ~0.

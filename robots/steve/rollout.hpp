@@ -73,8 +73,11 @@ struct RolloutResult {
   // fixed to the ground, 1 = feet dragged along with the body. A body point travel below 1 mm/s
   // on average counts as 1 mm/s, so a standing robot reports its foot creep.
   double slip_ratio = 0;
-  int planned_overlaps = 0;   // leg pairs whose planned footprints overlap (overlapping_legs)
-  std::string overlap_legs;   // those pairs, e.g. "L1-L2 L3-L4"; empty if none
+  int planned_overlaps = 0;  // leg pairs whose planned footprints overlap (overlapping_legs)
+  std::string overlap_legs;  // those pairs, e.g. "L1-L2 L3-L4"; empty if none
+  // Control steps in which the commanded footprints of two legs overlap, thesis eq. (12) checked
+  // at every movement step, swing and stance (overlapping_now, walk.hpp)
+  int overlap_steps = 0;
   int leg_contact_steps = 0;  // control steps in which links of two different legs touch
   std::string contact_legs;   // leg pairs seen touching, e.g. "L1-L2"; empty if none
   // Largest |hip yaw - psi| seen, measured joint angles (the hip-yaw joint angle is relative to

@@ -580,6 +580,19 @@ bool intersect(const Footprint& a, const Footprint& b) {
   return true;
 }
 
+// A leg's footprint with its foot at `foot` (body frame): from the mount towards the foot, to
+// the farther of the foot sphere's rim and the knee; none for a foot on the yaw axis.
+std::optional<Footprint> footprint(const LegGeometry& leg, const Eigen::Vector3d& foot) {
+  const Eigen::Vector2d d = (foot - leg.mount).head<2>();
+  const double r = d.norm();
+  if (r < 1e-9) return std::nullopt;
+  double reach = r + kFootRadiusM;
+  // The knee may stand out beyond the foot (tibia slanting inwards): L1 + L2 cos(hip pitch).
+  if (auto q = leg_ik(leg, body_to_leg(leg, foot)))
+    reach = std::max(reach, leg.coxa + leg.femur * std::cos((*q)[kHipPitch]));
+  return Footprint{leg.mount.head<2>(), d / r, reach};
+}
+
 // Footprints along a leg's planned stance path (as WalkController::step runs it: the stance
 // motion from the start point plus the linearly spread correction).
 std::vector<Footprint> swept_footprints(const LegGeometry& leg, const WalkParams& p,
@@ -591,19 +604,23 @@ std::vector<Footprint> swept_footprints(const LegGeometry& leg, const WalkParams
   for (int k = 0; k <= n; ++k) {
     const double f = static_cast<double>(k) / n;
     const Eigen::Vector3d foot = advance(p, path, plan.start, f * seconds) + f * plan.correction;
-    const Eigen::Vector2d d = (foot - leg.mount).head<2>();
-    const double r = d.norm();
-    if (r < 1e-9) continue;
-    double reach = r + kFootRadiusM;
-    // The knee may stand out beyond the foot (tibia slanting inwards): L1 + L2 cos(hip pitch).
-    if (auto q = leg_ik(leg, body_to_leg(leg, foot)))
-      reach = std::max(reach, leg.coxa + leg.femur * std::cos((*q)[kHipPitch]));
-    out.push_back({leg.mount.head<2>(), d / r, reach});
+    if (auto f = footprint(leg, foot)) out.push_back(*f);
   }
   return out;
 }
 
 }  // namespace
+
+std::vector<std::pair<int, int>> overlapping_now(
+    const SteveModel& model, const std::array<Eigen::Vector3d, kLegCount>& feet) {
+  std::array<std::optional<Footprint>, kLegCount> f;
+  for (int i = 0; i < kLegCount; ++i) f[i] = footprint(model.leg(i), feet[i]);
+  std::vector<std::pair<int, int>> out;
+  for (int a = 0; a < kLegCount; ++a)
+    for (int b = a + 1; b < kLegCount; ++b)
+      if (f[a] && f[b] && intersect(*f[a], *f[b])) out.emplace_back(a, b);
+  return out;
+}
 
 std::vector<std::pair<int, int>> overlapping_legs(const SteveModel& model, const WalkParams& p,
                                                   const std::array<LegPlan, kLegCount>& plans,
@@ -748,6 +765,8 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
     else
       ++unreachable_;  // the thesis's "404 -> pass": keep the previous target
   }
+  overlaps_now_ = overlapping_now(model_, foot_);  // eq. (12), every movement step
+  overlap_steps_ += !overlaps_now_.empty();
   ++unit_;
 }
 

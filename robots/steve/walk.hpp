@@ -157,8 +157,8 @@ inline constexpr double kSectorHalfWidthDeg = 22.5;
 static_assert(kSectorHalfWidth * (180.0 / 3.14159265358979323846) == kSectorHalfWidthDeg);
 bool in_sector(const LegGeometry& leg, const Eigen::Vector3d& p_body);
 
-// Leg-overlap check of the planned stance paths (the "eq. (12)" check of issue 12; the repository
-// holds no statement of the thesis's eq. (12), so the geometry is stated here). Seen from above,
+// Leg-overlap check of the planned stance paths (gaitlab's, before the thesis's text was at hand;
+// overlapping_now below is the thesis's per-step check). Seen from above,
 // hip yaw turns the whole leg in one vertical plane, so a leg whose foot is at p covers a
 // rectangle on the ray from its mount towards p: from the mount (the coxa starts on the yaw
 // axis) to the farther of the knee and the foot sphere's rim, kLegHalfWidth either side. A leg's
@@ -175,6 +175,18 @@ std::vector<std::pair<int, int>> overlapping_legs(const SteveModel& model, const
                                                   const std::array<LegPlan, kLegCount>& plans,
                                                   double unit_time,
                                                   RotationPath path = RotationPath::circle);
+
+// Thesis eq. (12) and its overlap check (thesis.md lines 278-300), at one instant: each leg is a
+// rectangle seen from above, its inner short edge at the leg's mount, lined up with the leg, of
+// length L = sqrt(x^2 + y^2) of the foot in the leg frame (eq. 12; here to the farther of the
+// knee and the foot sphere's rim, as overlapping_legs measures it) and width 2 kLegHalfWidth (the
+// widest link). Two legs overlap when their rectangles intersect (separating axes). The thesis
+// proposes this check but did not build it; its pseudocode compares axis-aligned corners, and
+// its conditions (A1.x > B2.x or ... gives Overlap = 1) mark boxes that are apart, not ones that
+// meet, so it is restated here rather than copied. `feet` are body-frame foot points; returns
+// the overlapping pairs (a < b).
+std::vector<std::pair<int, int>> overlapping_now(
+    const SteveModel& model, const std::array<Eigen::Vector3d, kLegCount>& feet);
 
 class WalkController {
  public:
@@ -196,6 +208,10 @@ class WalkController {
   const std::array<LegPlan, kLegCount>& plans() const { return plans_; }
   // overlapping_legs() of the plans; every leg named here has plans()[i].valid == false.
   const std::vector<std::pair<int, int>>& overlaps() const { return overlaps_; }
+  // Eq. (12) at every control step (overlapping_now of the commanded feet, swing and stance):
+  // the pairs at the last step, and the steps so far with any pair.
+  const std::vector<std::pair<int, int>>& overlaps_now() const { return overlaps_now_; }
+  int overlap_steps() const { return overlap_steps_; }
   // Commanded foot point of each leg at the last step (body frame).
   const std::array<Eigen::Vector3d, kLegCount>& foot_targets() const { return foot_; }
 
@@ -210,6 +226,8 @@ class WalkController {
   int unreachable_ = 0;
   std::array<LegPlan, kLegCount> plans_;
   std::vector<std::pair<int, int>> overlaps_;
+  std::vector<std::pair<int, int>> overlaps_now_;
+  int overlap_steps_ = 0;
   std::array<bool, kLegCount> stance_{};
   std::array<Eigen::Vector3d, kLegCount> foot_;     // current commanded foot point
   std::array<Eigen::Vector3d, kLegCount> liftoff_;  // measured foot point at swing start

@@ -55,6 +55,7 @@ nlohmann::ordered_json walk_record(const RolloutResult& r) {
           {"left_sector", r.left_sector},
           {"planned_overlaps", r.planned_overlaps},
           {"overlap_legs", r.overlap_legs},
+          {"overlap_steps", r.overlap_steps},
           {"torque_reversals", r.torque_reversals},
           {"feasible", r.feasible},
           {"reason", r.reason}};

@@ -353,6 +353,61 @@ TEST(Walk, PlannerFlagsOverlappingLegFootprints) {
   EXPECT_TRUE(WalkController(m, bad, kUnit).overlaps().empty());
 }
 
+// Eq. (12), checked at every movement step (thesis.md lines 278-300): the presets' walks never
+// bring two footprints together; L1 planned to start its stance across L2's footprint, and to
+// swing back there, is caught overlapping L2 both in stance and in swing, and only near there.
+TEST(Walk, EquationTwelveCatchesLegsCrossingInSwingAndInStance) {
+  const auto& m = robot().kinematics();
+  for (auto gait : {"basic", "tripod"}) {
+    WalkController c(m, gait_preset(gait, m), kUnit);
+    auto q = c.initial_angles();
+    for (int k = 0; k < 720; ++k) c.step(q, q);
+    EXPECT_EQ(c.overlap_steps(), 0) << gait;
+  }
+  auto p = gait_preset("basic", m);
+  p.speed = 0;
+  std::array<LegPlan, kLegCount> plans;
+  for (int i = 0; i < kLegCount; ++i) plans[i] = plan_leg(m.leg(i), p, i, kUnit);
+  // L2 stands 20 deg towards L1. L1's stance starts 40 deg towards L2 (as crossed_l1_l2 has it)
+  // and runs back to its own standing point as a moved stop point; its swing then returns from
+  // there across to its start.
+  const auto [crossed_p, crossed] = crossed_l1_l2();
+  const double towards = -20 * M_PI / 180;  // L2 a little towards L1, clear of L1's own point
+  plans[1].start = plans[1].stop = leg_to_body(
+      m.leg(1),
+      Eigen::Vector3d(0.15 * std::cos(towards), 0.15 * std::sin(towards), -p.walk_height));
+  plans[0].start = crossed[0].start;
+  plans[0].stop = leg_to_body(m.leg(0), kStandingFootLeg);
+  plans[0].correction = plans[0].stop - plans[0].start;
+  plans[0].moves = 1;
+  WalkController c(m, p, kUnit, &plans);
+  ASSERT_TRUE(c.overlaps().empty() || c.overlaps().front() == std::make_pair(0, 1));
+  auto q = c.initial_angles();
+  int in_stance = 0, in_swing = 0, others = 0;
+  for (int k = 0; k < 720; ++k) {
+    c.step(q, q);
+    for (auto pair : c.overlaps_now()) {
+      if (pair != std::make_pair(0, 1)) {
+        ++others;
+        continue;
+      }
+      (c.stance()[0] ? in_stance : in_swing)++;
+    }
+  }
+  EXPECT_GT(in_stance, 10);
+  EXPECT_GT(in_swing, 0);
+  EXPECT_EQ(others, 0);
+  EXPECT_EQ(c.overlap_steps(), in_stance + in_swing);
+  EXPECT_LT(c.overlap_steps(), 600) << "L1 at its own point should clear L2";
+  // The pure check on hand-placed feet: crossed L1 and L2 overlap, the standing pose does not.
+  std::array<Eigen::Vector3d, kLegCount> feet;
+  for (int i = 0; i < kLegCount; ++i) feet[i] = leg_to_body(m.leg(i), kStandingFootLeg);
+  EXPECT_TRUE(overlapping_now(m, feet).empty());
+  feet[0] = crossed[0].start;
+  feet[1] = crossed[1].start;
+  EXPECT_EQ(overlapping_now(m, feet), (std::vector<std::pair<int, int>>{{0, 1}}));
+}
+
 TEST(Walk, RolloutMeasuresLegContactAndSectorExcursion) {
   const auto [p, plans] = crossed_l1_l2();
   RolloutOptions o;
