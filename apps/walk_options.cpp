@@ -16,10 +16,10 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
       ->check(real_in(0, kMaxWalkSpeed, "m/s"));
   app.add_option("--turn", o.turn, "Turn rate, deg/s CCW")->check(real_in(-360, 360, "deg/s"));
   app.add_option("--rotation-path", o.rotation_path,
-                 "Stance planning of a turning walk: circle (the rotation procedure with its "
-                 "search line through the start coordinate), thesis (through the leg's mount, as "
-                 "the thesis's text has it, lines 434-438) or twist (gaitlab's first planner); "
-                 "no effect when straight")
+                 "Stance planning of a turning walk: thesis (the thesis's rotation procedure, "
+                 "its search line through the leg's mount), circle (the same through the start "
+                 "coordinate, gaitlab's earlier default) or twist (gaitlab's first planner); no "
+                 "effect when straight")
       ->capture_default_str();
   add_sim_seconds(app, o.seconds);
   add_urdf(app, o.urdf);

@@ -28,7 +28,7 @@ struct WalkOptions {
   std::string gait = "basic";
   double direction = NAN, speed = NAN, turn = NAN;  // NaN: not given (validators refuse NaN)
   double seconds = 5.0;
-  std::string rotation_path = "circle";
+  std::string rotation_path = "thesis";
   std::string urdf = steve::default_urdf_path();
   CLI::Option* gait_option = nullptr;  // set by add_walk_options: was --gait given?
   PhysicsChoice physics;

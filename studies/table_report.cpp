@@ -170,7 +170,7 @@ std::string against_thesis(const TableResult& result, const std::vector<ThesisRo
         "table's own ratio to its own untrained basic row (ours is one deterministic rollout, "
         "so the ratio's interval is the speed's divided by it).\n\n| Gait | Thesis speed (m/s; × "
         "Basic) | Our median (m/s; × Basic) | Our 95% CI (m/s; × Basic) | Thesis inside the CI: "
-        "speed, × Basic | Our best of seeds (m/s; × Basic) |\n|---|---|---|---|---|---|\n";
+        "speed; × Basic | Our best of seeds (m/s; × Basic) |\n|---|---|---|---|---|---|\n";
   for (const char* gait : {"basic", "tripod"}) {
     const std::string name = std::string("trained_") + gait;
     const TableRow* r = find(name);
@@ -181,12 +181,12 @@ std::string against_thesis(const TableResult& result, const std::vector<ThesisRo
     const Interval ratio{r->speed_ci_lo / s0, r->speed_ci_hi / s0};
     const Interval speed{r->speed_ci_lo, r->speed_ci_hi};
     auto where = [](const Interval& ci, double v) {
-      return ci.contains(v) ? std::string("yes") : v < ci.lo ? "no, below" : "no, above";
+      return ci.contains(v) ? std::string("yes") : v < ci.lo ? "no (below)" : "no (above)";
     };
     md << "| " << gait << " | " << fmt(t->speed_mps, 4) << " (" << fmt(tr, 2) << "×) | "
        << fmt(r->speed_mps, 4) << " (" << fmt(r->speed_mps / s0, 2) << "×) | " << fmt(speed.lo, 4)
        << "–" << fmt(speed.hi, 4) << " (" << fmt(ratio.lo, 2) << "–" << fmt(ratio.hi, 2) << "×) | "
-       << where(speed, t->speed_mps) << ", " << where(ratio, tr) << " | "
+       << where(speed, t->speed_mps) << "; " << where(ratio, tr) << " | "
        << (b ? fmt(b->speed_mps, 4) + " (" + fmt(b->speed_mps / s0, 2) + "×, seed " +
                    std::to_string(b->seed) + ")"
              : std::string("–"))

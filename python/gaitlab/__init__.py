@@ -185,7 +185,7 @@ def optimise(problem, optimiser="nsga2", *, population=None, generations=None, e
     return Result(_gaitlab._optimise(problem, optimiser, out=out, **args), out)
 
 
-def walk(gait=None, params=None, direction=None, speed=None, turn=None, rotation_path="circle",
+def walk(gait=None, params=None, direction=None, speed=None, turn=None, rotation_path="thesis",
          seconds=5.0):
     """One rollout of STEVE's walk controller, as `gaitlab walk`: gait "basic" or "tripod"
     (default: the params file's gait, else basic), params a walk-parameters file (TOML) over the

@@ -25,7 +25,7 @@ struct RolloutOptions {
   bool measure_leg_contact = true;
   // How a turning walk's stance is planned (walk.hpp): the rotation procedure, or the earlier twist
   // planner, for comparison. No effect on straight walks.
-  RotationPath rotation_path = RotationPath::circle;
+  RotationPath rotation_path = RotationPath::thesis;
   // Stance plans to run instead of plan_leg's (what-if runs, tests); empty: plan_leg's.
   std::optional<std::array<LegPlan, kLegCount>> plans;
   bool valid(std::string* why) const;

@@ -108,7 +108,7 @@ std::optional<double> grow_radius(double r0, double step, int steps,
 // looking distance as arc length, ahead). While start, middle or stop is invalid, the radius grows
 // by kRadiusStep up to kRadiusReach; failing that, the straight-walk fallbacks below (shift, early
 // lift-off) apply. RotationPath::circle is the same but for the search line, which runs through
-// the start coordinate (gaitlab's earlier reading, before the text was at hand).
+// the start coordinate (gaitlab's earlier reading and default, before the text was at hand).
 inline constexpr double kRadiusStep = 0.002;  // m
 inline constexpr double kRadiusReach = 0.04;  // m, as far as the whole-path shift reaches
 
@@ -149,7 +149,7 @@ struct LegPlan {
 // and the stance ends where the path leaves the valid region: the leg lifts off early. Only when
 // no stance unit is valid does the thesis's moved stop point (with `correction`) remain.
 LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int leg_index, double unit_time,
-                 RotationPath path = RotationPath::circle);
+                 RotationPath path = RotationPath::thesis);
 // Hip-yaw sector half-width: 8 legs share 360 degrees.
 inline constexpr double kSectorHalfWidth = 3.14159265358979323846 / 8.0;
 // The same in degrees, for the figures (max_sector_deg) and their flags.
@@ -174,7 +174,7 @@ inline constexpr double kFootRadiusM = 0.015;  // m: the foot sphere (steve.urdf
 std::vector<std::pair<int, int>> overlapping_legs(const SteveModel& model, const WalkParams& p,
                                                   const std::array<LegPlan, kLegCount>& plans,
                                                   double unit_time,
-                                                  RotationPath path = RotationPath::circle);
+                                                  RotationPath path = RotationPath::thesis);
 
 // Thesis eq. (12) and its overlap check (thesis.md lines 278-300), at one instant: each leg is a
 // rectangle seen from above, its inner short edge at the leg's mount, lined up with the leg, of
@@ -194,7 +194,7 @@ class WalkController {
   // the overlap check still runs on them.
   WalkController(const SteveModel& model, const WalkParams& params, double unit_time,
                  const std::array<LegPlan, kLegCount>* plans = nullptr,
-                 RotationPath path = RotationPath::circle);
+                 RotationPath path = RotationPath::thesis);
   // Joint angles (per leg: hip yaw, hip pitch, knee) of the initial pose: every foot where its
   // planned cycle puts it at unit 0. InputError when that point is unreachable.
   std::array<Eigen::Vector3d, kLegCount> initial_angles() const;

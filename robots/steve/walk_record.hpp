@@ -25,7 +25,7 @@ struct WalkRequest {
   std::string params;       // walk-parameters file; empty: the preset
   double direction_deg = NAN, speed_mps = NAN, turn_degps = NAN;  // NaN: the parameters' own
   double seconds = 5.0;
-  RotationPath rotation_path = RotationPath::circle;
+  RotationPath rotation_path = RotationPath::thesis;
   bool trace = false;
 };
 // Runs it; `used`, when given, receives the walk parameters that ran.

@@ -900,6 +900,14 @@ TEST(Run, OptimiserDoneStopsTheRun) {
   EXPECT_FALSE(r2.optimiser_done);
 }
 
+// A progress log's lines, as run() wrote them to `log`.
+std::vector<std::string> log_lines(const std::ostringstream& log) {
+  std::vector<std::string> lines;
+  std::istringstream in(log.str());
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
 TEST(Run, ProgressLinesUnlessQuiet) {
   Sphere prob;
   RandomWalk opt;
@@ -910,9 +918,7 @@ TEST(Run, ProgressLinesUnlessQuiet) {
   o.progress_interval_s = 0;  // a line per generation
   o.summary = [](const Population& p) { return "size " + std::to_string(p.size()); };
   run(opt, prob, o);
-  std::vector<std::string> lines;
-  std::istringstream in(log.str());
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  const std::vector<std::string> lines = log_lines(log);
   ASSERT_EQ(lines.size(), 4u);
   for (std::size_t g = 0; g < 4; ++g) {
     const std::string head = "generation " + std::to_string(g) + "/3  evaluations " +
@@ -943,9 +949,7 @@ TEST(Run, ProgressLinesAreRateLimitedAndOnlyPrintedOnesBuildTheirSummary) {
   run(opt, prob, o);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::vector<std::string> lines;
-  std::istringstream in(log.str());
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  const std::vector<std::string> lines = log_lines(log);
   ASSERT_GE(lines.size(), 2u);
   EXPECT_LE(lines.size(), 2u + static_cast<std::size_t>(seconds)) << log.str();
   EXPECT_EQ(summaries, lines.size());

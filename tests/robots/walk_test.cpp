@@ -545,6 +545,16 @@ TEST(RotationPath, RadiusSearchStopsAtTheFirstValidRadius) {
   EXPECT_NEAR(tried.back(), 0.140, 1e-15);
 }
 
+namespace {
+// The tripod preset turning on the spot at `deg_per_s`.
+WalkParams turning_tripod(double deg_per_s) {
+  auto p = gait_preset("tripod", robot().kinematics());
+  p.speed = 0;
+  p.turn_rate = deg_per_s * M_PI / 180;
+  return p;
+}
+}  // namespace
+
 // The planner on a hand-worked case: tripod on the spot at 10 deg/s, leg L1. The stance, 180
 // units x 5/720 s = 1.25 s, turns theta = 12.5 deg (eq. 15) about C = (0, 0) (eq. 16). L1's start
 // coordinate is mount + 0.15 m along psi = 22.5 deg: (0.1125 + 0.138582, 0.1 + 0.057403) =
@@ -554,9 +564,7 @@ TEST(RotationPath, RadiusSearchStopsAtTheFirstValidRadius) {
 // from psi seen from the mount, inside the +-22.5 deg sector and reachable: no radius growth
 // (eq. 18, k = 0).
 TEST(RotationPath, PlannerCentresTheArcOnTheStartCoordinate) {
-  auto p = gait_preset("tripod", robot().kinematics());
-  p.speed = 0;
-  p.turn_rate = 10 * M_PI / 180;
+  const auto p = turning_tripod(10);
   const auto plan = plan_leg(robot().kinematics().leg(0), p, 0, kUnit);
   EXPECT_TRUE(plan.valid);
   EXPECT_EQ(plan.radius_steps, 0);
@@ -580,9 +588,7 @@ TEST(RotationPath, PlannerCentresTheArcOnTheStartCoordinate) {
 // first radius whose start, middle and stop are all valid (checked here with the public in_sector
 // and leg_ik).
 TEST(RotationPath, PlannerGrowsTheRadiusToTheFirstValidArc) {
-  auto p = gait_preset("tripod", robot().kinematics());
-  p.speed = 0;
-  p.turn_rate = 20 * M_PI / 180;
+  const auto p = turning_tripod(20);
   const double theta = arc_angle(p.turn_rate, 180 * kUnit);
   int grown = 0;
   for (int i = 0; i < kLegCount; ++i) {
@@ -676,9 +682,7 @@ TEST(ThesisRotation, EquationsFifteenToEighteenMeetTheCircle) {
 // The thesis's procedure (RotationPath::thesis): the arc's middle lies on the leg's sector middle
 // line through its mount, on the leg's side, on the circle about the turning centre.
 TEST(RotationPath, ThesisPathCentresTheArcOnTheSectorMiddleLine) {
-  auto p = gait_preset("tripod", robot().kinematics());
-  p.speed = 0;
-  p.turn_rate = 10 * M_PI / 180;
+  const auto p = turning_tripod(10);
   const double theta = arc_angle(p.turn_rate, 180 * kUnit);
   int on_line = 0;
   for (int i = 0; i < kLegCount; ++i) {
