@@ -73,15 +73,22 @@ std::size_t best_index(const Criterion& c, const Problem& problem, const Populat
   return best;
 }
 
+// The progress line's reference when the problem has none: the nadir + 10% of the range of the
+// first front the session reports, kept for the rest of the session, so the line's hypervolume
+// only moves with the front (a moving nadir made it fall between generations).
+struct ProgressReference {
+  Vector point;
+  std::size_t generation = 0;
+};
+
 // A multi-objective run's own figure: the hypervolume of its front in the minimised space, against
-// the problem's conventional reference point, else against the front's nadir + 10% of its range
-// (0.1 max(1, |nadir|) where the range is 0), the rule of `gaitlab indicators`. `source` says
-// which.
-// The hypervolume of `front` against the problem's reference point, else against `fixed` when
-// given (non-empty), else against the front's own nadir + 10% of its range; `source` says which.
+// the problem's conventional reference point, else (progress lines) the session's fixed
+// reference, set from this front when still unset, else against the front's nadir + 10% of its
+// range (0.1 max(1, |nadir|) where the range is 0), the rule of `gaitlab indicators`. `source`
+// says which.
 double front_hypervolume(const Problem& problem, const Population& pop,
                          const std::vector<std::size_t>& front, std::string& source,
-                         const Vector& fixed = {}) {
+                         ProgressReference* progress = nullptr, std::size_t generation = 0) {
   const auto info = problem.objectives();
   std::vector<Vector> points;
   for (std::size_t i : front) points.push_back(minimised(pop[i].eval, info));
@@ -91,23 +98,20 @@ double front_hypervolume(const Problem& problem, const Population& pop,
     words << "reference";
     for (std::size_t k = 0; k < ref.size(); ++k) words << (k ? "," : " ") << short_number(ref[k]);
     source = words.str();
-  } else if (!fixed.empty()) {
-    ref = fixed;
-    source = "";  // the caller states it
+  } else if (progress) {
+    if (progress->point.empty()) {
+      progress->point = nadir_reference(points);
+      progress->generation = generation;
+    }
+    ref = progress->point;
+    source =
+        "reference fixed at generation " + std::to_string(progress->generation) + "'s nadir + 10%";
   } else {
     ref = nadir_reference(points);
     source = "reference: the front's nadir + 10% of its range";
   }
   return hypervolume(points, ref);
 }
-
-// The progress line's reference when the problem has none: the nadir + 10% of the range of the
-// first front the session reports, kept for the rest of the session, so the line's hypervolume
-// only moves with the front (a moving nadir made it fall between generations).
-struct ProgressReference {
-  Vector point;
-  std::size_t generation = 0;
-};
 
 // Words for the progress and closing lines: the run's own criterion, in its sense and unit.
 // `progress` (progress lines only): the session's fixed reference, set on first use.
@@ -119,17 +123,7 @@ std::string best_words(const Criterion& c, const Problem& problem, const Populat
     const std::vector<std::size_t> front = nondominated_feasible(problem, pop);
     if (front.empty()) return "front empty (no point meets the constraints)";
     std::string source;
-    if (progress && progress->point.empty() && problem.reference_point().empty()) {
-      std::vector<Vector> points;
-      for (std::size_t i : front) points.push_back(minimised(pop[i].eval, info));
-      progress->point = nadir_reference(points);
-      progress->generation = generation;
-    }
-    const double hv =
-        front_hypervolume(problem, pop, front, source, progress ? progress->point : Vector{});
-    if (source.empty())
-      source = "reference fixed at generation " + std::to_string(progress->generation) +
-               "'s nadir + 10%";
+    const double hv = front_hypervolume(problem, pop, front, source, progress, generation);
     return "front of " + std::to_string(front.size()) + " feasible non-dominated points, " +
            "hypervolume " + short_number(hv) + " (" + source + "; best " + info[0].name + " " +
            with_unit(pop[best].eval.objectives[0], info[0].unit) + ")";

@@ -1,7 +1,7 @@
 #pragma once
 // The thesis's elitist genetic algorithm, single-objective: a population of 10, the top 40%
 // copied unchanged, the rest bred by fitness-proportional parent choice, uniform crossover and
-// uniform reset mutation (../shared/reference/thesis.md lines 487-503 and 517-531).
+// uniform reset mutation (thesis.md lines 487-503 and 517-531).
 #include <cstddef>
 #include <optional>
 #include <string>

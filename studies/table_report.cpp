@@ -147,20 +147,22 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
 
 namespace {
 
+// The row named `outcome`, or null.
+const TableRow* find_row(const TableResult& result, const std::string& outcome) {
+  for (const TableRow& r : result.rows)
+    if (r.outcome == outcome) return &r;
+  return nullptr;
+}
+
 // The trained rows against the thesis's: its speed and ratio inside our 95% interval of the
 // median or not, and its one reported run beside our best of seeds (like with like).
 std::string against_thesis(const TableResult& result, const std::vector<ThesisRow>& ref) {
-  auto find = [&](const std::string& outcome) -> const TableRow* {
-    for (const TableRow& r : result.rows)
-      if (r.outcome == outcome) return &r;
-    return nullptr;
-  };
   auto thesis = [&](const std::string& outcome) -> const ThesisRow* {
     for (const ThesisRow& r : ref)
       if (r.outcome == outcome) return &r;
     return nullptr;
   };
-  const TableRow* basic = find("basic");
+  const TableRow* basic = find_row(result, "basic");
   const ThesisRow* thesis_basic = thesis("basic");
   if (!basic || !thesis_basic) return "";
   std::ostringstream md;
@@ -173,8 +175,8 @@ std::string against_thesis(const TableResult& result, const std::vector<ThesisRo
         "speed; × Basic | Our best of seeds (m/s; × Basic) |\n|---|---|---|---|---|---|\n";
   for (const char* gait : {"basic", "tripod"}) {
     const std::string name = std::string("trained_") + gait;
-    const TableRow* r = find(name);
-    const TableRow* b = find("best_" + name);
+    const TableRow* r = find_row(result, name);
+    const TableRow* b = find_row(result, "best_" + name);
     const ThesisRow* t = thesis(name);
     if (!r || !t || std::isnan(r->speed_ci_lo)) continue;
     const double tr = t->speed_mps / thesis_basic->speed_mps, s0 = basic->speed_mps;
@@ -200,8 +202,7 @@ std::string against_thesis(const TableResult& result, const std::vector<ThesisRo
 std::string table_markdown(const TableSetup& s, const TableResult& result,
                            const std::vector<ThesisRow>& ref) {
   auto row_of = [&](const std::string& outcome) -> const TableRow& {
-    for (const TableRow& r : result.rows)
-      if (r.outcome == outcome) return r;
+    if (const TableRow* r = find_row(result, outcome)) return *r;
     throw std::logic_error("gaitlab table: no row " + outcome);
   };
   std::ostringstream md;

@@ -60,7 +60,7 @@ std::string gait_directory();
 // TOML text of every value (angles stored in degrees with _deg keys, as the files are).
 std::string to_toml(const WalkParams& p);
 
-// The thesis's two rotation equations as printed (../shared/reference/thesis.md), in its own
+// The thesis's two rotation equations as printed (thesis.md, the thesis's text), in its own
 // convention: points (x, y) with bearings measured from +y towards +x, so a positive angle turns
 // clockwise seen from above.
 //

@@ -199,7 +199,7 @@ TEST(Leg, SolversAgree) {
       compared, worst, box_reachable, box_unreachable);
 }
 
-// The thesis's IK, eqs. (4)-(11) of ../shared/reference/thesis.md (lines 223-252), written out
+// The thesis's IK, eqs. (4)-(11) of thesis.md (lines 223-252), written out
 // as printed, in degrees, and mapped onto gaitlab's joints: a third, independent solver beside
 // leg_ik's re-derivation and Ceres. The thesis measures from the downward vertical with depth
 // positive (its z is gaitlab's -z once its Y/Z swap is undone, line 215); alpha is the knee's
