@@ -42,6 +42,7 @@ std::vector<std::string> WalkParams::names() {
   std::vector<std::string> n{"speed", "direction", "turn_rate", "swing_duration"};
   for (auto& l : kLegNames) n.push_back("swing_duration." + l);
   for (auto& l : kLegNames) n.push_back("swing_start." + l);
+  n.push_back("cycle_steps");
   for (auto& l : kLegNames) {
     n.push_back("start." + l + ".x");
     n.push_back("start." + l + ".y");
@@ -58,6 +59,7 @@ double* field(WalkParams& p, const std::string& name) {
   if (name == "looking_distance") return &p.looking_distance;
   if (name == "walk_height") return &p.walk_height;
   if (name == "ellipse_ratio") return &p.ellipse_ratio;
+  if (name == "cycle_steps") return &p.cycle_steps;
   const auto dot = name.find('.');
   if (dot != std::string::npos) {
     const std::string head = name.substr(0, dot);
@@ -102,6 +104,8 @@ std::vector<std::string> WalkParams::problems() const {
     out.push_back("walk_height must be > 0 m, got " + format_double(walk_height));
   if (ellipse_ratio < 0)
     out.push_back("ellipse_ratio must be >= 0, got " + format_double(ellipse_ratio));
+  if (cycle_steps < 2)
+    out.push_back("cycle_steps must be >= 2 control steps, got " + format_double(cycle_steps));
   for (int i = 0; i < kLegCount; ++i) {
     if (swing_duration[i] <= 0 || swing_duration[i] >= kCycleUnits)
       out.push_back("swing_duration." + kLegNames[i] + " must be in (0, 360) cycle units, got " +
@@ -168,7 +172,8 @@ WalkParams parse_walk_params(const std::string& text, const std::string& path,
       {"turn_rate_deg", {"turn_rate", kDeg}},
       {"looking_distance", {"looking_distance", 1.0}},
       {"walk_height", {"walk_height", 1.0}},
-      {"ellipse_ratio", {"ellipse_ratio", 1.0}}};
+      {"ellipse_ratio", {"ellipse_ratio", 1.0}},
+      {"cycle_steps", {"cycle_steps", 1.0}}};
   std::vector<std::string> bad;  // every bad field, reported together
   for (auto& [key, node] : t) {
     const std::string k(key.str());
@@ -197,8 +202,8 @@ WalkParams parse_walk_params(const std::string& text, const std::string& path,
       } else {
         throw InputError("walk parameters '" + path + "': unknown key '" + k +
                          "' (valid: name, description, speed, direction_deg, turn_rate_deg, "
-                         "swing_duration, swing_start, start, looking_distance, walk_height, "
-                         "ellipse_ratio)");
+                         "swing_duration, swing_start, cycle_steps, start, looking_distance, "
+                         "walk_height, ellipse_ratio)");
       }
     } catch (const InputError& e) {
       bad.push_back(e.what());
@@ -248,7 +253,8 @@ std::string toml_double(double v) {
 std::string to_toml(const WalkParams& p) {
   std::ostringstream o;
   o << "# gaitlab walk parameters: SI units, angles in degrees (keys ending _deg), phases and\n"
-       "# durations in units of the 360-unit leg cycle.\n";
+       "# durations in cycle units (1/360 of a leg cycle of cycle_steps control steps, 5/720 s "
+       "each).\n";
   // Escaped by toml++ (a name holding a quote or a newline must read back; found by params_fuzz).
   o << toml::toml_formatter(toml::table{{"name", p.gait}}, toml::format_flags::none) << "\n";
   o << "speed = " << toml_double(p.speed) << "  # m/s\n";
@@ -257,6 +263,7 @@ std::string to_toml(const WalkParams& p) {
   o << "looking_distance = " << toml_double(p.looking_distance) << "  # m\n";
   o << "walk_height = " << toml_double(p.walk_height) << "  # m\n";
   o << "ellipse_ratio = " << toml_double(p.ellipse_ratio) << "\n";
+  o << "cycle_steps = " << toml_double(p.cycle_steps) << "  # control steps per leg cycle\n";
   o << "\n[swing_duration]  # cycle units\n";
   for (int i = 0; i < kLegCount; ++i)
     o << kLegNames[i] << " = " << toml_double(p.swing_duration[i]) << "\n";
@@ -452,7 +459,8 @@ std::optional<double> grow_radius(double r0, double step, int steps,
 LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit_time,
                  RotationPath path) {
   LegPlan plan;
-  const double stance_s = (kCycleUnits - p.swing_duration[i]) * unit_time;
+  const double cycle_unit = p.cycle_unit_time(unit_time);
+  const double stance_s = (kCycleUnits - p.swing_duration[i]) * cycle_unit;
   const Eigen::Vector3d c(p.start[i].x(), p.start[i].y(), -p.walk_height);
   const auto centre = turning_centre(p);
   bool fits = false;
@@ -534,11 +542,11 @@ LegPlan plan_leg(const LegGeometry& leg, const WalkParams& p, int i, double unit
     // point, which makes this foot slower than the others, so the feet slide.
     int units = static_cast<int>(std::floor(plan.stance_units));
     while (ok_start && units >= 1 &&
-           !stance_path_valid(leg, p, path, plan.start, units * unit_time))
+           !stance_path_valid(leg, p, path, plan.start, units * cycle_unit))
       --units;
     if (ok_start && units >= 1) {
       plan.stance_units = units;
-      plan.stop = advance(p, path, plan.start, units * unit_time);
+      plan.stop = advance(p, path, plan.start, units * cycle_unit);
     } else {
       plan.stop = advance(p, path, plan.start, stance_s);
       const bool ok_stop = move_to_valid(leg, plan.stop, plan.moves);
@@ -597,7 +605,7 @@ std::optional<Footprint> footprint(const LegGeometry& leg, const Eigen::Vector3d
 // motion from the start point plus the linearly spread correction).
 std::vector<Footprint> swept_footprints(const LegGeometry& leg, const WalkParams& p,
                                         RotationPath path, const LegPlan& plan, double unit_time) {
-  const double seconds = plan.stance_units * unit_time;
+  const double seconds = plan.stance_units * p.cycle_unit_time(unit_time);
   const double travel = (stance_rate(p, plan.start).norm() * seconds) + plan.correction.norm();
   const int n = std::max(1, static_cast<int>(std::ceil(travel / 5e-3)));
   std::vector<Footprint> out;
@@ -669,7 +677,8 @@ WalkController::WalkController(const SteveModel& model, const WalkParams& params
       stance_elapsed_[i] = stance_units;
     } else {
       stance_elapsed_[i] = phase - p_.swing_duration[i];
-      raw_[i] = advance(p_, path_, plans_[i].start, stance_elapsed_[i] * unit_time);
+      raw_[i] =
+          advance(p_, path_, plans_[i].start, stance_elapsed_[i] * p_.cycle_unit_time(unit_time));
       foot_[i] = raw_[i] + plans_[i].correction * (stance_elapsed_[i] / stance_units);
     }
     liftoff_[i] = foot_[i];
@@ -706,7 +715,9 @@ std::array<Eigen::Vector3d, kLegCount> WalkController::initial_angles() const {
 
 void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured,
                           std::array<Eigen::Vector3d, kLegCount>& target) {
-  const double u = std::fmod(static_cast<double>(unit_), kCycleUnits);
+  // Cycle units per control step: 1 at the default 360-step cycle.
+  const double per_step = kCycleUnits / p_.cycle_steps;
+  const double u = std::fmod(static_cast<double>(unit_) * per_step, kCycleUnits);
   for (int i = 0; i < kLegCount; ++i) {
     const auto& leg = model_.leg(i);
     const LegPlan& plan = plans_[i];
@@ -725,7 +736,7 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
       // A leg that lifted off early swings from then on: its swing spans the rest of the cycle.
       const double swung =
           std::fmod(phase - swing - plan.stance_units + 2 * kCycleUnits, kCycleUnits);
-      const double s = std::min(1.0, (swung + 1.0) / (kCycleUnits - plan.stance_units));
+      const double s = std::min(1.0, (swung + per_step) / (kCycleUnits - plan.stance_units));
       const Eigen::Vector3d chord = plan.start - liftoff_[i];
       const double lift = std::max(kMinLift, p_.ellipse_ratio * 0.5 * chord.head<2>().norm());
       foot_[i] = liftoff_[i] + chord * (0.5 * (1 - std::cos(kPi * s)));
@@ -750,7 +761,7 @@ void WalkController::step(const std::array<Eigen::Vector3d, kLegCount>& measured
       // Stance: the foot moves, relative to the body, against the commanded motion. A plan
       // whose stop point was moved gets the difference spread linearly over the stance.
       const double stance_units = plan.stance_units;
-      stance_elapsed_[i] += 1.0;
+      stance_elapsed_[i] += per_step;
       raw_[i] = advance(p_, path_, raw_[i], unit_time_);
       if (planned_[i] && plan.moves > 0 && stance_elapsed_[i] <= stance_units) {
         foot_[i] = raw_[i] + plan.correction * (stance_elapsed_[i] / stance_units);

@@ -21,12 +21,17 @@ namespace gaitlab::steve {
 inline constexpr double kCycleUnits = 360.0;
 
 struct WalkParams {
-  std::string gait = "custom";                     // preset name it came from
-  double speed = 0.05;                             // m/s, commanded body speed
-  double direction = 0.0;                          // rad, CCW from body +x (0 forward, pi/2 left)
-  double turn_rate = 0.0;                          // rad/s, CCW about the body z axis
+  std::string gait = "custom";  // preset name it came from
+  double speed = 0.05;          // m/s, commanded body speed
+  double direction = 0.0;       // rad, CCW from body +x (0 forward, pi/2 left)
+  double turn_rate = 0.0;       // rad/s, CCW about the body z axis
+  // Phases and durations are in cycle units, 1/360 of a leg cycle. The cycle lasts cycle_steps
+  // control steps (5/720 s each, thesis.md line 525); at the default 360 a cycle unit is one
+  // step. The thesis's tripod trains its swing with swing = stance (line 661): that is a free
+  // cycle_steps with swing_duration fixed at 180 (robots/steve/spaces/tripod.toml).
   std::array<double, kLegCount> swing_duration{};  // cycle units of the swing phase, per leg
   std::array<double, kLegCount> swing_start{};     // cycle unit where each leg's swing begins
+  double cycle_steps = kCycleUnits;                // control steps per leg cycle
   std::array<Eigen::Vector2d, kLegCount>
       start{};                    // initial start coordinates (x, y), body frame, m
   double looking_distance = 0.0;  // m: how much further ahead than half a stride a leg first
@@ -35,15 +40,18 @@ struct WalkParams {
   double ellipse_ratio = 0.5;     // eq. (13): swing lift = ratio x half the swing chord
 
   // Every tunable value by gene name: speed, direction, turn_rate, swing_duration.<leg>,
-  // swing_start.<leg>, start.<leg>.x, start.<leg>.y, looking_distance, walk_height,
-  // ellipse_ratio. Unknown names are an InputError listing the valid ones.
+  // swing_start.<leg>, cycle_steps, start.<leg>.x, start.<leg>.y, looking_distance,
+  // walk_height, ellipse_ratio. Unknown names are an InputError listing the valid ones.
   double get(const std::string& name) const;
   void set(const std::string& name, double value);
   static std::vector<std::string> names();
-  // Validity: finite values; durations in (0, 360); speed >= 0; height > 0; ratio >= 0.
+  // Validity: finite values; durations in (0, 360); cycle_steps >= 2; speed >= 0; height > 0;
+  // ratio >= 0.
   // problems() lists every violation, one line each; valid() reports the first.
   std::vector<std::string> problems() const;
   bool valid(std::string* why) const;
+  // Seconds of one cycle unit at control period `unit_time` (s per control step).
+  double cycle_unit_time(double unit_time) const { return unit_time * (cycle_steps / kCycleUnits); }
 };
 
 // Loads a gait file (robots/steve/gaits/<name>.toml format). `base` supplies values the file

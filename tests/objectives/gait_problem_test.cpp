@@ -24,7 +24,8 @@ TEST(GaitProblem, SpacesFreeTheThesisHyperparametersAndFixDirection) {
   {
     GaitProblem p(robot(), "tripod", "", {"fitness"});
     const auto names = p.variable_names();
-    EXPECT_EQ(names.size(), 10u);  // speed, 8 swing starts, the return-path ratio
+    EXPECT_EQ(names.size(), 11u);  // speed, 8 swing starts, the return-path ratio, the cycle
+    EXPECT_NE(std::find(names.begin(), names.end(), "cycle_steps"), names.end());
     for (auto n : {"start.L1.x", "looking_distance", "walk_height", "swing_duration"})
       EXPECT_EQ(std::find(names.begin(), names.end(), n), names.end()) << n;
   }
@@ -43,6 +44,27 @@ TEST(GaitProblem, SpacesFreeTheThesisHyperparametersAndFixDirection) {
     // The tripod keeps swing = stance; the basic gait trains its swing time.
     EXPECT_EQ(has("swing_duration"), std::string(gait) == "basic");
   }
+}
+
+// The thesis's tripod protocol (thesis.md line 661): the swing trains, as a cycle length with
+// swing = stance.
+TEST(GaitProblem, TheTripodProtocolSpaceTrainsTheSwingDuration) {
+  GaitProblem p(robot(), "tripod", source_path("robots/steve/spaces/tripod.toml"), {"fitness"});
+  const auto names = p.variable_names();
+  auto index = [&](const std::string& n) {
+    return std::find(names.begin(), names.end(), n) - names.begin();
+  };
+  const auto k = index("cycle_steps");
+  ASSERT_LT(k, static_cast<long>(names.size()));
+  auto x = p.default_point();
+  EXPECT_EQ(p.decode(x).cycle_steps, 360);
+  x[k] = 480;
+  const auto w = p.decode(x);
+  // 240 control steps of swing, 240 of stance: 1.67 s each at 5/720 s a step.
+  EXPECT_EQ(w.cycle_steps, 480);
+  EXPECT_DOUBLE_EQ(w.swing_duration[0], 180);
+  EXPECT_DOUBLE_EQ(w.cycle_unit_time(5.0 / 720.0) * w.swing_duration[0], 240 * 5.0 / 720.0);
+  EXPECT_NE(p.evaluate(x).objectives[0], p.evaluate(p.default_point()).objectives[0]);
 }
 
 TEST(GaitProblem, DefaultPointDecodesToThePresetAndWalks) {

@@ -64,6 +64,36 @@ TEST(Walk, ControllerKeepsFourFeetInStanceInTheTripod) {
   }
 }
 
+// The thesis's tripod trains its swing while swing and stance stay equal (thesis.md line 661):
+// a longer cycle lengthens both halves, the phase pattern stays, and the walk still walks.
+TEST(Walk, ALongerCycleLengthensSwingAndStanceAlike) {
+  for (double steps : {240.0, 360.0, 480.0}) {
+    auto p = gait_preset("tripod", robot().kinematics());
+    p.cycle_steps = steps;
+    WalkController c(robot().kinematics(), p, kUnit);
+    auto q = c.initial_angles();
+    int swing_steps = 0, stance_steps = 0;
+    for (int k = 0; k < static_cast<int>(steps); ++k) {
+      c.step(q, q);
+      int stance = 0;
+      for (bool s : c.stance()) stance += s;
+      ASSERT_EQ(stance, 4) << steps << " steps, step " << k;
+      (c.stance()[0] ? stance_steps : swing_steps) += 1;
+    }
+    EXPECT_EQ(swing_steps, steps / 2) << steps;
+    EXPECT_EQ(stance_steps, steps / 2) << steps;
+    const auto r = run_walk(robot(), p);
+    EXPECT_TRUE(r.feasible) << steps << ": " << r.reason;
+    // The commanded 0.05 m/s needs a longer stride in a longer stance, not a faster walk.
+    EXPECT_NEAR(r.speed_mps, p.speed, 0.3 * p.speed) << steps;
+  }
+  auto bad = gait_preset("tripod", robot().kinematics());
+  bad.cycle_steps = 1;
+  std::string why;
+  EXPECT_FALSE(bad.valid(&why));
+  EXPECT_NE(why.find("cycle_steps"), std::string::npos) << why;
+}
+
 TEST(Walk, StartStopPointsAreValidAndInsideTheirSectors) {
   for (auto gait : {"basic", "tripod"}) {
     const auto p = gait_preset(gait, robot().kinematics());
