@@ -70,6 +70,23 @@ target_include_directories(gaitlab_lib SYSTEM PUBLIC "$<BUILD_INTERFACE:${BULLET
 target_compile_definitions(gaitlab_lib PUBLIC BT_USE_DOUBLE_PRECISION)
 target_link_libraries(gaitlab_lib PUBLIC Eigen3::Eigen Ceres::ceres NLopt::nlopt nlohmann_json::nlohmann_json
                       PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TOMLPP Threads::Threads)
+# MuJoCo 2.2.2 (Debian: libmujoco-dev), optional: without it `--engine mujoco` says how to install
+# it. Found by path: Debian's mujocoConfig.cmake names libqhull_r headers that it does not
+# install. Only core/physics_mujoco.cpp sees mujoco.h.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY NAMES mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/core/physics_mujoco.cpp PROPERTIES
+    COMPILE_DEFINITIONS "GAITLAB_HAVE_MUJOCO=1")
+  if(NOT MUJOCO_INCLUDE_DIR STREQUAL "/usr/include")
+    set_property(SOURCE ${CMAKE_SOURCE_DIR}/core/physics_mujoco.cpp APPEND PROPERTY
+      COMPILE_OPTIONS "-isystem;${MUJOCO_INCLUDE_DIR}")
+  endif()
+  target_link_libraries(gaitlab_lib PUBLIC $<LINK_ONLY:${MUJOCO_LIBRARY}>)
+  message(STATUS "MuJoCo found: ${MUJOCO_LIBRARY} (--engine mujoco)")
+else()
+  message(STATUS "MuJoCo not found: Bullet only (apt-get install libmujoco-dev for --engine mujoco)")
+endif()
 # Only core/mpi.cpp sees mpi.h (C API only), so nothing else recompiles against it.
 if(MPI_CXX_FOUND)
   set(mpi_includes)

@@ -45,6 +45,7 @@ struct Args {
   bool json = false;
   bool quiet = false;
   bool mpi = false;
+  std::vector<std::string> engines{"bullet"};
 };
 
 double seconds_since(Clock::time_point t0) {
@@ -235,43 +236,19 @@ nlohmann::ordered_json mpi_figures(const Args& a, double budget_s) {
   return j;
 }
 
-nlohmann::ordered_json run_bench(const Args& a) {
+// The figures that depend on the engine: World build, rollouts/s, closed loop against bare.
+nlohmann::ordered_json engine_figures(const Args& a,
+                                      const std::shared_ptr<const gaitlab::steve::Robot>& robot,
+                                      gaitlab::PhysicsOptions::Engine engine, double budget,
+                                      const std::function<void(const std::string&)>& stage_done) {
   using namespace gaitlab;
+  const std::string engine_tag = std::string(engine_name(engine)) + ": ";
   nlohmann::ordered_json j;
-  double load[3] = {0, 0, 0};
-  if (getloadavg(load, 3) < 1) load[0] = -1;
-  j["load_average_1min"] = load[0];
-  j["seconds_per_case"] = a.seconds_per_case;
-  j["rollouts_per_batch"] = a.rollouts;
-  const double budget = a.seconds_per_case;
-  if (a.mpi) {
-    j["mpi_compiled"] = mpi::compiled();
-    if (mpi::active()) j["mpi"] = mpi_figures(a, budget);
-    j["master"] = master_scaling(budget);
-    return j;
-  }
-  if (a.evaluations > 0) make_optimiser(a.optimiser, {});  // an unknown name fails before timing
-  ProgressOptions po;
-  po.label = "stage";
-  po.total = a.evaluations > 0 ? 6 : 5;
-  po.quiet = a.quiet;
-  po.show_evaluations = false;
-  Progress progress(po);
-  std::size_t stage = 0;
-  auto stage_done = [&](const std::string& what) {
-    ++stage;
-    progress.report(stage, 0, what, stage == po.total);
-  };
-
-  const auto t_load = Clock::now();
-  const auto robot = steve::Robot::load();
-  j["robot_load_ms"] = seconds_since(t_load) * 1e3;  // once, cold: URDF parse + model build
-  const steve::RolloutOptions rollout;
+  steve::RolloutOptions rollout;
+  rollout.physics.engine = engine;
   const PhysicsOptions& physics = rollout.physics;
   const long control_steps = std::lround(rollout.seconds / physics.control_period);
-  j["rollout_seconds"] = rollout.seconds;
-  j["control_steps"] = control_steps;
-  j["substeps"] = physics.substeps;
+  j["engine"] = physics.engine_description();
 
   // World construction only (Bullet world, multibody, colliders); destruction is untimed.
   j["world_build_ms"] =
@@ -284,12 +261,12 @@ nlohmann::ordered_json run_bench(const Args& a) {
                   return s;
                 },
                 std::min(budget, 1.0)));
-  stage_done("world build");
+  stage_done(engine_tag + "world build");
 
   // Rollouts per second through the Evaluator: a batch of identical default points, so every
   // rollout does the same work and the 2-thread figure measures parallel efficiency alone.
   for (const std::string gait : {"basic", "tripod"}) {
-    steve::GaitProblem problem(robot, gait, "", {"speed", "lateral", "rotation", "gyro"});
+    steve::GaitProblem problem(robot, gait, "", {"speed", "lateral", "rotation", "gyro"}, rollout);
     const std::vector<Vector> batch(a.rollouts, problem.default_point());
     Evaluator one(1), two(2);
     bool feasible = true;
@@ -310,7 +287,7 @@ nlohmann::ordered_json run_bench(const Args& a) {
                {"cpu_ms_per_rollout_2_threads", 1e3 * cpu[1] / n},
                {"repeats", t[0].size()},
                {"default_point_feasible", feasible}};
-    stage_done(gait + " rollouts per second");
+    stage_done(engine_tag + gait + " rollouts per second");
   }
 
   // One closed-loop rollout (run_walk, World build included) against the bare model stepped for
@@ -343,7 +320,58 @@ nlohmann::ordered_json run_bench(const Args& a) {
                  {"physics_step_us", raw * 1e6}};
     j["closed_loop_over_bare"] = (sim / closed) / (sim / bare);
   }
-  stage_done("closed loop and bare model");
+  stage_done(engine_tag + "closed loop and bare model");
+  return j;
+}
+
+nlohmann::ordered_json run_bench(const Args& a) {
+  using namespace gaitlab;
+  nlohmann::ordered_json j;
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) < 1) load[0] = -1;
+  j["load_average_1min"] = load[0];
+  j["seconds_per_case"] = a.seconds_per_case;
+  j["rollouts_per_batch"] = a.rollouts;
+  const double budget = a.seconds_per_case;
+  if (a.mpi) {
+    j["mpi_compiled"] = mpi::compiled();
+    if (mpi::active()) j["mpi"] = mpi_figures(a, budget);
+    j["master"] = master_scaling(budget);
+    return j;
+  }
+  if (a.evaluations > 0) make_optimiser(a.optimiser, {});  // an unknown name fails before timing
+  ProgressOptions po;
+  po.label = "stage";
+  std::vector<PhysicsOptions::Engine> engines;
+  for (auto& name : a.engines) engines.push_back(engine_from_name(name, "--engine"));
+  // Per engine: world build, basic, tripod, closed loop; then the run and NSGA-II.
+  po.total = 4 * engines.size() + (a.evaluations > 0 ? 2 : 1);
+  po.quiet = a.quiet;
+  po.show_evaluations = false;
+  Progress progress(po);
+  std::size_t stage = 0;
+  std::function<void(const std::string&)> stage_done = [&](const std::string& what) {
+    ++stage;
+    progress.report(stage, 0, what, stage == po.total);
+  };
+
+  const auto t_load = Clock::now();
+  const auto robot = steve::Robot::load();
+  j["robot_load_ms"] = seconds_since(t_load) * 1e3;  // once, cold: URDF parse + model build
+  {
+    const steve::RolloutOptions rollout;
+    j["rollout_seconds"] = rollout.seconds;
+    j["control_steps"] = std::lround(rollout.seconds / rollout.physics.control_period);
+    j["substeps"] = rollout.physics.substeps;
+  }
+  // One engine: its figures at the top level; several: one object each under "engines".
+  for (auto engine : engines) {
+    auto e = engine_figures(a, robot, engine, budget, stage_done);
+    if (engines.size() == 1)
+      j.update(e);
+    else
+      j["engines"].push_back(e);
+  }
 
   if (a.evaluations > 0) {
     namespace fs = std::filesystem;
@@ -430,24 +458,31 @@ void print_text(const nlohmann::ordered_json& j) {
     return;
   }
   std::printf("  robot load          %8.1f ms (once, cold)\n", d(j, "robot_load_ms"));
-  std::printf("  world build         %8.3f ms\n", d(j, "world_build_ms"));
-  for (const char* gait : {"basic", "tripod"}) {
-    const auto& g = j.at(gait);
-    std::printf("  %-6s rollouts/s   %8.2f (1 thread) %8.2f (2 threads)  speed-up %.2fx%s\n", gait,
-                d(g, "rollouts_per_s_1_thread"), d(g, "rollouts_per_s_2_threads"),
-                d(g, "speedup_2_vs_1"),
-                g.at("default_point_feasible").get<bool>() ? "" : "  (default point INFEASIBLE)");
-    std::printf("         CPU per rollout %6.1f ms (1 thread) %6.1f ms (2 threads)\n",
-                d(g, "cpu_ms_per_rollout_1_thread"), d(g, "cpu_ms_per_rollout_2_threads"));
-  }
-  const auto &c = j.at("closed_loop"), &b = j.at("bare");
-  std::printf("  closed loop         %8.2f ms per %.0f s rollout, real-time factor %.1f\n",
-              d(c, "rollout_ms"), d(j, "rollout_seconds"), d(c, "real_time_factor"));
-  std::printf("  bare World::step    %8.2f ms for %ld control steps, real-time factor %.1f\n",
-              d(b, "step_ms"), j.at("control_steps").get<long>(), d(b, "real_time_factor"));
-  std::printf("  bare step_physics   %8.2f us per step, %.0f steps/s\n", d(b, "physics_step_us"),
-              d(b, "physics_steps_per_s"));
-  std::printf("  closed loop / bare  %8.3f (real-time factors)\n", d(j, "closed_loop_over_bare"));
+  auto print_engine = [&](const nlohmann::ordered_json& e) {
+    std::printf("  engine              %s\n", e.at("engine").get<std::string>().c_str());
+    std::printf("  world build         %8.3f ms\n", d(e, "world_build_ms"));
+    for (const char* gait : {"basic", "tripod"}) {
+      const auto& g = e.at(gait);
+      std::printf("  %-6s rollouts/s   %8.2f (1 thread) %8.2f (2 threads)  speed-up %.2fx%s\n",
+                  gait, d(g, "rollouts_per_s_1_thread"), d(g, "rollouts_per_s_2_threads"),
+                  d(g, "speedup_2_vs_1"),
+                  g.at("default_point_feasible").get<bool>() ? "" : "  (default point INFEASIBLE)");
+      std::printf("         CPU per rollout %6.1f ms (1 thread) %6.1f ms (2 threads)\n",
+                  d(g, "cpu_ms_per_rollout_1_thread"), d(g, "cpu_ms_per_rollout_2_threads"));
+    }
+    const auto &c = e.at("closed_loop"), &b = e.at("bare");
+    std::printf("  closed loop         %8.2f ms per %.0f s rollout, real-time factor %.1f\n",
+                d(c, "rollout_ms"), d(j, "rollout_seconds"), d(c, "real_time_factor"));
+    std::printf("  bare World::step    %8.2f ms for %ld control steps, real-time factor %.1f\n",
+                d(b, "step_ms"), j.at("control_steps").get<long>(), d(b, "real_time_factor"));
+    std::printf("  bare step_physics   %8.2f us per step, %.0f steps/s\n", d(b, "physics_step_us"),
+                d(b, "physics_steps_per_s"));
+    std::printf("  closed loop / bare  %8.3f (real-time factors)\n", d(e, "closed_loop_over_bare"));
+  };
+  if (j.contains("engines"))
+    for (const auto& e : j.at("engines")) print_engine(e);
+  else
+    print_engine(j);
   if (j.contains("optimise")) {
     const auto& o = j.at("optimise");
     std::printf(
@@ -514,6 +549,11 @@ gaitlab::cli::Register reg{
                    "Only the MPI figures: under `mpirun -np N`, rollouts/s on 1 rank and on N, "
                    "the layer's cost per point; and rank 0's work per generation against "
                    "population size");
+      app.add_option("--engine", a->engines,
+                     "Physics engine of the rollout figures: bullet, mujoco, or bullet,mujoco for "
+                     "both side by side")
+          ->delimiter(',')
+          ->capture_default_str();
       app.add_flag("--json", a->json, "Print every figure as one JSON object");
       gaitlab::cli::add_quiet(app, a->quiet);
       app.callback([a] {

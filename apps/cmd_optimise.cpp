@@ -138,9 +138,9 @@ gaitlab::cli::Register reg{
         job.problem_config.rollout.physics = cli::physics_options(a->physics);
         {
           const PhysicsOptions d, &p = job.problem_config.rollout.physics;
-          if (!traits.physics &&
-              (p.substeps != d.substeps || p.servo != d.servo || p.kp != d.kp || p.kd != d.kd))
-            ignored("--substeps, --servo, --kp and --kd",
+          if (!traits.physics && (p.engine != d.engine || p.substeps != d.substeps ||
+                                  p.servo != d.servo || p.kp != d.kp || p.kd != d.kd))
+            ignored("--engine, --substeps, --servo, --kp and --kd",
                     "gait problems (not '" + job.problem + "')");
         }
         // NAME:M (dtlz2:5): stored as the name and M, as the experiment stores its runs.

@@ -108,9 +108,9 @@ gaitlab::cli::Register reg{
           std::printf("  planned leg footprints overlap: %s\n", r.overlap_legs.c_str());
         if (r.overlap_steps > 0)
           std::printf("  leg footprints overlap (eq. 12) in %d control steps\n", r.overlap_steps);
-        std::printf("  physics: %d sub-steps per control step, servo %s, servo reversals %ld\n",
-                    opt.physics.substeps, opt.physics.servo_description().c_str(),
-                    r.torque_reversals);
+        std::printf("  physics: %s, %d sub-steps per control step, servo %s, servo reversals %ld\n",
+                    opt.physics.engine_description().c_str(), opt.physics.substeps,
+                    opt.physics.servo_description().c_str(), r.torque_reversals);
       });
     }};
 }  // namespace

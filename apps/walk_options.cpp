@@ -27,6 +27,11 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
 }
 
 void add_physics_options(CLI::App& app, PhysicsChoice& o) {
+  app.add_option(
+         "--engine", o.engine,
+         std::string("Physics engine: bullet (Bullet 3.24) or mujoco (MuJoCo 2.2.2") +
+             (engine_available(PhysicsOptions::Engine::mujoco) ? ")" : ", not in this build)"))
+      ->capture_default_str();
   add_count(app, "--substeps", o.substeps,
             "Physics steps per control step (5/720 s); default " + std::to_string(o.substeps), 1,
             PhysicsOptions::kMaxSubsteps);
@@ -44,6 +49,7 @@ void add_physics_options(CLI::App& app, PhysicsChoice& o) {
 
 PhysicsOptions physics_options(const PhysicsChoice& o) {
   PhysicsOptions p;
+  p.engine = engine_from_name(o.engine, "--engine");
   p.substeps = static_cast<int>(o.substeps);
   p.servo = servo_from_name(o.servo, "--servo");
   p.kp = o.kp;

@@ -12,16 +12,18 @@
 
 namespace gaitlab::cli {
 
-// The physics a walk runs on: sub-steps per control step and the servo model (--substeps,
-// --servo, --kp, --kd), shared by every command that runs walks (walk, replay, converge,
-// table); PhysicsOptions' defaults where not given.
+// The physics a walk runs on: the engine, sub-steps per control step and the servo model
+// (--engine, --substeps, --servo, --kp, --kd), shared by every command that runs walks (walk,
+// replay, converge, table); PhysicsOptions' defaults where not given.
 struct PhysicsChoice {
+  std::string engine = engine_name(PhysicsOptions{}.engine);
   std::size_t substeps = PhysicsOptions{}.substeps;
   std::string servo = servo_name(PhysicsOptions{}.servo);
   double kp = PhysicsOptions{}.kp, kd = PhysicsOptions{}.kd;
 };
 void add_physics_options(CLI::App& app, PhysicsChoice& o);
-// PhysicsOptions with the choice applied; InputError naming --servo for an unknown servo.
+// PhysicsOptions with the choice applied; InputError naming --engine or --servo for an unknown
+// name (or for mujoco on a build without it).
 PhysicsOptions physics_options(const PhysicsChoice& o);
 
 struct WalkOptions {

@@ -16,6 +16,7 @@
 #include <functional>
 
 #include "core/error.hpp"
+#include "core/physics_mujoco.hpp"
 #include "core/urdf_model.hpp"
 
 namespace gaitlab {
@@ -76,7 +77,35 @@ std::string PhysicsOptions::servo_description() const {
   return buf;
 }
 
+const char* engine_name(PhysicsOptions::Engine engine) {
+  return engine == PhysicsOptions::Engine::mujoco ? "mujoco" : "bullet";
+}
+
+bool engine_available(PhysicsOptions::Engine engine) {
+  return engine == PhysicsOptions::Engine::bullet || mujoco_available();
+}
+
+PhysicsOptions::Engine engine_from_name(const std::string& name, const std::string& flag) {
+  for (auto e : {PhysicsOptions::Engine::bullet, PhysicsOptions::Engine::mujoco}) {
+    if (name != engine_name(e)) continue;
+    if (!engine_available(e))
+      throw InputError(flag +
+                       " mujoco: this build has no MuJoCo; install libmujoco-dev (tools/setup.sh "
+                       "does) and rebuild");
+    return e;
+  }
+  throw InputError(flag + " must be bullet or mujoco, got '" + name + "'");
+}
+
+std::string PhysicsOptions::engine_description() const {
+  if (engine == Engine::mujoco) return "mujoco " + mujoco_version();
+  const int v = btGetVersion();
+  return "bullet " + std::to_string(v / 100) + "." + std::to_string(v % 100);
+}
+
 std::string PhysicsOptions::solver_description() const {
+  // MuJoCo's defaults (MJCF <option> not set): Newton, 100 iterations, tolerance 1e-8.
+  if (engine == Engine::mujoco) return "Newton iterations=100 tolerance=1e-08 cone=pyramidal Euler";
   char buf[96];
   std::snprintf(buf, sizeof buf, "iterations=%d residual=%.9g (N s)^2", solver_iterations,
                 solver_residual);
@@ -401,9 +430,14 @@ std::unique_ptr<btCollisionShape> make_shape(const MultiBodyModel::Collision& c)
 
 World::World(const MultiBodyModel& model, const PhysicsOptions& options,
              const std::vector<std::string>& contact_links)
-    : model_(model), options_(options), impl_(std::make_unique<Impl>()) {
+    : model_(model), options_(options) {
   std::string why;
   if (!options.valid(&why)) throw InputError("physics options: " + why);
+  if (options.engine == PhysicsOptions::Engine::mujoco) {
+    mujoco_ = std::make_unique<MujocoWorld>(model, options, contact_links);
+    return;
+  }
+  impl_ = std::make_unique<Impl>();
   auto& s = *impl_;
   s.dt = options.control_period / options.substeps;
   // Small pools: a world per rollout is built in ~0.1 ms instead of ~12 ms with the 4096 default.
@@ -614,9 +648,11 @@ World::World(const MultiBodyModel& model, const PhysicsOptions& options,
 World::~World() = default;
 
 void World::reset(const Eigen::Isometry3d& base_pose, const std::vector<double>& q) {
-  auto& s = *impl_;
   if (q.size() != model_.joints.size())
     throw InputError("reset: expected " + std::to_string(model_.joints.size()) + " joint angles");
+  time_ = 0;
+  if (mujoco_) return mujoco_->reset(base_pose, q);
+  auto& s = *impl_;
   s.body->setBaseWorldTransform(bt(base_pose * s.body_com[0]));
   s.body->setBaseVel(btVector3(0, 0, 0));
   s.body->setBaseOmega(btVector3(0, 0, 0));
@@ -632,16 +668,20 @@ void World::reset(const Eigen::Isometry3d& base_pose, const std::vector<double>&
   btAlignedObjectArray<btVector3> scratch_m;
   s.body->forwardKinematics(scratch_q, scratch_m);
   s.body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
-  time_ = 0;
 }
 
 void World::set_targets(const std::vector<double>& q_target) {
   if (q_target.size() != model_.joints.size())
     throw InputError("set_targets: expected " + std::to_string(model_.joints.size()) + " angles");
+  if (mujoco_) return mujoco_->set_targets(q_target);
   impl_->targets = q_target;
 }
 
 void World::step_physics() {
+  if (mujoco_) {
+    time_ += mujoco_->step_physics();
+    return;
+  }
   auto& s = *impl_;
   s.torque_before = s.torque;  // no allocation after the first step
   step_servos_and_physics();
@@ -652,6 +692,7 @@ void World::step_physics() {
 }
 
 long World::torque_reversals() const {
+  if (mujoco_) return mujoco_->torque_reversals();
   return impl_->reversals;
 }
 
@@ -698,6 +739,11 @@ void World::step_servos_and_physics() {
 }
 
 void World::step() {
+  if (mujoco_) {
+    for (int k = 0; k < options_.substeps; ++k) step_physics();
+    mujoco_->read_contacts();
+    return;
+  }
   auto& s = *impl_;
   for (int k = 0; k < options_.substeps; ++k) step_physics();
   // Contact buttons and body contact are read from the last physics step's manifolds.
@@ -734,6 +780,7 @@ void World::step() {
 }
 
 Eigen::Isometry3d World::link_pose(int link) const {
+  if (mujoco_) return mujoco_->link_pose(link);
   auto& s = *impl_;
   btTransform com;
   const int b = s.body_of.at(link);
@@ -748,6 +795,7 @@ Eigen::Isometry3d World::link_pose(int link) const {
 }
 
 Eigen::Vector3d World::centre_of_mass() const {
+  if (mujoco_) return mujoco_->centre_of_mass();
   auto& s = *impl_;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double mass = 0;
@@ -763,6 +811,7 @@ Eigen::Vector3d World::centre_of_mass() const {
 }
 
 Sensors World::sensors() const {
+  if (mujoco_) return mujoco_->sensors();
   auto& s = *impl_;
   Sensors out;
   const Eigen::Isometry3d base = link_pose(0);
@@ -785,6 +834,7 @@ Sensors World::sensors() const {
 }
 
 bool World::blown_up() const {
+  if (mujoco_) return mujoco_->blown_up();
   auto& s = *impl_;
   const btVector3 p = s.body->getBasePos();
   const btVector3 v = s.body->getBaseVel();
@@ -800,11 +850,13 @@ bool World::blown_up() const {
 }
 
 bool World::body_touches_ground() const {
+  if (mujoco_) return mujoco_->body_touches_ground();
   return impl_->body_contact;
 }
 
 std::vector<std::pair<int, int>> World::touching(const std::vector<int>& links,
                                                  const std::vector<int>& group) const {
+  if (mujoco_) return mujoco_->touching(links, group);
   auto& s = *impl_;
   if (group.size() != links.size()) throw InputError("World::touching: one group per link");
   const int n = static_cast<int>(s.body_of.size());
@@ -846,6 +898,7 @@ std::vector<std::pair<int, int>> World::touching(const std::vector<int>& links,
 }
 
 bool World::touches_ground(int link) const {
+  if (mujoco_) return mujoco_->touches_ground(link);
   return link >= 0 && link < static_cast<int>(impl_->ground_contact.size()) &&
          impl_->ground_contact[link];
 }

@@ -1,7 +1,8 @@
 #pragma once
-// Bullet physics built from a URDF. Debian's Bullet ships no URDF importer, so the URDF ->
-// btMultiBody builder is ours. Model vs state, as in MuJoCo: MultiBodyModel is the immutable
-// description (parsed once, shared by every worker); World is one rollout's Bullet state.
+// Physics built from a URDF: Bullet (Debian's ships no URDF importer, so the URDF -> btMultiBody
+// builder is ours) or MuJoCo (core/physics_mujoco.hpp), one World interface for both. Model vs
+// state, as in MuJoCo: MultiBodyModel is the immutable description (parsed once, shared by every
+// worker); World is one rollout's engine state.
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
@@ -17,6 +18,12 @@ class ModelInterface;
 namespace gaitlab {
 
 struct PhysicsOptions {
+  // The engine every rollout runs on: Bullet 3.24 (the default) or MuJoCo 2.2.2, behind the same
+  // World (core/physics_mujoco.hpp says what differs). The Bullet-only settings below
+  // (solver_iterations, solver_residual, the motor and implicit_pd servos) do not apply to MuJoCo,
+  // which runs its Newton solver at its defaults.
+  enum class Engine { bullet, mujoco };
+  Engine engine = Engine::bullet;
   // One control step: one unit of the thesis's 360-unit leg cycle; a 5 s rollout spans two
   // cycles, so one unit is 5/720 s. The controller runs once per unit.
   double control_period = 5.0 / 720.0;
@@ -72,9 +79,20 @@ struct PhysicsOptions {
   // The servo model in one line (its law and constants), as a run's stored configuration
   // holds it: "implicit_pd kp=28.6479 kd=0.166667 N m/rad, N m s/rad".
   std::string servo_description() const;
-  // The constraint solve in one line: "iterations=50 residual=1e-06 (N s)^2".
+  // The constraint solve in one line: "iterations=50 residual=1e-06 (N s)^2" (Bullet), or
+  // MuJoCo's solver, cone and integrator.
   std::string solver_description() const;
+  // The engine and its version: "bullet 3.24", "mujoco 2.2.2".
+  std::string engine_description() const;
 };
+
+// Engine names as the CLI and files spell them: bullet, mujoco.
+const char* engine_name(PhysicsOptions::Engine engine);
+// InputError naming `flag` and the choices for an unknown name; for mujoco on a build without
+// MuJoCo, an InputError saying how to install it.
+PhysicsOptions::Engine engine_from_name(const std::string& name, const std::string& flag);
+// Whether this build has the engine.
+bool engine_available(PhysicsOptions::Engine engine);
 
 // Servo law names as the CLI and files spell them: implicit_pd, explicit_pd, motor.
 const char* servo_name(PhysicsOptions::Servo servo);
@@ -117,6 +135,8 @@ struct MultiBodyModel {
 };
 
 // What the robot senses at a control step.
+class MujocoWorld;
+
 struct Sensors {
   Eigen::Vector3d base_position;        // m, world frame (base_link origin)
   Eigen::Quaterniond base_orientation;  // world <- base_link
@@ -170,7 +190,8 @@ class World {
   struct Impl;
   const MultiBodyModel& model_;
   PhysicsOptions options_;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Impl> impl_;           // Bullet
+  std::unique_ptr<MujocoWorld> mujoco_;  // MuJoCo; every call goes here when set
   double time_ = 0;
 };
 

@@ -86,6 +86,9 @@ std::vector<std::pair<std::string, std::string>> GaitProblem::settings() const {
           // Added with the solved servo (2026-12-21): a run on the explicit PD lacks them, so
           // its --resume is refused, as is a change of servo, stiffness or solver.
           {"physics_servo", rollout_.physics.servo_description()},
+          // Added with the MuJoCo engine (2026-12-21): a run from before lacks it, so its
+          // --resume is refused, as is a change of engine (or of its version).
+          {"physics_engine", rollout_.physics.engine_description()},
           {"physics_solver", rollout_.physics.solver_description()},
           {"preset", to_toml(preset_)}};
 }

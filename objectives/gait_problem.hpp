@@ -1,6 +1,7 @@
 #pragma once
 // A gait as an optimisation problem: decision vector -> walk parameters (decoded here and
-// nowhere else) -> one Bullet rollout -> the chosen objectives, plus every rollout metric.
+// nowhere else) -> one rollout (Bullet or MuJoCo) -> the chosen objectives, plus every rollout
+// metric.
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,7 +36,7 @@ class GaitProblem : public Problem {
   Vector default_point() const override { return space_.default_point(); }
   Evaluation evaluate(const Vector& x) const override;
   // space, rollout_seconds, physics_substeps, physics_merge_fixed_links, physics_servo,
-  // physics_solver and the preset walk.
+  // physics_engine, physics_solver and the preset walk.
   std::vector<std::pair<std::string, std::string>> settings() const override;
   // Walk parameters (robots/steve/walk.hpp to_toml) of x, loadable by `gaitlab walk --params`.
   std::string point_file(const Vector& x, const std::string& comment) const override;

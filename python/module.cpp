@@ -127,7 +127,8 @@ struct CatalogueProblem {
 CatalogueProblem make_catalogue(const std::string& name, std::size_t objectives,
                                 const std::optional<std::vector<std::string>>& gait_objectives,
                                 const std::string& space, std::optional<double> seconds,
-                                std::size_t position, std::size_t distance) {
+                                std::size_t position, std::size_t distance,
+                                const std::optional<std::string>& engine) {
   CatalogueProblem c;
   c.name = name;
   c.config.objectives = objectives;
@@ -139,11 +140,13 @@ CatalogueProblem make_catalogue(const std::string& name, std::size_t objectives,
   }
   c.config.space = space;
   if (seconds) c.config.rollout.seconds = *seconds;
+  if (engine) c.config.rollout.physics.engine = engine_from_name(*engine, "engine");
   const ProblemTraits traits = problem_traits(name);
   if ((gait_objectives && !traits.objective_choice) || (!space.empty() && !traits.space_file) ||
-      (seconds && !traits.physics))
-    throw InputError("gait_objectives, space and seconds apply to gait problems only, not '" +
-                     name + "'");
+      ((seconds || engine) && !traits.physics))
+    throw InputError(
+        "gait_objectives, space, seconds and engine apply to gait problems only, not '" + name +
+        "'");
   // The benchmarks check their own counts (make_benchmark: ZDT, bnh and osy have 2, DTLZ, WFG
   // and C-DTLZ any M >= 2); the other problems would ignore them.
   const auto benchmarks = benchmark_names();
@@ -210,7 +213,8 @@ struct RunProblem {
 RunProblem run_problem(const py::object& p) {
   RunProblem r;
   if (py::isinstance<py::str>(p))
-    r.catalogue = make_catalogue(p.cast<std::string>(), 0, std::nullopt, "", std::nullopt, 0, 0);
+    r.catalogue = make_catalogue(p.cast<std::string>(), 0, std::nullopt, "", std::nullopt, 0, 0,
+                                 std::nullopt);
   else if (py::isinstance<CatalogueProblem>(p))
     r.catalogue = p.cast<CatalogueProblem>();
   else
@@ -563,10 +567,12 @@ PYBIND11_MODULE(_gaitlab, m) {
   m.def("problem", &make_catalogue, py::arg("name"), py::arg("objectives") = 0,
         py::arg("gait_objectives") = py::none(), py::arg("space") = "",
         py::arg("seconds") = py::none(), py::arg("position") = 0, py::arg("distance") = 0,
+        py::arg("engine") = py::none(),
         "A catalogue problem (problem_names()): zdt1..zdt6, dtlz1..dtlz7, wfg1..wfg9, c1-dtlz1, "
         "c2-dtlz2, bnh, osy, sum-of-values, gait-basic, gait-tripod. objectives = M (or the name "
         "'dtlz2:5') for DTLZ, WFG and C-DTLZ; position, distance: WFG's k and l (0: k = 2(M - 1), "
-        "l = 20); gait_objectives, space file and rollout seconds for the gait problems.");
+        "l = 20); gait_objectives, space file, rollout seconds and engine (bullet or mujoco) for "
+        "the gait problems.");
 
   m.def("_experiment", &experiment, py::arg("problems"), py::arg("optimisers"), py::arg("seeds"),
         py::arg("evaluations"), py::arg("generations"), py::arg("population"), py::arg("baseline"),
@@ -656,9 +662,10 @@ PYBIND11_MODULE(_gaitlab, m) {
       "_walk",
       [](const std::optional<std::string>& gait, const std::string& params,
          std::optional<double> direction, std::optional<double> speed, std::optional<double> turn,
-         const std::string& rotation_path, double seconds) {
+         const std::string& rotation_path, double seconds, const std::string& engine) {
         const auto path = steve::parse_rotation_path(rotation_path, "rotation_path");
         steve::WalkRequest req;
+        req.physics.engine = engine_from_name(engine, "engine");
         req.gait = gait.value_or("basic");
         req.gait_given = gait.has_value();
         req.params = params;
@@ -679,5 +686,5 @@ PYBIND11_MODULE(_gaitlab, m) {
         return text;
       },
       py::arg("gait"), py::arg("params"), py::arg("direction"), py::arg("speed"), py::arg("turn"),
-      py::arg("rotation_path"), py::arg("seconds"));
+      py::arg("rotation_path"), py::arg("seconds"), py::arg("engine"));
 }

@@ -19,6 +19,7 @@ std::string physics_flags(const PhysicsOptions& physics) {
   const PhysicsOptions d;
   std::string out;
   // Appended piece by piece: `" --kp " + text` trips GCC 12's false -Wrestrict here.
+  if (physics.engine != d.engine) out.append(" --engine ").append(engine_name(physics.engine));
   if (physics.substeps != d.substeps)
     out.append(" --substeps ").append(std::to_string(physics.substeps));
   if (physics.servo != d.servo) out.append(" --servo ").append(servo_name(physics.servo));
@@ -287,8 +288,9 @@ std::string table_markdown(const TableSetup& s, const TableResult& result,
         "more than 5% (lateral at least 5 mm, slip at least 0.01), or rotation, orientation or "
         "sector more than 5% or 1°, whichever is larger, is flagged ⚠ not converged: part of "
         "its figure was made by the integrator. Physics: "
-     << s.physics.substeps << " sub-steps per control step, servo " << s.physics.servo_description()
-     << ", solver " << s.physics.solver_description() << ".\n";
+     << s.physics.engine_description() << ", " << s.physics.substeps
+     << " sub-steps per control step, servo " << s.physics.servo_description() << ", solver "
+     << s.physics.solver_description() << ".\n";
   if (!result.honest.empty()) {
     md << "\n## Honest rows: as fast as a walk can go without sliding, rolling or leaving its "
           "sectors\n\nSpeed, maximised by NSGA-II (constraint-domination: feasible first, then "

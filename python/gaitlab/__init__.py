@@ -186,11 +186,11 @@ def optimise(problem, optimiser="nsga2", *, population=None, generations=None, e
 
 
 def walk(gait=None, params=None, direction=None, speed=None, turn=None, rotation_path="thesis",
-         seconds=5.0):
+         seconds=5.0, engine="bullet"):
     """One rollout of STEVE's walk controller, as `gaitlab walk`: gait "basic" or "tripod"
     (default: the params file's gait, else basic), params a walk-parameters file (TOML) over the
-    preset, direction in degrees CCW from forward, speed in m/s, turn in deg/s CCW. Returns the
-    record `gaitlab walk --json` prints, as a dict."""
+    preset, direction in degrees CCW from forward, speed in m/s, turn in deg/s CCW, engine
+    "bullet" or "mujoco". Returns the record `gaitlab walk --json` prints, as a dict."""
     text = _gaitlab._walk(gait, "" if params is None else os.fspath(params), direction, speed,
-                          turn, rotation_path, seconds)
+                          turn, rotation_path, seconds, engine)
     return json.loads(text)

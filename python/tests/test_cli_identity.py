@@ -122,6 +122,32 @@ def test_walk_record_is_the_cli_record(cli, kwargs, flags):
     assert got["feasible"] is True and got["forward_m"] > 0
 
 
+def mujoco_available():
+    try:
+        gaitlab.walk(seconds=0.01, engine="mujoco")
+        return True
+    except gaitlab.InputError as e:
+        assert "libmujoco-dev" in str(e)
+        return False
+
+
+def test_walk_on_mujoco_is_the_cli_record(cli):
+    if not mujoco_available():
+        pytest.skip("this build has no MuJoCo")
+    expected = json.loads(cli("walk", "--json", "--engine", "mujoco", "--seconds", 1).stdout)
+    got = gaitlab.walk(engine="mujoco", seconds=1.0)
+    assert got == expected
+    assert got["feasible"] is True and got["forward_m"] > 0
+    # Another engine, another rollout: not Bullet's figures.
+    assert got != gaitlab.walk(seconds=1.0)
+    p = gaitlab.problem("gait-basic", engine="mujoco", seconds=1.0)
+    assert dict(p.settings)["physics_engine"].startswith("mujoco ")
+    with pytest.raises(gaitlab.InputError, match="bullet or mujoco"):
+        gaitlab.walk(engine="ode", seconds=0.1)
+    with pytest.raises(gaitlab.InputError, match="engine"):
+        gaitlab.problem("zdt1", engine="mujoco")
+
+
 def test_walk_params_that_is_a_folder_is_refused(tmp_path):
     # As the CLI refuses it: a folder is no parameter file (it used to walk the preset).
     with pytest.raises(gaitlab.InputError, match="not a file"):

@@ -28,6 +28,7 @@ RolloutResult run_request(const Robot& robot, const WalkRequest& request, WalkPa
   if (!std::isnan(request.turn_degps)) p.turn_rate = request.turn_degps * deg;
   RolloutOptions opt;
   opt.seconds = request.seconds;
+  opt.physics = request.physics;
   opt.trace = request.trace;
   opt.rotation_path = request.rotation_path;
   if (used) *used = p;

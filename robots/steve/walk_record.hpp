@@ -26,6 +26,7 @@ struct WalkRequest {
   double direction_deg = NAN, speed_mps = NAN, turn_degps = NAN;  // NaN: the parameters' own
   double seconds = 5.0;
   RotationPath rotation_path = RotationPath::thesis;
+  PhysicsOptions physics;  // the engine, sub-steps and servo
   bool trace = false;
 };
 // Runs it; `used`, when given, receives the walk parameters that ran.

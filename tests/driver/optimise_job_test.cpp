@@ -637,8 +637,12 @@ TEST_F(OptimiseCli, GaitResumeWithOtherPhysicsIsRefused) {
   expect_input_error(resume + " --kp 21", "physics_servo");
   expect_input_error(resume + " --kp 20 --servo implicit_pd", "physics_servo");
   expect_input_error(resume + " --kp 20 --substeps 3", "physics_substeps");
+  if (engine_available(PhysicsOptions::Engine::mujoco))
+    expect_input_error(resume + " --kp 20 --engine mujoco", "physics_engine");
   EXPECT_EQ(run(resume + " --kp 20").code, 0);
   expect_input_error("optimise --problem zdt1 --kp 20 --out " + path("z"), "--kp");
+  expect_input_error("optimise --problem zdt1 --engine mujoco --out " + path("z"), "--engine");
+  expect_input_error("optimise --gait basic --engine foo --out " + path("z"), "--engine");
 }
 
 // ---- the progress line's hypervolume --------------------------------------------------------
