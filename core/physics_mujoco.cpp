@@ -387,7 +387,13 @@ double MujocoWorld::step_physics() {
     const double qd = s.d->qvel[s.dof[k]];
     // tau = kp (s - q) - kd qd', clamped at the effort. implicit_damping: the joint damping
     // subtracts kd qd' at the step's end velocity, so the motor adds back kd qd of the step's
-    // start to the clamped law; the clamp then holds to within kd |qd' - qd|.
+    // start to the law clamped there. Unsaturated, the total is the law exactly; saturated, it is
+    // the effort plus kd (qd - qd'): the drive clamped and the motor's back-EMF damping beside it,
+    // a DC motor's torque-speed line, where Bullet's solved row clamps the total. The presets
+    // never saturate; the trained walks of results/thesis do in 0.6-2% of joint samples, and
+    // there reach 1.07-1.25 N m (robots/steve/README.md, "Two engines"). explicit_pd clamps the
+    // total on both engines. A prediction of qd' from the last step's change was tried and made
+    // it worse (2.95 N m on the trained tripod).
     const double law =
         std::clamp(s.options.kp * (s.setpoint[k] - q) - s.options.kd * qd, -l.effort, l.effort);
     s.d->ctrl[k] = implicit ? law + s.options.kd * qd : law;

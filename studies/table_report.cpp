@@ -71,7 +71,10 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
       "units: leg_contact_steps control steps; max_sector_deg deg (largest |hip yaw - psi|); "
       "torque_reversals count over 5 s; *_fine: the same walk at substeps_fine physics "
       "sub-steps (4x the table's; m/s, m, deg, 1); converged 1 when no figure moved past its "
-      "tolerance (robots/steve/convergence.hpp), worst the figure that moved most"};
+      "tolerance (robots/steve/convergence.hpp), worst the figure that moved most",
+      "*_other: the same walk on other_engine (m/s, deg, 1; nan without a second engine); "
+      "transfer_ratio = speed_mps_other / speed_mps; engine_specific 1 when |transfer_ratio - 1| "
+      "> 0.25 or an honest-row constraint met here breaks there (broken_other)"};
   csv.columns = {"outcome",
                  "fitness",
                  "forward_m",
@@ -106,7 +109,15 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
                  "rotation_deg_fine",
                  "gyro_deg_fine",
                  "slip_ratio_fine",
-                 "max_sector_deg_fine"};
+                 "max_sector_deg_fine",
+                 "other_engine",
+                 "speed_mps_other",
+                 "rotation_deg_other",
+                 "gyro_deg_other",
+                 "slip_ratio_other",
+                 "transfer_ratio",
+                 "engine_specific",
+                 "broken_other"};
   for (auto& r : result.rows)
     csv.rows.push_back({r.outcome,
                         format_double(r.fitness),
@@ -142,7 +153,15 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
                         format_double(r.rotation_fine),
                         format_double(r.gyro_fine),
                         format_double(r.slip_fine),
-                        format_double(r.sector_fine)});
+                        format_double(r.sector_fine),
+                        r.other_engine,
+                        format_double(r.speed_other),
+                        format_double(r.rotation_other),
+                        format_double(r.gyro_other),
+                        format_double(r.slip_other),
+                        format_double(r.transfer),
+                        r.engine_specific ? "1" : "0",
+                        r.broken_other});
   return csv;
 }
 
@@ -234,15 +253,16 @@ std::string table_markdown(const TableSetup& s, const TableResult& result,
         "(degrees) | Orientation (degrees) | Speed (m/s) | × Basic | Speed 95% CI (m/s; × Basic) | "
         "Fitness IQR | Speed IQR (m/s) "
         "| Slip | Support | Leg contacts | Sector (degrees) | Servo reversals | Converged: at 4× "
-        "finer steps, speed, slip, rotation, orientation | Rollouts "
-        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "finer steps, speed, slip, rotation, orientation | Other engine: speed (transfer), slip, "
+        "rotation, orientation | Rollouts "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (auto& r : result.rows) {
     md << "| " << r.outcome << (r.slides ? " ⚠ slides" : "")
        << (r.left_sector ? " ⚠ leaves sector" : "") << (r.chatters ? " ⚠ chatters" : "")
-       << (r.converged ? "" : " ⚠ not converged") << " | " << fmt(r.fitness, 2) << " | "
-       << fmt(r.forward_m, 4) << " | " << fmt(r.lateral_m, 5) << " | " << fmt(r.rotation_deg, 4)
-       << " | " << fmt(r.gyro_deg, 4) << " | " << fmt(r.speed_mps, 5) << " | "
-       << fmt(r.speed_mps / basic_speed, 2) << "× | ";
+       << (r.converged ? "" : " ⚠ not converged") << (r.engine_specific ? " ⚠ engine-specific" : "")
+       << " | " << fmt(r.fitness, 2) << " | " << fmt(r.forward_m, 4) << " | " << fmt(r.lateral_m, 5)
+       << " | " << fmt(r.rotation_deg, 4) << " | " << fmt(r.gyro_deg, 4) << " | "
+       << fmt(r.speed_mps, 5) << " | " << fmt(r.speed_mps / basic_speed, 2) << "× | ";
     if (!std::isnan(r.speed_ci_lo))
       md << fmt(r.speed_ci_lo, 4) << "–" << fmt(r.speed_ci_hi, 4) << " ("
          << fmt(r.speed_ci_lo / basic_speed, 2) << "–" << fmt(r.speed_ci_hi / basic_speed, 2)
@@ -258,7 +278,14 @@ std::string table_markdown(const TableSetup& s, const TableResult& result,
        << fmt(r.leg_contact_steps, 0) << " | " << fmt(r.max_sector_deg, 2) << " | "
        << r.torque_reversals << " | " << (r.converged ? "yes" : "no (" + r.worst + ")") << ": "
        << fmt(r.speed_fine, 4) << ", " << fmt(r.slip_fine, 3) << ", " << fmt(r.rotation_fine, 1)
-       << ", " << fmt(r.gyro_fine, 1) << " | " << r.evaluations << " |\n";
+       << ", " << fmt(r.gyro_fine, 1) << " | ";
+    if (r.other_engine.empty())
+      md << "– | ";
+    else
+      md << fmt(r.speed_other, 4) << " (" << fmt(r.transfer, 2) << "×), " << fmt(r.slip_other, 3)
+         << ", " << fmt(r.rotation_other, 1) << ", " << fmt(r.gyro_other, 1)
+         << (r.broken_other.empty() ? "" : "; breaks " + r.broken_other) << " | ";
+    md << r.evaluations << " |\n";
   }
   if (!ref.empty()) {
     md << "\n## The thesis (Webots), for comparison\n\n| Outcome | Fitness | Forward Distance (m) "
@@ -287,10 +314,15 @@ std::string table_markdown(const TableSetup& s, const TableResult& result,
         "physics steps (`gaitlab converge`); a row whose speed, slip or lateral distance moves "
         "more than 5% (lateral at least 5 mm, slip at least 0.01), or rotation, orientation or "
         "sector more than 5% or 1°, whichever is larger, is flagged ⚠ not converged: part of "
-        "its figure was made by the integrator. Physics: "
-     << s.physics.engine_description() << ", " << s.physics.substeps
-     << " sub-steps per control step, servo " << s.physics.servo_description() << ", solver "
-     << s.physics.solver_description() << ".\n";
+        "its figure was made by the integrator. Other engine: the same walk on the other physics "
+        "engine (Bullet or MuJoCo, `--engine`); transfer is its speed there over its speed here, "
+        "and a row whose transfer is off 1 by more than 25%, or that breaks there an honest-row "
+        "constraint it met here, is flagged ⚠ engine-specific: its figure belongs to one "
+        "simulator. Physics: "
+     << (s.physics.engine == PhysicsOptions::Engine::bullet ? std::string()
+                                                            : s.physics.engine_description() + ", ")
+     << s.physics.substeps << " sub-steps per control step, servo " << s.physics.servo_description()
+     << ", solver " << s.physics.solver_description() << ".\n";
   if (!result.honest.empty()) {
     md << "\n## Honest rows: as fast as a walk can go without sliding, rolling or leaving its "
           "sectors\n\nSpeed, maximised by NSGA-II (constraint-domination: feasible first, then "

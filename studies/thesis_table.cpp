@@ -30,6 +30,7 @@
 #include "robots/steve/rollout.hpp"
 #include "robots/steve/walk.hpp"
 #include "studies/batch.hpp"
+#include "studies/engine_transfer.hpp"
 #include "studies/table_analysis.hpp"
 #include "studies/table_plan.hpp"
 #include "studies/table_report.hpp"
@@ -291,9 +292,28 @@ void check_walks(const TableOptions& o, const std::string& work, const steve::Ro
     r.gyro_fine = fine.gyro_deg;
     r.slip_fine = fine.slip_ratio;
     r.sector_fine = fine.max_sector_deg;
-    return {c.runs.size(), false, r.converged ? "converged" : "not converged (" + r.worst + ")"};
+    std::string said = r.converged ? "converged" : "not converged (" + r.worst + ")";
+    std::size_t runs = c.runs.size();
+    if (const auto engine = other_engine(o.physics.engine); engine_available(engine)) {
+      steve::RolloutOptions there = options;
+      there.physics.engine = engine;
+      const std::string gait = r.outcome.find("tripod") != std::string::npos ? "tripod" : "basic";
+      const auto t = check_transfer(robot, p, options, there, honest_constraints(gait));
+      r.other_engine = t.engine;
+      r.speed_other = t.other.speed_mps;
+      r.rotation_other = t.other.rotation_deg;
+      r.gyro_other = t.other.gyro_deg;
+      r.slip_other = t.other.slip_ratio;
+      r.transfer = t.transfer;
+      for (const auto& b : t.broken) r.broken_other += (r.broken_other.empty() ? "" : "; ") + b;
+      r.engine_specific = t.engine_specific;
+      said += ", transfer " + format_double(t.transfer);
+      runs += 2;
+    }
+    return {runs, false, said};
   });
   result.evaluations += result.refine_evaluations + 3 * checked.size();
+  for (std::size_t i : checked) result.evaluations += result.rows[i].other_engine.empty() ? 0 : 2;
 }
 
 std::string hardware(const TableOptions& o, const TableResult& result) {

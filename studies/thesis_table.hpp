@@ -69,6 +69,18 @@ struct TableRow {
   double speed_fine = 0, lateral_fine = 0, rotation_fine = 0, gyro_fine = 0, slip_fine = 0,
          sector_fine = 0;  // at 4x the table's sub-steps
   int substeps_fine = 0;
+  // The cross-engine check of the row's walk (studies/engine_transfer.hpp): the same walk on
+  // the other engine, its figures there, the transfer ratio (speed there / speed here) and the
+  // honest rows' constraints it breaks there. other_engine "" (and NaN figures) when this build
+  // has only one engine.
+  std::string other_engine;
+  double speed_other = std::numeric_limits<double>::quiet_NaN();
+  double rotation_other = std::numeric_limits<double>::quiet_NaN();
+  double gyro_other = std::numeric_limits<double>::quiet_NaN();
+  double slip_other = std::numeric_limits<double>::quiet_NaN();
+  double transfer = std::numeric_limits<double>::quiet_NaN();
+  std::string broken_other;      // "; "-joined, "" when none
+  bool engine_specific = false;  // |transfer - 1| > 0.25 or a constraint breaks there
 };
 
 // What one honest row aims at and what stops it.

@@ -13,6 +13,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "core/physics_mujoco.hpp"
 #include "robots/steve/rollout.hpp"
 #include "tests/studies/table_md.hpp"
 #include "tests/temp_path.hpp"
@@ -66,6 +67,20 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
                 0.05 * t.number(i, t.column("speed_mps_fine")))
         << i;
   }
+  // The cross-engine check: each row with a walk re-run on the other engine (MuJoCo here), its
+  // transfer ratio that engine's speed over the row's own.
+  for (auto c : {"other_engine", "speed_mps_other", "rotation_deg_other", "gyro_deg_other",
+                 "slip_ratio_other", "transfer_ratio", "engine_specific", "broken_other"})
+    EXPECT_TRUE(t.has_column(c)) << c;
+  if (mujoco_available())
+    for (std::size_t i : {0u, 1u, 2u, 3u}) {
+      EXPECT_EQ(t.rows[i][t.column("other_engine")], "mujoco " + mujoco_version()) << i;
+      EXPECT_DOUBLE_EQ(
+          t.number(i, t.column("transfer_ratio")),
+          t.number(i, t.column("speed_mps_other")) / t.number(i, t.column("speed_mps")))
+          << i;
+      EXPECT_NE(t.number(i, t.column("speed_mps_other")), t.number(i, t.column("speed_mps")));
+    }
   // The thesis's rows in its order, then the honest rows.
   ASSERT_EQ(t.rows.size(), ref.rows.size() + 4);
   for (std::size_t i = 0; i < ref.rows.size(); ++i)
