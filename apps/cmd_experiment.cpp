@@ -18,6 +18,7 @@ struct Args {
   gaitlab::ExperimentOptions options;
   bool json = false;
   std::string shard;
+  std::string engine = "bullet";
 };
 
 gaitlab::cli::Register reg{
@@ -37,6 +38,9 @@ gaitlab::cli::Register reg{
           "--constraint", a->constraints,
           "NAME<=VALUE or NAME>=VALUE on an objective or metric, for every run (e.g. "
           "slip_ratio<=0.2 on a gait); fronts and indicators count feasible points only");
+      app.add_option("--engine", a->engine,
+                     "Physics engine of the gait problems' rollouts: bullet or mujoco")
+          ->capture_default_str();
       app.add_option("--variant", a->variants,
                      "NAME=OPTIMISER:KEY=VALUE,KEY=VALUE: an optimiser with its own settings under "
                      "NAME, to list in --optimisers beside others (e.g. "
@@ -94,6 +98,7 @@ gaitlab::cli::Register reg{
           o.generations = a->generations;
           o.population = a->population;
           o.constraints = a->constraints;
+          o.engine = engine_from_name(a->engine, "--engine");
           for (const auto& text : a->variants) {
             auto [name, variant] = parse_variant(text, "--variant");
             if (!o.variants.emplace(name, variant).second)

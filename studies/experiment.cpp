@@ -58,6 +58,7 @@ ProblemConfig problem_config(const ExperimentOptions& o, const std::string& prob
                              const std::string& optimiser) {
   ProblemConfig c;
   c.objectives = split_problem_spec(problem).second;
+  c.rollout.physics.engine = o.engine;
   if (!o.problem_objects.count(problem))  // a user's object has its own objectives
     give_objectives_for(c, problem, optimiser_kind(base_optimiser(o, optimiser)));
   return c;
@@ -372,6 +373,8 @@ toml::table grid_table(const ExperimentOptions& o) {
   t.insert("population", static_cast<int64_t>(o.population));
   t.insert("preset", o.preset);
   t.insert("truth_points", static_cast<int64_t>(o.truth_points));
+  // Only when not the default, so experiment.toml files from before still match.
+  if (o.engine != PhysicsOptions::Engine::bullet) t.insert("engine", engine_name(o.engine));
   if (!o.constraints.empty()) {  // only then, so experiment.toml files from before still match
     toml::array constraints;
     for (auto& c : o.constraints) constraints.push_back(c);
@@ -470,6 +473,11 @@ void validate(const ExperimentOptions& o) {
     std::set<std::string> seen;
     for (const auto& p : o.problems)
       if (!seen.insert(p).second) throw InputError("problems names '" + p + "' twice");
+    if (o.engine != PhysicsOptions::Engine::bullet &&
+        std::none_of(bases.begin(), bases.end(), [&](const std::string& b) {
+          return !o.problem_objects.count(b) && problem_traits(b).physics;
+        }))
+      throw InputError("--engine applies to gait problems, and the grid has none");
     for (const auto& p : o.problems)
       if (split_problem_spec(p).second > 0) {
         if (o.problem_objects.count(p))
@@ -874,6 +882,7 @@ std::string experiment_task(const std::string& task) {
   o.preset = t["preset"].value_or(std::string());
   o.truth_points = count("truth_points");
   o.constraints = names("constraints");
+  o.engine = engine_from_name(t["engine"].value_or(std::string("bullet")), "engine");
   if (const auto* variants = t["variants"].as_table())
     for (const auto& [name, node] : *variants) {
       const toml::table& v = *node.as_table();

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "core/physics.hpp"
 #include "core/problem.hpp"
 #include "optimisers/registry.hpp"
 
@@ -80,8 +81,10 @@ struct ExperimentOptions {
   std::size_t evaluations = 0;
   std::size_t generations = 0;
   std::size_t population = 0;  // default 0: each optimiser's own default
-  std::string baseline;        // default "": the first optimiser; else one of `optimisers`
-  std::string preset;          // default "": none; "deb2002" adds the Deb et al. 2002 comparison
+  // default bullet: the physics engine of the gait problems' rollouts (no effect on the others).
+  PhysicsOptions::Engine engine = PhysicsOptions::Engine::bullet;
+  std::string baseline;  // default "": the first optimiser; else one of `optimisers`
+  std::string preset;    // default "": none; "deb2002" adds the Deb et al. 2002 comparison
   std::size_t truth_points = 500;  // default 500 (Deb 2002): true-front sample size, >= 2
   // default 0 (all cores): threads for the grid's runs; with more runs to go than threads, the
   // runs go side by side, one thread each (a Python problem's grid: one run at a time, all

@@ -423,6 +423,31 @@ TEST_F(Experiment, ConstraintsApplyToEveryRunAsInOptimise) {
   EXPECT_FALSE(fs::exists(path("bad")));
 }
 
+// The engine reaches every gait run as in optimise; it is in experiment.toml, so a rerun on
+// the other engine is refused; a grid with no gait problem refuses it.
+TEST_F(Experiment, EngineAppliesToTheGaitRunsAsInOptimise) {
+  if (!engine_available(PhysicsOptions::Engine::mujoco)) GTEST_SKIP() << "no MuJoCo in this build";
+  const std::string grid =
+      "experiment --problems gait-basic --optimisers random --seeds 1 --evaluations 8 "
+      "--population 4 --quiet --out " +
+      path("m");
+  ASSERT_EQ(run(grid + " --engine mujoco").code, 0);
+  ASSERT_EQ(run("optimise --gait basic --optimiser random --population 4 --evaluations 8 --seed 1 "
+                "--engine mujoco --quiet --out " +
+                path("o"))
+                .code,
+            0);
+  EXPECT_EQ(slurp(path("m/runs/gait-basic/random/seed1/front.csv")), slurp(path("o/front.csv")));
+  EXPECT_NE(slurp(path("m/experiment.toml")).find("engine = \"mujoco\""), std::string::npos);
+  expect_input_error(grid, "engine");
+  expect_input_error(grid + " --engine mujoco_x", "--engine");
+  expect_input_error(
+      "experiment --problems zdt1 --optimisers random --seeds 1 --evaluations 8 "
+      "--engine mujoco --out " +
+          path("z"),
+      "--engine applies to gait problems");
+}
+
 TEST_F(Experiment, VariantsAndObjectiveCountsAreChecked) {
   const std::string out = " --seeds 1 --evaluations 100 --out " + path("bad");
   expect_input_error(
