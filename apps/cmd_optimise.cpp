@@ -20,6 +20,8 @@ namespace {
 struct Args {
   gaitlab::OptimiseJob job;
   gaitlab::cli::PhysicsChoice physics;
+  std::vector<std::string> engines;  // --engines
+  CLI::Option* engines_option = nullptr;
   std::string gait;
   std::string problem;
   std::string objectives;
@@ -59,6 +61,12 @@ gaitlab::cli::Register reg{
       gaitlab::cli::add_input_file(app, "--space", a->job.problem_config.space,
                                    "Parameter space file (TOML; gait problems only)");
       gaitlab::cli::add_physics_options(app, a->physics);
+      a->engines_option =
+          app.add_option("--engines", a->engines,
+                         "Robust over engines: every point runs on each (bullet,mujoco) and is "
+                         "scored by the worst of them, objectives and honesty metrics alike "
+                         "(gait problems; instead of --engine)")
+              ->delimiter(',');
       app.add_option(
           "--objectives", a->objectives,
           "Gait objectives by name, each once: speed, lateral, rotation, gyro, fitness "
@@ -136,6 +144,15 @@ gaitlab::cli::Register reg{
         if (!traits.objective_choice && !a->objectives.empty())
           ignored("--objectives", "gait problems (not '" + job.problem + "')");
         job.problem_config.rollout.physics = cli::physics_options(a->physics);
+        for (const auto& name : a->engines)
+          job.problem_config.engines.push_back(engine_from_name(name, "--engines"));
+        if (!a->engines.empty() && !traits.physics)
+          ignored("--engines", "gait problems (not '" + job.problem + "')");
+        if (a->engines.size() == 1)
+          throw InputError("--engines needs two engines (bullet,mujoco); one is --engine");
+        if (!a->engines.empty() &&
+            job.problem_config.rollout.physics.engine != PhysicsOptions{}.engine)
+          throw InputError("--engine and --engines: give one of them");
         {
           const PhysicsOptions d, &p = job.problem_config.rollout.physics;
           if (!traits.physics && (p.engine != d.engine || p.substeps != d.substeps ||

@@ -60,7 +60,8 @@ std::unique_ptr<Problem> make_problem(const std::string& spec, const ProblemConf
   if (is_gait(name)) {
     static const auto robot = steve::Robot::load();
     return std::make_unique<steve::GaitProblem>(robot, name.substr(5), config.space,
-                                                config.gait_objectives, config.rollout);
+                                                config.gait_objectives, config.rollout,
+                                                config.engines);
   }
   std::string list;
   for (auto& n : problem_names()) list += (list.empty() ? "" : ", ") + n;

@@ -18,6 +18,9 @@ struct ProblemConfig {
   std::vector<std::string> gait_objectives{"speed", "lateral", "rotation", "gyro"};  // gait-*
   std::string space;              // gait-*: parameter space file ("" = the gait's own)
   steve::RolloutOptions rollout;  // gait-*
+  // gait-*: two or more engines score every point by the worst of them (GaitProblem); empty:
+  // rollout.physics.engine alone.
+  std::vector<PhysicsOptions::Engine> engines;
 };
 
 // `spec` is a name or "NAME:M" for a scalable benchmark (split_problem_spec in

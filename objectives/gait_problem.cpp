@@ -16,8 +16,17 @@ std::string space_path(const std::string& gait) {
 
 GaitProblem::GaitProblem(std::shared_ptr<const Robot> robot, const std::string& gait,
                          const std::string& path, const std::vector<std::string>& objectives,
-                         const RolloutOptions& rollout)
-    : robot_(std::move(robot)), gait_(gait), rollout_(rollout) {
+                         const RolloutOptions& rollout,
+                         const std::vector<PhysicsOptions::Engine>& engines)
+    : robot_(std::move(robot)), gait_(gait), rollout_(rollout), engines_(engines) {
+  for (std::size_t i = 0; i < engines_.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (engines_[i] == engines_[j])
+        throw InputError(std::string("engines: ") + engine_name(engines_[i]) + " given twice");
+  if (engines_.size() == 1) {
+    rollout_.physics.engine = engines_[0];
+    engines_.clear();
+  }
   preset_ = gait_preset(gait, robot_->kinematics());
   const std::string file = path.empty() ? space_path(gait) : path;
   if (!std::filesystem::exists(file)) throw InputError("no parameter space file '" + file + "'");
@@ -88,7 +97,7 @@ std::vector<std::pair<std::string, std::string>> GaitProblem::settings() const {
           {"physics_servo", rollout_.physics.servo_description()},
           // Added with the MuJoCo engine (2026-12-21): a run from before lacks it, so its
           // --resume is refused, as is a change of engine (or of its version).
-          {"physics_engine", rollout_.physics.engine_description()},
+          {"physics_engine", engine_setting()},
           {"physics_solver", rollout_.physics.solver_description()},
           {"preset", to_toml(preset_)}};
 }
@@ -122,6 +131,19 @@ Vector GaitProblem::encode(const WalkParams& p) const {
 
 Evaluation GaitProblem::evaluate(const Vector& x) const {
   const WalkParams p = decode(x);
+  if (engines_.empty()) return evaluate_on(p, rollout_);
+  std::vector<Evaluation> each;
+  std::vector<std::string> names;
+  for (auto engine : engines_) {
+    RolloutOptions on = rollout_;
+    on.physics.engine = engine;
+    each.push_back(evaluate_on(p, on));
+    names.push_back(engine_name(engine));
+  }
+  return robust_worst(each, objectives(), metric_names(), names);
+}
+
+Evaluation GaitProblem::evaluate_on(const WalkParams& p, const RolloutOptions& rollout) const {
   Evaluation e;
   std::string why;
   if (!p.valid(&why)) {
@@ -134,7 +156,7 @@ Evaluation GaitProblem::evaluate(const Vector& x) const {
   }
   RolloutResult r;
   try {
-    r = run_walk(*robot_, p, rollout_);
+    r = run_walk(*robot_, p, rollout);
   } catch (const InputError& err) {  // e.g. start coordinates out of reach
     e.objectives.assign(objectives_.size(), 0.0);
     e.metrics.assign(metric_names().size(), 0.0);
@@ -150,10 +172,59 @@ Evaluation GaitProblem::evaluate(const Vector& x) const {
   e.feasible = r.feasible;
   e.reason = r.reason;
   // Constraint-domination: a rollout that fails later violates less.
-  e.violation = r.feasible ? 0.0 : 1.0 - r.seconds / rollout_.seconds + 1e-9;
+  e.violation = r.feasible ? 0.0 : 1.0 - r.seconds / rollout.seconds + 1e-9;
   if (!r.feasible)
     for (auto& v : e.objectives)
       if (!std::isfinite(v)) v = 0.0;
+  return e;
+}
+
+std::string GaitProblem::engine_setting() const {
+  if (engines_.empty()) return rollout_.physics.engine_description();
+  std::string out = "worst of";
+  for (auto engine : engines_) {
+    PhysicsOptions o;
+    o.engine = engine;
+    out.append(out.size() > 8 ? ", " : " ").append(o.engine_description());
+  }
+  return out;
+}
+
+Evaluation robust_worst(const std::vector<Evaluation>& per_engine,
+                        const std::vector<ObjectiveInfo>& objectives,
+                        const std::vector<std::string>& metric_names,
+                        const std::vector<std::string>& names) {
+  Evaluation e = per_engine.front();
+  // Metrics where more is better; lateral_m is worst at its largest magnitude; the rest worst
+  // at their largest.
+  static const std::vector<std::string> more_is_better{"forward_m", "speed_mps", "fitness",
+                                                       "support_ratio", "seconds_s"};
+  for (std::size_t k = 0; k < per_engine.size(); ++k) {
+    const Evaluation& o = per_engine[k];
+    for (std::size_t i = 0; i < e.objectives.size(); ++i)
+      e.objectives[i] = objectives[i].sense == Sense::maximise
+                            ? std::min(e.objectives[i], o.objectives[i])
+                            : std::max(e.objectives[i], o.objectives[i]);
+    for (std::size_t j = 0; j < e.metrics.size(); ++j) {
+      const std::string& name = metric_names[j];
+      if (name == "lateral_m") {
+        if (std::abs(o.metrics[j]) > std::abs(e.metrics[j])) e.metrics[j] = o.metrics[j];
+      } else if (std::find(more_is_better.begin(), more_is_better.end(), name) !=
+                 more_is_better.end()) {
+        e.metrics[j] = std::min(e.metrics[j], o.metrics[j]);
+      } else {
+        e.metrics[j] = std::max(e.metrics[j], o.metrics[j]);
+      }
+    }
+    e.violation = std::max(e.violation, o.violation);
+  }
+  e.feasible = true;
+  e.reason.clear();
+  for (std::size_t k = 0; k < per_engine.size() && e.feasible; ++k)
+    if (!per_engine[k].feasible) {
+      e.feasible = false;
+      e.reason = names[k] + ": " + per_engine[k].reason;
+    }
   return e;
 }
 

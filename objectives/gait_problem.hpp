@@ -18,9 +18,12 @@ namespace gaitlab::steve {
 class GaitProblem : public Problem {
  public:
   // `space_path` empty: robots/steve/spaces/<gait>.toml.
+  // `engines` of two or more: every point runs on each (rollout's physics, that engine) and is
+  // scored by the worst of them (robust_worst); empty or one: rollout.physics.engine alone.
   GaitProblem(std::shared_ptr<const Robot> robot, const std::string& gait,
               const std::string& space_path, const std::vector<std::string>& objectives,
-              const RolloutOptions& rollout = {});
+              const RolloutOptions& rollout = {},
+              const std::vector<PhysicsOptions::Engine>& engines = {});
 
   std::string name() const override { return "gait-" + gait_; }
   std::size_t dimension() const override { return space_.dimension(); }
@@ -52,6 +55,7 @@ class GaitProblem : public Problem {
   const std::string& gait() const { return gait_; }
   // Metrics of a rollout in metric_names() order.
   static Vector metrics(const RolloutResult& r);
+  const std::vector<PhysicsOptions::Engine>& engines() const { return engines_; }
 
  private:
   std::shared_ptr<const Robot> robot_;
@@ -60,7 +64,20 @@ class GaitProblem : public Problem {
   ParamSpace space_;
   std::vector<RolloutObjective> objectives_;
   RolloutOptions rollout_;
+  std::vector<PhysicsOptions::Engine> engines_;  // robust over these when two or more
+  Evaluation evaluate_on(const WalkParams& p, const RolloutOptions& rollout) const;
+  std::string engine_setting() const;  // physics_engine: "mujoco 2.2.2", "worst of bullet ..."
 };
+
+// The worst of one point's evaluations on several engines: each objective at its worst for its
+// sense; each metric at its worst for what it measures (speed, distance, fitness, support and
+// time the least; drift, rotation, gyro, slip, contacts, sector and overlaps the most; lateral
+// the largest |value|); feasible only when every one is, with the first failure's reason after
+// `names[k]: `, the largest violation.
+Evaluation robust_worst(const std::vector<Evaluation>& per_engine,
+                        const std::vector<ObjectiveInfo>& objectives,
+                        const std::vector<std::string>& metric_names,
+                        const std::vector<std::string>& names);
 
 std::string space_path(const std::string& gait);
 

@@ -102,3 +102,43 @@ TEST(GaitProblem, UnknownNamesAreInputErrors) {
   EXPECT_THROW(GaitProblem(robot(), "hexapod", "", {"speed"}), InputError);
   EXPECT_THROW(GaitProblem(robot(), "basic", "/nonexistent.toml", {"speed"}), InputError);
 }
+
+// Robust over engines: each objective and each honesty metric is the worse engine's, and the
+// point is feasible only where every engine walks it.
+TEST(GaitProblem, RobustOverEnginesScoresTheWorstOfEach) {
+  if (!engine_available(PhysicsOptions::Engine::mujoco)) GTEST_SKIP() << "no MuJoCo in this build";
+  const std::vector<std::string> objectives{"speed", "lateral", "rotation", "gyro"};
+  RolloutOptions mj;
+  mj.physics.engine = PhysicsOptions::Engine::mujoco;
+  GaitProblem bullet(robot(), "tripod", "", objectives),
+      mujoco(robot(), "tripod", "", objectives, mj);
+  GaitProblem both(robot(), "tripod", "", objectives, {},
+                   {PhysicsOptions::Engine::bullet, PhysicsOptions::Engine::mujoco});
+  const auto x = both.default_point();
+  const auto a = bullet.evaluate(x), b = mujoco.evaluate(x), w = both.evaluate(x);
+  ASSERT_TRUE(a.feasible && b.feasible && w.feasible);
+  EXPECT_EQ(w.objectives[0], std::min(a.objectives[0], b.objectives[0]));  // speed, maximised
+  for (int i : {1, 2, 3}) EXPECT_EQ(w.objectives[i], std::max(a.objectives[i], b.objectives[i]));
+  const auto names = both.metric_names();
+  auto at = [&](const Evaluation& e, const char* n) {
+    return e.metrics[std::find(names.begin(), names.end(), n) - names.begin()];
+  };
+  EXPECT_EQ(at(w, "slip_ratio"), std::max(at(a, "slip_ratio"), at(b, "slip_ratio")));
+  EXPECT_EQ(at(w, "support_ratio"), std::min(at(a, "support_ratio"), at(b, "support_ratio")));
+  EXPECT_EQ(at(w, "fitness"), std::min(at(a, "fitness"), at(b, "fitness")));
+  EXPECT_EQ(at(w, "max_sector_deg"), std::max(at(a, "max_sector_deg"), at(b, "max_sector_deg")));
+  // One failing engine fails the point, with that engine's name in the reason.
+  Evaluation bad = b;
+  bad.feasible = false;
+  bad.reason = "fell";
+  const auto r = robust_worst({a, bad}, both.objectives(), names, {"bullet", "mujoco"});
+  EXPECT_FALSE(r.feasible);
+  EXPECT_EQ(r.reason, "mujoco: fell");
+  bool stored = false;
+  for (auto& [key, value] : both.settings())
+    if (key == "physics_engine") stored = value.rfind("worst of bullet", 0) == 0;
+  EXPECT_TRUE(stored);
+  EXPECT_THROW(GaitProblem(robot(), "basic", "", objectives, {},
+                           {PhysicsOptions::Engine::mujoco, PhysicsOptions::Engine::mujoco}),
+               InputError);
+}
