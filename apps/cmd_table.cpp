@@ -21,6 +21,7 @@ gaitlab::cli::Register reg{
       auto json = std::make_shared<bool>(false);
       auto no_plot = std::make_shared<bool>(false);
       auto no_honest = std::make_shared<bool>(false);
+      auto no_robust = std::make_shared<bool>(false);
       auto physics = std::make_shared<gaitlab::cli::PhysicsChoice>();
       auto shard = std::make_shared<std::string>();
       gaitlab::cli::add_out(app, o->out,
@@ -48,6 +49,9 @@ gaitlab::cli::Register reg{
       app.add_flag("--no-honest", *no_honest,
                    "Skip the honest rows (eq. 19 under slip, leg-contact, sector, support, "
                    "rotation and gyro constraints)");
+      app.add_flag("--no-robust", *no_robust,
+                   "Skip the robust rows (the honest runs scored on both engines by the worse; "
+                   "only in a build with MuJoCo)");
       gaitlab::cli::add_physics_options(app, *physics);
       gaitlab::cli::add_threads(app, o->threads);
       app.add_option("--work", o->work, "Keep the run folders here (default: a temporary folder)");
@@ -58,7 +62,7 @@ gaitlab::cli::Register reg{
       app.add_flag("--no-plot", *no_plot, "Skip front.png (no matplotlib needed)");
       gaitlab::cli::add_json(app, *json, "Machine-readable rows on stdout");
       gaitlab::cli::add_quiet(app, o->quiet);
-      app.callback([o, json, no_plot, no_honest, physics, shard] {
+      app.callback([o, json, no_plot, no_honest, no_robust, physics, shard] {
         using namespace gaitlab;
         if (!shard->empty()) cli::parse_shard(*shard, o->shard_index, o->shard_count);
         if (o->out.empty() && !o->shard_count)
@@ -66,6 +70,7 @@ gaitlab::cli::Register reg{
         o->physics = cli::physics_options(*physics);
         o->plot = !*no_plot;
         o->honest = !*no_honest;
+        o->robust = !*no_robust;
         const auto r = run_table(*o);
         if (o->shard_count) {  // no table: the shard's jobs only
           if (*json)

@@ -105,6 +105,38 @@ TableRow seed_row(const std::string& outcome, const std::vector<OptimiseOutcome>
   return r;
 }
 
+HonestAnalysis analyse_honest(const std::string& outcome, const std::string& gait,
+                              const std::vector<OptimiseOutcome>& honest, const TableRow& untrained,
+                              const std::vector<std::string>& constraints, std::size_t first_seed) {
+  // The honest row: the fastest honest walk over the seeds. The question is how fast a walk can
+  // go that meets the constraints, and the search is seed-bound (on the basic gait most seeds
+  // stay with the preset's 40-unit swing; the fast walks swing ~110 units, a basin NSGA-II's
+  // narrow integer variation seldom reaches). Every seed's speed is shown.
+  HonestAnalysis h;
+  const GaitMetrics m(*honest.front().problem);
+  std::vector<std::size_t> ok;
+  for (std::size_t i = 0; i < honest.size(); ++i) {
+    h.evaluations += honest[i].run.evaluations;
+    if (honest[i].has_best) ok.push_back(i);
+  }
+  HonestSummary& hs = h.summary;
+  hs.gait = gait;
+  hs.constraints = constraints;
+  hs.untrained_speed = untrained.speed_mps;
+  hs.target_factor = gait == "basic" ? 2.0 : 3.0;
+  for (auto& run : honest) hs.seed_speeds.push_back(run.has_best ? run.best_value : NAN);
+  h.row.outcome = outcome;
+  if (!ok.empty()) {
+    std::sort(ok.begin(), ok.end(),
+              [&](auto x, auto y) { return honest[x].best_value < honest[y].best_value; });
+    h.row = seed_row(outcome, honest, ok, ok.back(), first_seed, m);
+    hs.speed_mps = h.row.speed_mps;
+  }
+  h.row.evaluations = honest.front().run.evaluations;
+  h.row.feasible_seeds = ok.size();
+  return h;
+}
+
 GaitAnalysis analyse_gait(const std::string& gait, const std::vector<OptimiseOutcome>& ga,
                           const std::vector<OptimiseOutcome>& nsga2,
                           const std::vector<OptimiseOutcome>& honest, const TableRow& untrained,
@@ -206,31 +238,11 @@ GaitAnalysis analyse_gait(const std::string& gait, const std::vector<OptimiseOut
         ps.fastest = f;
   }
 
-  // The honest row: the fastest honest walk over the seeds. The question is how fast a walk can
-  // go that meets the constraints, and the search is seed-bound (on the basic gait most seeds
-  // stay with the preset's 40-unit swing; the fast walks swing ~110 units, a basin NSGA-II's
-  // narrow integer variation seldom reaches). Every seed's speed is shown.
   if (!honest.empty()) {
-    std::vector<std::size_t> ok;
-    for (std::size_t i = 0; i < honest.size(); ++i) {
-      a.evaluations += honest[i].run.evaluations;
-      if (honest[i].has_best) ok.push_back(i);
-    }
-    HonestSummary& hs = a.honest_summary;
-    hs.gait = gait;
-    hs.constraints = constraints;
-    hs.untrained_speed = untrained.speed_mps;
-    hs.target_factor = gait == "basic" ? 2.0 : 3.0;
-    for (auto& run : honest) hs.seed_speeds.push_back(run.has_best ? run.best_value : NAN);
-    a.honest.outcome = "honest_" + gait;
-    if (!ok.empty()) {
-      std::sort(ok.begin(), ok.end(),
-                [&](auto x, auto y) { return honest[x].best_value < honest[y].best_value; });
-      a.honest = seed_row("honest_" + gait, honest, ok, ok.back(), first_seed, m);
-      hs.speed_mps = a.honest.speed_mps;
-    }
-    a.honest.evaluations = honest.front().run.evaluations;
-    a.honest.feasible_seeds = ok.size();
+    auto h = analyse_honest("honest_" + gait, gait, honest, untrained, constraints, first_seed);
+    a.honest = h.row;
+    a.honest_summary = h.summary;
+    a.evaluations += h.evaluations;
   }
   return a;
 }

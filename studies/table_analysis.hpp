@@ -54,6 +54,17 @@ struct GaitAnalysis {
   std::size_t evaluations = 0;    // rollouts of the gait's GA, NSGA-II and honest runs
 };
 
+// An honest row (or a robust one: honest over both engines) and its summary from its runs, in
+// seed order from `first_seed`: the fastest walk over the seeds that met every constraint.
+struct HonestAnalysis {
+  TableRow row;  // seed 0 when no seed found an honest walk
+  HonestSummary summary;
+  std::size_t evaluations = 0;
+};
+HonestAnalysis analyse_honest(const std::string& outcome, const std::string& gait,
+                              const std::vector<OptimiseOutcome>& honest, const TableRow& untrained,
+                              const std::vector<std::string>& constraints, std::size_t first_seed);
+
 // `ga`, `nsga2` and `honest` (empty without honest rows) hold the gait's runs in seed order from
 // `first_seed`; `untrained` is its preset row; `constraints` the honest runs'. std::runtime_error
 // when a GA run found no feasible walk.

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/paths.hpp"
+#include "studies/engine_transfer.hpp"
 
 namespace gaitlab {
 
@@ -42,6 +43,7 @@ TablePlan plan_table(const TableOptions& o, const std::string& work) {
   // what is left (driver/run.hpp), so even one GA generation leaves it a generation to run.
   plan.nsga2_generations = (plan.ga_evaluations - 10 + 9) / 10;
   for (const auto& gait : plan.gaits) plan.honest_constraints[gait] = honest_constraints(gait);
+  plan.robust = o.honest && o.robust && engine_available(other_engine(o.physics.engine));
   auto add = [&](const std::string& name, const std::string& gait, std::size_t s, OptimiseJob job) {
     plan.jobs.push_back({name, gait, s, std::move(job)});
   };
@@ -61,6 +63,13 @@ TablePlan plan_table(const TableOptions& o, const std::string& work) {
         job.constraints = plan.honest_constraints.at(gait);
         // Past the thesis: the tripod's honest search frees what its protocol keeps fixed.
         if (gait == "tripod") job.problem_config.space = tripod_free_space();
+        // Robust: the same run scored on both engines, worst of each (studies/engine_transfer).
+        if (plan.robust) {
+          OptimiseJob robust = job;
+          robust.out = work + "/robust-" + gait + "/seed" + std::to_string(s);
+          robust.problem_config.engines = {o.physics.engine, other_engine(o.physics.engine)};
+          add("robust", gait, s, std::move(robust));
+        }
         add("honest", gait, s, std::move(job));
       }
   for (const auto& gait : plan.gaits)

@@ -24,6 +24,7 @@ struct TablePlan {
   std::size_t ga_evaluations = 0;     // rollouts per GA run: 10 + 6 per generation (4 elites)
   std::size_t nsga2_generations = 0;  // NSGA-II generations on the GA's budget (last one cut)
   std::map<std::string, std::vector<std::string>> honest_constraints;  // per gait
+  bool robust = false;  // robust jobs planned (TableOptions::robust and both engines built)
   // The honest runs first (the longest, so none starts last), then per gait GA and NSGA-II per
   // seed: the order the batch starts them in.
   std::vector<TableJob> jobs;

@@ -73,7 +73,9 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
       "sub-steps (4x the table's; m/s, m, deg, 1); converged 1 when no figure moved past its "
       "tolerance (robots/steve/convergence.hpp), worst the figure that moved most",
       "*_other: the same walk on other_engine (m/s, deg, 1; nan without a second engine); "
-      "transfer_ratio = speed_mps_other / speed_mps; engine_specific 1 when |transfer_ratio - 1| "
+      "transfer_ratio = speed_mps_other / speed_mps_own, speed_mps_own the walk re-run here "
+      "(robust_* rows' figures are the worse engine's); engine_specific 1 when |transfer_ratio - "
+      "1| "
       "> 0.25 or an honest-row constraint met here breaks there (broken_other)"};
   csv.columns = {"outcome",
                  "fitness",
@@ -116,6 +118,7 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
                  "gyro_deg_other",
                  "slip_ratio_other",
                  "transfer_ratio",
+                 "speed_mps_own",
                  "engine_specific",
                  "broken_other"};
   for (auto& r : result.rows)
@@ -160,6 +163,7 @@ CsvTable table_csv(const TableResult& result, std::size_t seeds) {
                         format_double(r.gyro_other),
                         format_double(r.slip_other),
                         format_double(r.transfer),
+                        format_double(r.speed_own),
                         r.engine_specific ? "1" : "0",
                         r.broken_other});
   return csv;
@@ -212,6 +216,43 @@ std::string against_thesis(const TableResult& result, const std::vector<ThesisRo
        << (b ? fmt(b->speed_mps, 4) + " (" + fmt(b->speed_mps / s0, 2) + "×, seed " +
                    std::to_string(b->seed) + ")"
              : std::string("–"))
+       << " |\n";
+  }
+  return md.str();
+}
+
+// The robust rows against the honest ones: what scoring on both engines costs in speed, and
+// what it buys in transfer.
+std::string robust_section(const TableResult& result) {
+  std::ostringstream md;
+  bool any = false;
+  for (const char* gait : {"basic", "tripod"}) {
+    const TableRow* h = find_row(result, std::string("honest_") + gait);
+    const TableRow* r = find_row(result, std::string("robust_") + gait);
+    if (!h || !r) continue;
+    if (!any) {
+      md << "\n## Walks that transfer: honest rows trained on both engines\n\nThe robust rows "
+            "are the honest rows' runs (same constraints, budget and seeds) with every point "
+            "scored on both engines by the worse of the two, objectives and honesty metrics "
+            "alike (`gaitlab optimise --engines bullet,mujoco`); their table figures are the "
+            "worse engine's. Speeds in m/s; transfer = speed on the other engine / speed on "
+            "this one.\n\n| Gait | Honest: here | Honest: other engine (transfer) | Robust: "
+            "worse engine | Robust: here | Robust: other engine (transfer) | Robust gives up, "
+            "here |\n|---|---|---|---|---|---|---|\n";
+      any = true;
+    }
+    auto speed = [](const TableRow& row, double v) {
+      return row.seed ? fmt(v, 4) : std::string("– (no seed met the constraints)");
+    };
+    md << "| " << gait << " | " << speed(*h, h->speed_mps) << " | "
+       << (h->seed && !h->other_engine.empty()
+               ? fmt(h->speed_other, 4) + " (" + fmt(h->transfer, 2) + "×)"
+               : std::string("–"))
+       << " | " << speed(*r, r->speed_mps) << " | " << speed(*r, r->speed_own) << " | "
+       << (r->seed ? fmt(r->speed_other, 4) + " (" + fmt(r->transfer, 2) + "×)" : std::string("–"))
+       << " | "
+       << (h->seed && r->seed ? fmt(100.0 * (1.0 - r->speed_own / h->speed_mps), 1) + "%"
+                              : std::string("–"))
        << " |\n";
   }
   return md.str();
@@ -394,6 +435,7 @@ std::string table_markdown(const TableSetup& s, const TableResult& result,
        << ", " << fmt(p.reference[2], 1) << ", " << fmt(p.reference[3], 1) << ") | "
        << p.dominating_seeds << "/" << s.seeds << " seeds | " << p.fitter_seeds << "/" << s.seeds
        << " seeds | " << vec(p.knee) << " | " << vec(p.fastest) << " |\n";
+  md << robust_section(result);
   md << "\n## BOBYQA refinement of the trained basic walk\n\n`nlopt:LN_BOBYQA` from "
         "`params/trained_basic.toml` (fitness "
      << fmt(result.refine_start, 2) << "): " << result.refine_evaluations

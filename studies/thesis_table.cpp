@@ -304,6 +304,7 @@ void check_walks(const TableOptions& o, const std::string& work, const steve::Ro
       r.rotation_other = t.other.rotation_deg;
       r.gyro_other = t.other.gyro_deg;
       r.slip_other = t.other.slip_ratio;
+      r.speed_own = t.own.speed_mps;
       r.transfer = t.transfer;
       for (const auto& b : t.broken) r.broken_other += (r.broken_other.empty() ? "" : "; ") + b;
       r.engine_specific = t.engine_specific;
@@ -354,13 +355,14 @@ TableResult run_table(const TableOptions& o) {
 
   // Stage 3 (analyse), per gait, beside its preset row (one rollout) and its honest row's speed
   // ladder (rollouts); the rows' parameter files are written as they are chosen.
-  std::vector<TableRow> rows, honest_rows, best_rows;
+  std::vector<TableRow> rows, honest_rows, best_rows, robust_rows;
   const auto robot = steve::Robot::load();
   std::string refine_start;  // trained basic best.toml, for the refinement
   double refine_fitness = 0;
   auto outcomes_of = [&](const std::string& name, const std::string& gait) {
     std::vector<OptimiseOutcome> runs;
     if (name == "honest" && !o.honest) return runs;
+    if (name == "robust" && !plan.robust) return runs;
     for (std::size_t s = o.first_seed; s < o.first_seed + o.seeds; ++s)
       runs.push_back(std::move(outcomes[plan.index(name, gait, s)]));
     return runs;
@@ -413,6 +415,13 @@ TableResult run_table(const TableOptions& o) {
       honest_rows.push_back(a.honest);
       result.honest.push_back(a.honest_summary);
     }
+    if (plan.robust) {
+      auto h = analyse_honest("robust_" + gait, gait, outcomes_of("robust", gait), untrained,
+                              plan.honest_constraints.at(gait), o.first_seed);
+      result.evaluations += h.evaluations;
+      if (h.row.seed) copy_best("robust", gait, h.row.seed, "robust_" + gait);
+      robust_rows.push_back(h.row);
+    }
     write_csv(o.out + "/nsga2_" + gait + "_front.csv", front_csv(gait, a.front));
     result.pareto.push_back(a.pareto);
     rows.push_back(untrained);
@@ -423,6 +432,7 @@ TableResult run_table(const TableOptions& o) {
   result.rows = rows;
   result.rows.insert(result.rows.end(), honest_rows.begin(), honest_rows.end());
   result.rows.insert(result.rows.end(), best_rows.begin(), best_rows.end());
+  result.rows.insert(result.rows.end(), robust_rows.begin(), robust_rows.end());
 
   check_walks(o, work, *robot, refine_start, refine_fitness, result);  // stage 4
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

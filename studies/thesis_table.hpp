@@ -28,6 +28,10 @@ struct TableOptions {
   bool honest = true;
   std::size_t honest_population = 40;
   std::size_t honest_generations = 30;
+  // Robust rows (robust_<gait>, with honest): the honest runs again, every point scored on both
+  // engines by the worse (GaitProblem's engines), so the walk does not win by one simulator's
+  // quirks. Only when this build has both engines.
+  bool robust = true;
   // The physics every rollout of the table runs on (sub-steps, servo, stiffness, solver); the
   // servo-stiffness sensitivity runs the table with kp x0.5 and x2 (robots/steve/README.md).
   PhysicsOptions physics;
@@ -79,6 +83,9 @@ struct TableRow {
   double gyro_other = std::numeric_limits<double>::quiet_NaN();
   double slip_other = std::numeric_limits<double>::quiet_NaN();
   double transfer = std::numeric_limits<double>::quiet_NaN();
+  // The walk re-run on the table's engine for that check: speed_mps again for a single-engine
+  // row; for a robust row (whose figures are the worse engine's), its speed on this engine.
+  double speed_own = std::numeric_limits<double>::quiet_NaN();
   std::string broken_other;      // "; "-joined, "" when none
   bool engine_specific = false;  // |transfer - 1| > 0.25 or a constraint breaks there
 };

@@ -69,20 +69,36 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   }
   // The cross-engine check: each row with a walk re-run on the other engine (MuJoCo here), its
   // transfer ratio that engine's speed over the row's own.
-  for (auto c : {"other_engine", "speed_mps_other", "rotation_deg_other", "gyro_deg_other",
-                 "slip_ratio_other", "transfer_ratio", "engine_specific", "broken_other"})
+  for (auto c :
+       {"other_engine", "speed_mps_other", "rotation_deg_other", "gyro_deg_other",
+        "slip_ratio_other", "transfer_ratio", "speed_mps_own", "engine_specific", "broken_other"})
     EXPECT_TRUE(t.has_column(c)) << c;
   if (mujoco_available())
     for (std::size_t i : {0u, 1u, 2u, 3u}) {
       EXPECT_EQ(t.rows[i][t.column("other_engine")], "mujoco " + mujoco_version()) << i;
       EXPECT_DOUBLE_EQ(
           t.number(i, t.column("transfer_ratio")),
-          t.number(i, t.column("speed_mps_other")) / t.number(i, t.column("speed_mps")))
+          t.number(i, t.column("speed_mps_other")) / t.number(i, t.column("speed_mps_own")))
           << i;
+      EXPECT_EQ(t.number(i, t.column("speed_mps_own")), t.number(i, t.column("speed_mps")));
       EXPECT_NE(t.number(i, t.column("speed_mps_other")), t.number(i, t.column("speed_mps")));
     }
-  // The thesis's rows in its order, then the honest rows.
-  ASSERT_EQ(t.rows.size(), ref.rows.size() + 4);
+  // The thesis's rows in its order, then the honest rows, the best of seeds, and (with both
+  // engines) the robust rows: the honest runs scored on both engines.
+  ASSERT_EQ(t.rows.size(), ref.rows.size() + (mujoco_available() ? 6 : 4));
+  if (mujoco_available()) {
+    EXPECT_EQ(t.rows[8][t.column("outcome")], "robust_basic");
+    EXPECT_EQ(t.rows[9][t.column("outcome")], "robust_tripod");
+    // The tripod preset meets the constraints on both engines: a robust walk exists, and its
+    // figures are the worse engine's, so no better than its own engine's re-run.
+    ASSERT_EQ(t.number(9, t.column("feasible_seeds")), 1.0);
+    EXPECT_LE(t.number(9, t.column("speed_mps")), t.number(9, t.column("speed_mps_own")));
+    EXPECT_LE(t.number(9, t.column("speed_mps")), t.number(9, t.column("speed_mps_other")));
+    EXPECT_TRUE(fs::exists(out + "/params/robust_tripod.toml"));
+    std::ifstream md(out + "/table.md");
+    const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("Walks that transfer"), std::string::npos);
+  }
   for (std::size_t i = 0; i < ref.rows.size(); ++i)
     EXPECT_EQ(t.rows[i][t.column("outcome")], ref.rows[i][ref.column("outcome")]);
   EXPECT_EQ(t.rows[4][t.column("outcome")], "honest_basic");
@@ -119,10 +135,18 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   const auto robot = steve::Robot::load();
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const std::string name = t.rows[i][t.column("outcome")];
-    if (name.rfind("honest_", 0) == 0 && t.number(i, t.column("feasible_seeds")) == 0)
+    if ((name.rfind("honest_", 0) == 0 || name.rfind("robust_", 0) == 0) &&
+        t.number(i, t.column("feasible_seeds")) == 0)
       continue;  // no honest walk found on this tiny budget: no params file
     const auto p = steve::load_walk_params(out + "/params/" + name + ".toml");
-    const auto walk = steve::run_walk(*robot, p);
+    auto walk = steve::run_walk(*robot, p);
+    if (name.rfind("robust_", 0) == 0) {  // the worse engine's figures
+      steve::RolloutOptions mj;
+      mj.physics.engine = PhysicsOptions::Engine::mujoco;
+      const auto other = steve::run_walk(*robot, p, mj);
+      walk.forward_m = std::min(walk.forward_m, other.forward_m);
+      walk.gyro_deg = std::max(walk.gyro_deg, other.gyro_deg);
+    }
     EXPECT_EQ(walk.forward_m, t.number(i, t.column("forward_m"))) << name;
     EXPECT_EQ(walk.gyro_deg, t.number(i, t.column("gyro_deg"))) << name;
   }
@@ -131,7 +155,7 @@ TEST(ThesisTable, ReducedTableWritesEveryFileWithTheReferenceColumns) {
   std::ifstream notes(out + "/notes.txt");
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(notes), {}), "keep");
   // Evaluations add up: per gait 1 default + 1 GA run + 1 NSGA-II run, then the refinement.
-  EXPECT_EQ(r.rows.size(), 8u);
+  EXPECT_EQ(r.rows.size(), mujoco_available() ? 10u : 8u);
   EXPECT_GT(r.evaluations, 4u * 10);
   EXPECT_EQ(r.pareto.size(), 2u);
   // Eq. (19) is monotone in each objective: a front that dominates the GA row is also as fit.
