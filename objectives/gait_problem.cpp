@@ -86,20 +86,24 @@ Vector GaitProblem::metrics(const RolloutResult& r) {
 }
 
 std::vector<std::pair<std::string, std::string>> GaitProblem::settings() const {
-  return {{"space", space_.describe()},
-          {"rollout_seconds", format_double(rollout_.seconds)},
-          {"physics_substeps", std::to_string(rollout_.physics.substeps)},
-          // A run made with one Bullet link per URDF link (before 2026-12-16) lacks this line, so
-          // its --resume is refused rather than continued on other physics.
-          {"physics_merge_fixed_links", rollout_.physics.merge_fixed_links ? "true" : "false"},
-          // Added with the solved servo (2026-12-21): a run on the explicit PD lacks them, so
-          // its --resume is refused, as is a change of servo, stiffness or solver.
-          {"physics_servo", rollout_.physics.servo_description()},
-          // Added with the MuJoCo engine (2026-12-21): a run from before lacks it, so its
-          // --resume is refused, as is a change of engine (or of its version).
-          {"physics_engine", engine_setting()},
-          {"physics_solver", rollout_.physics.solver_description()},
-          {"preset", to_toml(preset_)}};
+  std::vector<std::pair<std::string, std::string>> out{
+      {"space", space_.describe()},
+      {"rollout_seconds", format_double(rollout_.seconds)},
+      {"physics_substeps", std::to_string(rollout_.physics.substeps)},
+      // A run made with one Bullet link per URDF link (before 2026-12-16) lacks this line, so
+      // its --resume is refused rather than continued on other physics.
+      {"physics_merge_fixed_links", rollout_.physics.merge_fixed_links ? "true" : "false"},
+      // Added with the solved servo (2026-12-21): a run on the explicit PD lacks them, so
+      // its --resume is refused, as is a change of servo, stiffness or solver.
+      {"physics_servo", rollout_.physics.servo_description()}};
+  // The engine (and its version) when it is not Bullet alone, so a Bullet run of before the
+  // second engine still resumes and a run on MuJoCo, or robust over both, does not resume on
+  // another (the line appears or goes, or its text differs). Debian 12 fixes Bullet at 3.24.
+  if (!engines_.empty() || rollout_.physics.engine != PhysicsOptions::Engine::bullet)
+    out.emplace_back("physics_engine", engine_setting());
+  out.emplace_back("physics_solver", rollout_.physics.solver_description());
+  out.emplace_back("preset", to_toml(preset_));
+  return out;
 }
 
 std::string GaitProblem::point_file(const Vector& x, const std::string& comment) const {

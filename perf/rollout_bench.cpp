@@ -18,10 +18,13 @@ const gaitlab::steve::Robot& robot() {
   return *r;
 }
 
-void rollout(benchmark::State& state, const char* gait, bool leg_contact = true) {
+void rollout(benchmark::State& state, const char* gait, bool leg_contact = true,
+             gaitlab::PhysicsOptions::Engine engine = gaitlab::PhysicsOptions::Engine::bullet) {
+  if (!gaitlab::engine_available(engine)) return state.SkipWithError("engine not in this build");
   const auto params = gaitlab::steve::gait_preset(gait, robot().kinematics());
   gaitlab::steve::RolloutOptions options;
   options.measure_leg_contact = leg_contact;
+  options.physics.engine = engine;
   bool feasible = true;
   for (auto _ : state) {
     auto r = gaitlab::steve::run_walk(robot(), params, options);
@@ -44,6 +47,13 @@ void BM_RolloutBasicNoLegContact(benchmark::State& state) {
 }
 void BM_RolloutTripodNoLegContact(benchmark::State& state) {
   rollout(state, "tripod", false);
+}
+// The same rollouts on MuJoCo (core/physics_mujoco.hpp).
+void BM_RolloutBasicMujoco(benchmark::State& state) {
+  rollout(state, "basic", true, gaitlab::PhysicsOptions::Engine::mujoco);
+}
+void BM_RolloutTripodMujoco(benchmark::State& state) {
+  rollout(state, "tripod", true, gaitlab::PhysicsOptions::Engine::mujoco);
 }
 
 std::unique_ptr<gaitlab::World> standing_world(
@@ -111,6 +121,15 @@ void BM_WorldStepPhysicsExplicitPd(benchmark::State& state) {
   physics.solver_residual = 0;
   world_step<true>(state, physics);
 }
+// MuJoCo's bare step, standing on eight feet: against the anchor's `mujoco_bench --hz 288
+// --bench-pose stand` (the same time step, 1/288 s).
+void BM_WorldStepPhysicsMujoco(benchmark::State& state) {
+  gaitlab::PhysicsOptions physics;
+  physics.engine = gaitlab::PhysicsOptions::Engine::mujoco;
+  if (!gaitlab::engine_available(physics.engine))
+    return state.SkipWithError("engine not in this build");
+  world_step<true>(state, physics);
+}
 void BM_WorldStepPhysicsTenIterations(benchmark::State& state) {
   gaitlab::PhysicsOptions physics;
   physics.solver_iterations = 10;
@@ -149,6 +168,8 @@ BENCHMARK(BM_RolloutBasic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RolloutTripod)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RolloutBasicNoLegContact)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RolloutTripodNoLegContact)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RolloutBasicMujoco)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RolloutTripodMujoco)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LegContactQuery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanOverlapCheck)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldBuild)->Unit(benchmark::kMillisecond);
@@ -157,3 +178,4 @@ BENCHMARK(BM_WorldStepPhysics)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepPhysicsUnmerged)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepPhysicsExplicitPd)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepPhysicsTenIterations)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldStepPhysicsMujoco)->Unit(benchmark::kMicrosecond);
