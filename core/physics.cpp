@@ -16,6 +16,7 @@
 #include <functional>
 
 #include "core/error.hpp"
+#include "core/ground_contacts.hpp"
 #include "core/physics_mujoco.hpp"
 #include "core/urdf_model.hpp"
 
@@ -383,11 +384,7 @@ struct World::Impl {
   std::vector<double> torque;         // N m applied by each servo in the last physics step
   std::vector<double> torque_before;  // torque of the step before, for torque_reversals()
   long reversals = 0;                 // torque_reversals()
-  std::vector<int> contact_links;     // link indices
-  std::vector<bool> is_contact_link;
-  std::vector<bool> contact;
-  std::vector<bool> ground_contact;  // per link
-  bool body_contact = false;
+  GroundContacts contacts;
   double dt = 0;
   ~Impl() {
     if (world) {
@@ -554,14 +551,7 @@ World::World(const MultiBodyModel& model, const PhysicsOptions& options,
   s.world->addMultiBody(s.body.get());
   for (int j : model.joints) s.joint_link.push_back(s.body_of[j] - 1);
 
-  s.is_contact_link.assign(nl, false);
-  for (auto& name : contact_links) {
-    const int li = model.link_index(name);
-    s.contact_links.push_back(li);
-    s.is_contact_link[li] = true;
-  }
-  s.contact.assign(contact_links.size(), false);
-  s.ground_contact.assign(nl, false);
+  s.contacts.init(model, contact_links);
 
   // One compound per body, its children in URDF link order; child_link maps a contact's child
   // index back to the URDF link.
@@ -747,9 +737,7 @@ void World::step() {
   auto& s = *impl_;
   for (int k = 0; k < options_.substeps; ++k) step_physics();
   // Contact buttons and body contact are read from the last physics step's manifolds.
-  std::fill(s.contact.begin(), s.contact.end(), false);
-  s.ground_contact.assign(model_.links.size(), false);
-  s.body_contact = false;
+  s.contacts.clear();
   const int manifolds = s.dispatcher->getNumManifolds();
   for (int m = 0; m < manifolds; ++m) {
     const btPersistentManifold* pm = s.dispatcher->getManifoldByIndexInternal(m);
@@ -768,14 +756,7 @@ void World::step() {
     const int link = children.size() == 1                                      ? children[0]
                      : child >= 0 && child < static_cast<int>(children.size()) ? children[child]
                                                                                : -1;
-    if (link < 0) continue;
-    s.ground_contact[link] = true;
-    if (s.is_contact_link[link]) {
-      for (std::size_t k = 0; k < s.contact_links.size(); ++k)
-        if (s.contact_links[k] == link) s.contact[k] = true;
-    } else {
-      s.body_contact = true;
-    }
+    if (link >= 0) s.contacts.touch(link);
   }
 }
 
@@ -829,7 +810,7 @@ Sensors World::sensors() const {
     out.qd[k] = s.body->getJointVel(s.joint_link[k]);
     out.tau[k] = s.torque[k];
   }
-  out.contact = s.contact;
+  out.contact = s.contacts.buttons();
   return out;
 }
 
@@ -851,7 +832,7 @@ bool World::blown_up() const {
 
 bool World::body_touches_ground() const {
   if (mujoco_) return mujoco_->body_touches_ground();
-  return impl_->body_contact;
+  return impl_->contacts.body();
 }
 
 std::vector<std::pair<int, int>> World::touching(const std::vector<int>& links,
@@ -899,8 +880,7 @@ std::vector<std::pair<int, int>> World::touching(const std::vector<int>& links,
 
 bool World::touches_ground(int link) const {
   if (mujoco_) return mujoco_->touches_ground(link);
-  return link >= 0 && link < static_cast<int>(impl_->ground_contact.size()) &&
-         impl_->ground_contact[link];
+  return impl_->contacts.touches(link);
 }
 
 }  // namespace gaitlab

@@ -1,6 +1,7 @@
 #include "core/physics_mujoco.hpp"
 
 #include "core/error.hpp"
+#include "core/ground_contacts.hpp"
 
 #ifdef GAITLAB_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
@@ -260,9 +261,7 @@ struct MujocoWorld::Impl {
   std::vector<std::vector<int>> link_geoms;  // per URDF link
   std::vector<double> targets, setpoint, torque, torque_before;
   long reversals = 0;
-  std::vector<int> contact_links;
-  std::vector<bool> is_contact_link, contact, ground_contact;
-  bool body_contact = false;
+  GroundContacts contacts;
   mutable bool kinematics_fresh = false;
 
   ~Impl() {
@@ -326,14 +325,7 @@ MujocoWorld::MujocoWorld(const MultiBodyModel& model, const PhysicsOptions& opti
       s.geom_link[g] = static_cast<int>(i);
       s.link_geoms[i].push_back(g);
     }
-  s.is_contact_link.assign(nl, false);
-  for (auto& name : contact_links) {
-    const int li = model.link_index(name);
-    s.contact_links.push_back(li);
-    s.is_contact_link[li] = true;
-  }
-  s.contact.assign(contact_links.size(), false);
-  s.ground_contact.assign(nl, false);
+  s.contacts.init(model, contact_links);
   reset(Eigen::Isometry3d::Identity(), std::vector<double>(model.joints.size(), 0.0));
 }
 
@@ -362,9 +354,7 @@ void MujocoWorld::reset(const Eigen::Isometry3d& base_pose, const std::vector<do
   s.setpoint = q;
   s.torque.assign(q.size(), 0.0);
   s.reversals = 0;
-  std::fill(s.contact.begin(), s.contact.end(), false);
-  s.ground_contact.assign(s.ground_contact.size(), false);
-  s.body_contact = false;
+  s.contacts.clear();
 }
 
 void MujocoWorld::set_targets(const std::vector<double>& q_target) {
@@ -411,22 +401,13 @@ double MujocoWorld::step_physics() {
 void MujocoWorld::read_contacts() {
   auto& s = *impl_;
   // The contacts of the last physics step (found at its start, as Bullet's manifolds are).
-  std::fill(s.contact.begin(), s.contact.end(), false);
-  std::fill(s.ground_contact.begin(), s.ground_contact.end(), false);
-  s.body_contact = false;
+  s.contacts.clear();
   for (int c = 0; c < s.d->ncon; ++c) {
     const mjContact& con = s.d->contact[c];
     const int a = con.geom1, b = con.geom2;
     if (a != s.ground_geom && b != s.ground_geom) continue;  // robot-robot (self-collision)
     const int link = s.geom_link[a == s.ground_geom ? b : a];
-    if (link < 0) continue;
-    s.ground_contact[link] = true;
-    if (s.is_contact_link[link]) {
-      for (std::size_t k = 0; k < s.contact_links.size(); ++k)
-        if (s.contact_links[k] == link) s.contact[k] = true;
-    } else {
-      s.body_contact = true;
-    }
+    if (link >= 0) s.contacts.touch(link);
   }
 }
 
@@ -476,7 +457,7 @@ Sensors MujocoWorld::sensors() const {
     out.qd[k] = s.d->qvel[s.dof[k]];
     out.tau[k] = s.torque[k];
   }
-  out.contact = s.contact;
+  out.contact = s.contacts.buttons();
   return out;
 }
 
@@ -502,12 +483,11 @@ bool MujocoWorld::blown_up() const {
 }
 
 bool MujocoWorld::body_touches_ground() const {
-  return impl_->body_contact;
+  return impl_->contacts.body();
 }
 
 bool MujocoWorld::touches_ground(int link) const {
-  return link >= 0 && link < static_cast<int>(impl_->ground_contact.size()) &&
-         impl_->ground_contact[link];
+  return impl_->contacts.touches(link);
 }
 
 std::vector<std::pair<int, int>> MujocoWorld::touching(const std::vector<int>& links,
