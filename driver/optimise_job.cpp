@@ -297,6 +297,17 @@ std::string job_descriptor(const OptimiseJob& job, const Problem& problem) {
   t.insert("gait_objectives", objectives);
   t.insert("space", job.problem_config.space);
   t.insert("constraints", constraints);
+  // The rollout physics a gait problem is built with (a worker's defaults otherwise): engine,
+  // robust engines, sub-steps, servo law and gains; problem_settings below checks the result.
+  const PhysicsOptions& physics = job.problem_config.rollout.physics;
+  toml::array engines;
+  for (auto e : job.problem_config.engines) engines.push_back(engine_name(e));
+  t.insert("engine", engine_name(physics.engine));
+  t.insert("engines", engines);
+  t.insert("substeps", static_cast<std::int64_t>(physics.substeps));
+  t.insert("servo", servo_name(physics.servo));
+  t.insert("kp", physics.kp);
+  t.insert("kd", physics.kd);
   t.insert("problem_settings", problem_settings(problem));
   std::ostringstream o;
   o << toml::toml_formatter(t, toml::format_flags::none);
@@ -320,6 +331,16 @@ std::unique_ptr<Problem> descriptor_problem(const std::string& descriptor) {
   job.problem_config.space = t["space"].value_or(std::string());
   if (const auto* a = t["constraints"].as_array())
     for (const auto& c : *a) job.constraints.push_back(c.value_or(std::string()));
+  PhysicsOptions& physics = job.problem_config.rollout.physics;
+  physics.engine = engine_from_name(t["engine"].value_or(std::string("bullet")), "engine");
+  if (const auto* a = t["engines"].as_array())
+    for (const auto& e : *a)
+      job.problem_config.engines.push_back(engine_from_name(e.value_or(std::string()), "engines"));
+  physics.substeps = static_cast<int>(t["substeps"].value_or(std::int64_t{physics.substeps}));
+  physics.servo =
+      servo_from_name(t["servo"].value_or(std::string(servo_name(physics.servo))), "servo");
+  physics.kp = t["kp"].value_or(physics.kp);
+  physics.kd = t["kd"].value_or(physics.kd);
   std::unique_ptr<Problem> problem = job_problem(job);
   if (job_descriptor(job, *problem) != descriptor)
     throw std::runtime_error(

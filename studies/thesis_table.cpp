@@ -197,6 +197,8 @@ std::string task_of(const TableOptions& o, const std::string& work, std::size_t 
   t.insert("honest", o.honest);
   t.insert("honest_population", static_cast<std::int64_t>(o.honest_population));
   t.insert("honest_generations", static_cast<std::int64_t>(o.honest_generations));
+  t.insert("robust", o.robust);
+  t.insert("engine", std::string(engine_name(o.physics.engine)));
   t.insert("substeps", static_cast<std::int64_t>(o.physics.substeps));
   t.insert("servo", std::string(servo_name(o.physics.servo)));
   t.insert("kp", format_double(o.physics.kp));  // text: the shortest exact round trip
@@ -494,6 +496,8 @@ std::string table_task(const std::string& task) {
   o.honest = t["honest"].value_or(true);
   o.honest_population = count("honest_population");
   o.honest_generations = count("honest_generations");
+  o.robust = t["robust"].value_or(true);
+  o.physics.engine = engine_from_name(t["engine"].value_or(std::string("bullet")), "engine");
   o.physics.substeps = static_cast<int>(count("substeps"));
   o.physics.servo = servo_from_name(t["servo"].value_or(std::string()), "servo");
   o.physics.kp = std::strtod(t["kp"].value_or(std::string()).c_str(), nullptr);

@@ -27,6 +27,7 @@
 
 #include "core/csv.hpp"
 #include "core/evaluator.hpp"
+#include "core/physics.hpp"
 #include "driver/run_files.hpp"
 #include "driver/run_folder.hpp"
 #include "mpiexec_path.hpp"
@@ -339,6 +340,23 @@ TEST(MpiCli, GaitByteIdenticalOnTwoAndThreeRanksAndAnyThreads) {
   ASSERT_EQ(shell(mpirun(3) + GAITLAB_BINARY + " " + kGait + r3.string(), &err), 0) << err;
   expect_same_run(t, r2, true);
   expect_same_run(t, r3, true);
+}
+
+// The workers build the gait problem on rank 0's physics: MuJoCo, robust over both engines,
+// another stiffness; the run equals the threads-only one byte for byte.
+TEST(MpiCli, GaitOnOtherPhysicsByteIdenticalOnTwoRanks) {
+  SKIP_WITHOUT_MPI();
+  if (!engine_available(PhysicsOptions::Engine::mujoco)) GTEST_SKIP() << "no MuJoCo";
+  for (const std::string physics :
+       {" --engine mujoco", " --engines bullet,mujoco", " --kp 20 --substeps 3"}) {
+    const fs::path t = fresh("threads"), r2 = fresh("ranks2");
+    std::string err;
+    ASSERT_EQ(shell(std::string(GAITLAB_BINARY) + " " + kGait + t.string() + physics, &err), 0)
+        << err;
+    ASSERT_EQ(shell(mpirun(2) + GAITLAB_BINARY + " " + kGait + r2.string() + physics, &err), 0)
+        << physics << ": " << err;
+    expect_same_run(t, r2, true);
+  }
 }
 
 TEST(MpiCli, KillNineOfAWorkerThenResumeOnThreeRanks) {
