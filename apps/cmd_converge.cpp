@@ -102,7 +102,8 @@ gaitlab::cli::Register reg{
             std::cout << j.dump() << "\n";
             return;
           }
-          std::printf("%s walk, %.2f s, servo %s\n", p.gait.c_str(), opt.seconds,
+          std::printf("%s walk, %.2f s, %s, servo %s\n", p.gait.c_str(), opt.seconds,
+                      opt.physics.engine_description().c_str(),
                       opt.physics.servo_description().c_str());
           print_report(r);
           return;
@@ -125,9 +126,10 @@ gaitlab::cli::Register reg{
           }
           std::printf(
               "%s space: %zu of %zu random walks converged (%zu drawn, seed %llu, "
-              "servo %s)\n",
+              "%s, servo %s)\n",
               gait.c_str(), s.converged, s.points.size(), s.draws,
-              static_cast<unsigned long long>(a->seed), opt.physics.servo_description().c_str());
+              static_cast<unsigned long long>(a->seed), opt.physics.engine_description().c_str(),
+              opt.physics.servo_description().c_str());
           for (std::size_t k = 0; k < s.reports.size(); ++k) {
             const auto& r = s.reports[k];
             const auto& base = r.runs.front().result;
