@@ -243,6 +243,37 @@ std::shared_ptr<const mjModel> compiled(const std::string& mjcf) {
   return shared;
 }
 
+// mjData kept for reuse by this thread, per model: a rollout's World then resets one
+// (mj_resetData, as reset() does anyway) instead of allocating and clearing a fresh arena
+// (0.7 ms, and page faults that two threads take in turn). Models are never freed (the cache
+// above), so a model pointer names one model for the process's life.
+struct DataPool {
+  std::vector<std::pair<const mjModel*, mjData*>> free;
+  ~DataPool() {
+    for (auto& [m, d] : free) mj_deleteData(d);
+  }
+  mjData* take(const mjModel* m) {
+    for (std::size_t k = 0; k < free.size(); ++k)
+      if (free[k].first == m) {
+        mjData* d = free[k].second;
+        free.erase(free.begin() + static_cast<std::ptrdiff_t>(k));
+        return d;
+      }
+    return mj_makeData(m);
+  }
+  void give(const mjModel* m, mjData* d) {
+    if (free.size() < 4) {
+      free.emplace_back(m, d);
+    } else {
+      mj_deleteData(d);
+    }
+  }
+};
+DataPool& data_pool() {
+  thread_local DataPool pool;
+  return pool;
+}
+
 }  // namespace
 
 struct MujocoWorld::Impl {
@@ -265,7 +296,7 @@ struct MujocoWorld::Impl {
   mutable bool kinematics_fresh = false;
 
   ~Impl() {
-    if (d) mj_deleteData(d);
+    if (d) data_pool().give(m.get(), d);
   }
   // xpos, xquat, xipos and geom_xpos of the current qpos (mj_step leaves them at the step's
   // start); recomputing them does not change the next step.
@@ -291,7 +322,7 @@ MujocoWorld::MujocoWorld(const MultiBodyModel& model, const PhysicsOptions& opti
   s.mjcf = write_mjcf(model, options);
   s.m = compiled(s.mjcf);
   const mjModel* m = s.m.get();
-  s.d = mj_makeData(m);
+  s.d = data_pool().take(m);
   if (!s.d) throw std::runtime_error("MuJoCo: mj_makeData failed");
   const int root_joint = mj_name2id(m, mjOBJ_JOINT, "root");
   s.root_qpos = m->jnt_qposadr[root_joint];
