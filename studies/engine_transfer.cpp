@@ -1,10 +1,10 @@
 #include "studies/engine_transfer.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/constrained_problem.hpp"
-#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "objectives/gait_problem.hpp"
 #include "objectives/objectives.hpp"
@@ -55,8 +55,9 @@ EngineTransfer check_transfer(const steve::Robot& robot, const steve::WalkParams
     const double ga = constraint_gap(c, a), gb = constraint_gap(c, b);
     if (ga <= 0 && !(gb <= 0)) {
       const double value = c.on_metric ? b.metrics[c.index] : b.objectives[c.index];
-      t.broken.push_back(c.name + " " + format_double(value) + (c.upper ? " > " : " < ") +
-                         format_double(c.bound));
+      char text[96];
+      std::snprintf(text, sizeof text, " %.4g %s %.6g", value, c.upper ? ">" : "<", c.bound);
+      t.broken.push_back(c.name + text);
     }
   }
   t.engine_specific = !(std::abs(t.transfer - 1.0) <= kTransferTolerance) || !t.broken.empty();
