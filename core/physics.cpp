@@ -18,6 +18,7 @@
 #include "core/error.hpp"
 #include "core/ground_contacts.hpp"
 #include "core/physics_mujoco.hpp"
+#include "core/servo_state.hpp"
 #include "core/urdf_model.hpp"
 
 namespace gaitlab {
@@ -379,11 +380,7 @@ struct World::Impl {
   std::vector<std::unique_ptr<btCompoundShape>> query_shapes;
   std::vector<std::unique_ptr<btCollisionObject>> query;  // per URDF link; null when alone
   std::vector<int> joint_link;                            // per revolute joint: Bullet link
-  std::vector<double> targets;
-  std::vector<double> setpoint;       // pd servo: slew-limited set point, rad
-  std::vector<double> torque;         // N m applied by each servo in the last physics step
-  std::vector<double> torque_before;  // torque of the step before, for torque_reversals()
-  long reversals = 0;                 // torque_reversals()
+  ServoState servo;                                       // targets, set points, torques, reversals
   GroundContacts contacts;
   double dt = 0;
   ~Impl() {
@@ -650,10 +647,7 @@ void World::reset(const Eigen::Isometry3d& base_pose, const std::vector<double>&
     s.body->setJointPos(s.joint_link[k], q[k]);
     s.body->setJointVel(s.joint_link[k], 0);
   }
-  s.targets = q;
-  s.torque.assign(q.size(), 0.0);
-  s.reversals = 0;
-  s.setpoint = q;
+  s.servo.reset(q);
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
   s.body->forwardKinematics(scratch_q, scratch_m);
@@ -664,26 +658,24 @@ void World::set_targets(const std::vector<double>& q_target) {
   if (q_target.size() != model_.joints.size())
     throw InputError("set_targets: expected " + std::to_string(model_.joints.size()) + " angles");
   if (mujoco_) return mujoco_->set_targets(q_target);
-  impl_->targets = q_target;
+  impl_->servo.targets = q_target;
 }
 
 void World::step_physics() {
   if (mujoco_) {
-    time_ += mujoco_->step_physics();
-    return;
+    mujoco_->step_physics();
+  } else {
+    auto& s = *impl_;
+    s.servo.begin_step();
+    step_servos_and_physics();
+    s.servo.count_reversals(model_);
   }
-  auto& s = *impl_;
-  s.torque_before = s.torque;  // no allocation after the first step
-  step_servos_and_physics();
-  for (std::size_t k = 0; k < s.torque.size(); ++k) {
-    const double half = 0.5 * model_.links[model_.joints[k]].effort, was = s.torque_before[k];
-    if ((s.torque[k] > half && was < -half) || (s.torque[k] < -half && was > half)) ++s.reversals;
-  }
+  time_ += options_.control_period / options_.substeps;
 }
 
 long World::torque_reversals() const {
   if (mujoco_) return mujoco_->torque_reversals();
-  return impl_->reversals;
+  return impl_->servo.reversals;
 }
 
 void World::step_servos_and_physics() {
@@ -693,49 +685,38 @@ void World::step_servos_and_physics() {
     for (std::size_t k = 0; k < model_.joints.size(); ++k) {
       const int link = s.joint_link[k];
       const auto& l = model_.links[model_.joints[k]];
-      // The servo's set point slews towards the target at its velocity limit.
-      const double target = std::clamp(s.targets[k], l.lower, l.upper);
-      const double step = l.velocity * s.dt;
-      s.setpoint[k] += std::clamp(target - s.setpoint[k], -step, step);
+      const double setpoint = s.servo.slew(k, l, s.dt);
       if (implicit) {
-        s.servos[k]->set_setpoint(s.setpoint[k]);
+        s.servos[k]->set_setpoint(setpoint);
         continue;
       }
-      const double q = s.body->getJointPos(link);
-      const double qd = s.body->getJointVel(link);
-      double tau = options_.kp * (s.setpoint[k] - q) - options_.kd * qd;
-      tau = std::clamp(tau, -l.effort, l.effort);
-      s.torque[k] = tau;
+      const double tau =
+          s.servo.pd(k, l, s.body->getJointPos(link), s.body->getJointVel(link), options_);
+      s.servo.torque[k] = tau;
       s.body->addJointTorque(link, tau);
     }
     s.world->stepSimulation(s.dt, 0, s.dt);
     if (implicit)
       for (std::size_t k = 0; k < s.servos.size(); ++k)
-        s.torque[k] = s.servos[k]->getAppliedImpulse(0) / s.dt;
-    time_ += s.dt;
+        s.servo.torque[k] = s.servos[k]->getAppliedImpulse(0) / s.dt;
     return;
   }
   for (std::size_t k = 0; k < s.motors.size(); ++k) {
     const auto& l = model_.links[model_.joints[k]];
     const double q = s.body->getJointPos(s.joint_link[k]);
-    const double target = std::clamp(s.targets[k], l.lower, l.upper);
+    const double target = std::clamp(s.servo.targets[k], l.lower, l.upper);
     const double v = std::clamp(options_.servo_gain * (target - q), -l.velocity, l.velocity);
     s.motors[k]->setVelocityTarget(v, 1.0);
   }
   s.world->stepSimulation(s.dt, 0, s.dt);
   for (std::size_t k = 0; k < s.motors.size(); ++k)
-    s.torque[k] = s.motors[k]->getAppliedImpulse(0) / s.dt;
-  time_ += s.dt;
+    s.servo.torque[k] = s.motors[k]->getAppliedImpulse(0) / s.dt;
 }
 
 void World::step() {
-  if (mujoco_) {
-    for (int k = 0; k < options_.substeps; ++k) step_physics();
-    mujoco_->read_contacts();
-    return;
-  }
-  auto& s = *impl_;
   for (int k = 0; k < options_.substeps; ++k) step_physics();
+  if (mujoco_) return mujoco_->read_contacts();
+  auto& s = *impl_;
   // Contact buttons and body contact are read from the last physics step's manifolds.
   s.contacts.clear();
   const int manifolds = s.dispatcher->getNumManifolds();
@@ -808,7 +789,7 @@ Sensors World::sensors() const {
   for (std::size_t k = 0; k < nj; ++k) {
     out.q[k] = s.body->getJointPos(s.joint_link[k]);
     out.qd[k] = s.body->getJointVel(s.joint_link[k]);
-    out.tau[k] = s.torque[k];
+    out.tau[k] = s.servo.torque[k];
   }
   out.contact = s.contacts.buttons();
   return out;

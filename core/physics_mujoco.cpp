@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "core/ground_contacts.hpp"
+#include "core/servo_state.hpp"
 
 #ifdef GAITLAB_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
@@ -39,9 +40,7 @@ MujocoWorld::MujocoWorld(const MultiBodyModel&, const PhysicsOptions&,
 MujocoWorld::~MujocoWorld() = default;
 void MujocoWorld::reset(const Eigen::Isometry3d&, const std::vector<double>&) {}
 void MujocoWorld::set_targets(const std::vector<double>&) {}
-double MujocoWorld::step_physics() {
-  return 0;
-}
+void MujocoWorld::step_physics() {}
 void MujocoWorld::read_contacts() {}
 Sensors MujocoWorld::sensors() const {
   return {};
@@ -290,8 +289,7 @@ struct MujocoWorld::Impl {
   std::vector<Eigen::Isometry3d> in_body;    // per URDF link: its frame in that body's frame
   std::vector<int> geom_link;                // per geom: URDF link, -1 for the ground
   std::vector<std::vector<int>> link_geoms;  // per URDF link
-  std::vector<double> targets, setpoint, torque, torque_before;
-  long reversals = 0;
+  ServoState servo;                          // targets, set points, torques, reversals
   GroundContacts contacts;
   mutable bool kinematics_fresh = false;
 
@@ -381,29 +379,23 @@ void MujocoWorld::reset(const Eigen::Isometry3d& base_pose, const std::vector<do
   for (std::size_t k = 0; k < q.size(); ++k) s.d->qpos[s.qpos[k]] = q[k];
   mj_forward(m, s.d);
   s.kinematics_fresh = true;
-  s.targets = q;
-  s.setpoint = q;
-  s.torque.assign(q.size(), 0.0);
-  s.reversals = 0;
+  s.servo.reset(q);
   s.contacts.clear();
 }
 
 void MujocoWorld::set_targets(const std::vector<double>& q_target) {
-  impl_->targets = q_target;
+  impl_->servo.targets = q_target;
 }
 
-double MujocoWorld::step_physics() {
+void MujocoWorld::step_physics() {
   auto& s = *impl_;
   const mjModel* m = s.m.get();
   const auto& model = *s.model;
   const bool implicit = implicit_damping(s.options);
-  s.torque_before = s.torque;
+  s.servo.begin_step();
   for (std::size_t k = 0; k < model.joints.size(); ++k) {
     const auto& l = model.links[model.joints[k]];
-    // The servo's set point slews towards the target at its velocity limit (as in Bullet).
-    const double target = std::clamp(s.targets[k], l.lower, l.upper);
-    const double step = l.velocity * s.dt;
-    s.setpoint[k] += std::clamp(target - s.setpoint[k], -step, step);
+    s.servo.slew(k, l, s.dt);
     const double q = s.d->qpos[s.qpos[k]];
     const double qd = s.d->qvel[s.dof[k]];
     // tau = kp (s - q) - kd qd', clamped at the effort. implicit_damping: the joint damping
@@ -415,18 +407,14 @@ double MujocoWorld::step_physics() {
     // there reach 1.07-1.25 N m (robots/steve/README.md, "Two engines"). explicit_pd clamps the
     // total on both engines. A prediction of qd' from the last step's change was tried and made
     // it worse (2.95 N m on the trained tripod).
-    const double law =
-        std::clamp(s.options.kp * (s.setpoint[k] - q) - s.options.kd * qd, -l.effort, l.effort);
+    const double law = s.servo.pd(k, l, q, qd, s.options);
     s.d->ctrl[k] = implicit ? law + s.options.kd * qd : law;
   }
   mj_step(m, s.d);
   s.kinematics_fresh = false;
-  for (std::size_t k = 0; k < model.joints.size(); ++k) {
-    s.torque[k] = implicit ? s.d->ctrl[k] - s.options.kd * s.d->qvel[s.dof[k]] : s.d->ctrl[k];
-    const double half = 0.5 * model.links[model.joints[k]].effort, was = s.torque_before[k];
-    if ((s.torque[k] > half && was < -half) || (s.torque[k] < -half && was > half)) ++s.reversals;
-  }
-  return s.dt;
+  for (std::size_t k = 0; k < model.joints.size(); ++k)
+    s.servo.torque[k] = implicit ? s.d->ctrl[k] - s.options.kd * s.d->qvel[s.dof[k]] : s.d->ctrl[k];
+  s.servo.count_reversals(model);
 }
 
 void MujocoWorld::read_contacts() {
@@ -486,14 +474,14 @@ Sensors MujocoWorld::sensors() const {
   for (std::size_t k = 0; k < nj; ++k) {
     out.q[k] = s.d->qpos[s.qpos[k]];
     out.qd[k] = s.d->qvel[s.dof[k]];
-    out.tau[k] = s.torque[k];
+    out.tau[k] = s.servo.torque[k];
   }
   out.contact = s.contacts.buttons();
   return out;
 }
 
 long MujocoWorld::torque_reversals() const {
-  return impl_->reversals;
+  return impl_->servo.reversals;
 }
 
 bool MujocoWorld::blown_up() const {

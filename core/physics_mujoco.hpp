@@ -36,8 +36,8 @@ class MujocoWorld {
 
   void reset(const Eigen::Isometry3d& base_pose, const std::vector<double>& q);
   void set_targets(const std::vector<double>& q_target);
-  double step_physics();  // returns the step's length, s
-  void read_contacts();   // after the control period's last physics step
+  void step_physics();
+  void read_contacts();  // after the control period's last physics step
   Sensors sensors() const;
   Eigen::Isometry3d link_pose(int link) const;
   Eigen::Vector3d centre_of_mass() const;

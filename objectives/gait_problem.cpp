@@ -186,10 +186,10 @@ Evaluation GaitProblem::evaluate_on(const WalkParams& p, const RolloutOptions& r
 std::string GaitProblem::engine_setting() const {
   if (engines_.empty()) return rollout_.physics.engine_description();
   std::string out = "worst of";
-  for (auto engine : engines_) {
+  for (std::size_t k = 0; k < engines_.size(); ++k) {
     PhysicsOptions o;
-    o.engine = engine;
-    out.append(out.size() > 8 ? ", " : " ").append(o.engine_description());
+    o.engine = engines_[k];
+    out.append(k ? ", " : " ").append(o.engine_description());
   }
   return out;
 }
