@@ -21,7 +21,6 @@ struct Args {
   gaitlab::OptimiseJob job;
   gaitlab::cli::PhysicsChoice physics;
   std::vector<std::string> engines;  // --engines
-  CLI::Option* engines_option = nullptr;
   std::string gait;
   std::string problem;
   std::string objectives;
@@ -61,12 +60,11 @@ gaitlab::cli::Register reg{
       gaitlab::cli::add_input_file(app, "--space", a->job.problem_config.space,
                                    "Parameter space file (TOML; gait problems only)");
       gaitlab::cli::add_physics_options(app, a->physics);
-      a->engines_option =
-          app.add_option("--engines", a->engines,
-                         "Robust over engines: every point runs on each (bullet,mujoco) and is "
-                         "scored by the worst of them, objectives and honesty metrics alike "
-                         "(gait problems; instead of --engine)")
-              ->delimiter(',');
+      app.add_option("--engines", a->engines,
+                     "Robust over engines: every point runs on each (bullet,mujoco) and is "
+                     "scored by the worst of them, objectives and honesty metrics alike "
+                     "(gait problems; instead of --engine)")
+          ->delimiter(',');
       app.add_option(
           "--objectives", a->objectives,
           "Gait objectives by name, each once: speed, lateral, rotation, gyro, fitness "
